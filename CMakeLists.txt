@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(raster_oracle LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RASTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings are errors; -ffp-contract=off is part of the numeric contract (no fused multiply-add,
+# so float results match the GPU's `precise` arithmetic bit for bit).
+add_compile_options(-Wall -Wextra -Werror -ffp-contract=off)
+if(RASTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Where the project's own assets and the shared test assets live (overridable at run time by
+# RASTER_ASSETS and RASTER_SHARED_ASSETS).
+set(RASTER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+set(RASTER_SHARED_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets")
+
+add_subdirectory(scene)
+add_subdirectory(cpu)
+add_subdirectory(app)
+add_subdirectory(assets)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+option(RASTER_BENCH "Build the benchmarks in bench/" ON)
+if(RASTER_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,54 @@
+#include "frame_outputs.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+#include "image_io.h"
+
+namespace ro {
+
+std::vector<std::uint8_t> depth_pfm(const Framebuffer& fb) {
+  return encode_pfm(fb.width, fb.height, 1, fb.depth);
+}
+
+std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<ObjectRange>& objects) {
+  std::vector<float> values(fb.id.size() * 3, -1.0f);
+  for (size_t i = 0; i < fb.id.size(); ++i) {
+    const std::uint32_t g = fb.id[i];
+    if (g == ID_NONE) continue;
+    for (const ObjectRange& o : objects)
+      if (g >= o.first && g - o.first < o.count) {
+        values[3 * i] = float(o.object_id);
+        values[3 * i + 1] = float(g - o.first);
+        values[3 * i + 2] = 0.0f;
+      }
+  }
+  return encode_pfm(fb.width, fb.height, 3, values);
+}
+
+std::string stats_json(const RenderStats& s, int width, int height, float angle_deg) {
+  nlohmann::json j = {{"model", s.model},
+                      {"vertices", s.vertices},
+                      {"triangles", s.triangles},
+                      {"culled", s.culled()},
+                      {"culled_back_facing", s.culled_back_facing},
+                      {"culled_degenerate", s.culled_degenerate},
+                      {"rejected_guard_band", s.rejected_guard_band},
+                      {"mode", s.mode},
+                      {"backend", s.backend},
+                      {"ms", s.ms},
+                      {"width", width},
+                      {"height", height},
+                      {"angle_deg", angle_deg}};
+  return j.dump(2) + "\n";
+}
+
+std::string summary_line(const RenderStats& s) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, "%s: %zu vertices, %zu triangles, %zu culled | %s | %s | %.2f ms",
+                s.model.c_str(), s.vertices, s.triangles, s.culled(), s.mode.c_str(), s.backend.c_str(), s.ms);
+  return buffer;
+}
+
+}  // namespace ro

@@ -1,0 +1,20 @@
+// The files a render writes besides the PNG: depth and triangle ids as PFM, stats as JSON.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "renderer.h"
+
+namespace ro {
+
+// Depth as one-channel PFM: window z per pixel, 1.0 where nothing was drawn.
+std::vector<std::uint8_t> depth_pfm(const Framebuffer& fb);
+// Triangle ids as three-channel PFM: (object id, triangle index in its mesh, 0), or
+// (-1, -1, -1) where no triangle won. Exact, since both are below 2^24.
+std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<ObjectRange>& objects);
+std::string stats_json(const RenderStats& stats, int width, int height, float angle_deg);
+// The one-line summary: model, vertices, triangles, culled (the seed's title order), mode, time.
+std::string summary_line(const RenderStats& stats);
+
+}  // namespace ro

@@ -1,0 +1,28 @@
+// `raster`: one command with git-style subcommands. Exit status 2 is for usage, input and device
+// errors (1 is kept for "compare found differences over the thresholds").
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "errors.h"
+#include "render_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"raster-oracle: a CPU reference and a Vulkan compute rasterizer that cross-check each other"};
+  app.require_subcommand(1);
+  int exit_status = 0;
+  ro::add_render_command(app, exit_status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const ro::InputError& e) {
+    std::cerr << "raster: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "raster: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_status;
+}

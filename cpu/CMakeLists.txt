@@ -1,0 +1,6 @@
+add_library(raster_cpu STATIC
+  vertex_stage.cpp
+  triangle_setup.cpp
+  renderer.cpp)
+target_include_directories(raster_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raster_cpu PUBLIC raster_scene)

@@ -1,0 +1,32 @@
+// Edge-function rasterization with incremental stepping over the bounding box: each edge value
+// is evaluated once at the box's first pixel centre and then stepped by integer constants.
+// In int64 the stepping is exact, so it equals direct evaluation bit for bit.
+#pragma once
+#include "triangle_setup.h"
+
+namespace ro {
+
+// Calls fragment(x, y, e0, e1, e2) for every covered pixel, in row order (bottom row first).
+template <class Fragment>
+void rasterize(const TriangleSetup& t, Fragment&& fragment) {
+  if (t.offscreen()) return;
+  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(t.min_y));
+  int64_t row[3], step_x[3], step_y[3];
+  for (int i = 0; i < 3; ++i) {
+    const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
+    row[i] = edge_function(a, b, first);
+    // dE/dx = -(b.y - a.y), dE/dy = b.x - a.x, times one pixel in fixed units.
+    step_x[i] = -(b.y - a.y) * SUBPIXEL_ONE;
+    step_y[i] = (b.x - a.x) * SUBPIXEL_ONE;
+  }
+  for (int y = t.min_y; y <= t.max_y; ++y) {
+    int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+    for (int x = t.min_x; x <= t.max_x; ++x) {
+      if (e0 >= t.bias[0] && e1 >= t.bias[1] && e2 >= t.bias[2]) fragment(x, y, e0, e1, e2);
+      e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
+    }
+    row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
+  }
+}
+
+}  // namespace ro

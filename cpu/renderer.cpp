@@ -1,0 +1,99 @@
+#include "renderer.h"
+
+#include <chrono>
+
+#include "rasterizer.h"
+#include "shading.h"
+#include "triangle_setup.h"
+#include "vertex_stage.h"
+#include "wireframe.h"
+
+namespace ro {
+namespace {
+
+void count_cull(Cull c, RenderStats& s) {
+  if (c == Cull::back_facing) ++s.culled_back_facing;
+  if (c == Cull::degenerate) ++s.culled_degenerate;
+  if (c == Cull::guard_band) ++s.rejected_guard_band;
+}
+
+// Wireframe: the outline of every front-facing triangle, no depth test. Where outlines cross,
+// the id buffer keeps the smallest global index, so the result does not depend on order.
+void draw_outline(const TriangleSetup& t, std::uint32_t global, Framebuffer& fb, std::uint32_t colour) {
+  auto plot = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= fb.width || y >= fb.height) return;
+    const size_t i = fb.index(x, y);
+    fb.colour[i] = colour;
+    fb.id[i] = std::min(fb.id[i], global);
+  };
+  for (int e = 0; e < 3; ++e) {
+    const i64vec2 a = t.edge_start(e), b = t.edge_end(e);
+    bresenham(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS),
+              int(b.y >> SUBPIXEL_BITS), plot);
+  }
+}
+
+void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mode, std::uint32_t global,
+                   Framebuffer& fb) {
+  const float z0 = a.v[0]->window.z, z1 = a.v[1]->window.z, z2 = a.v[2]->window.z;
+  rasterize(t, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
+    const glm::vec3 w = barycentric(e0, e1, e2, t.area2);
+    const float z = interpolate(z0, z1, z2, w);
+    if (!(z >= 0.0f && z <= 1.0f)) return;  // near/far clipping, per fragment
+    const size_t i = fb.index(x, y);
+    if (!(z < fb.depth[i])) return;  // strictly less: the earlier triangle wins a tie
+    fb.depth[i] = z;
+    fb.id[i] = global;
+    fb.colour[i] = pack_rgb(shade(mode, a, w, z));
+  });
+}
+
+}  // namespace
+
+RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
+  const Scene& scene = loaded.scene;
+  RenderResult r{Framebuffer(scene.width, scene.height), {}, {}};
+  RenderStats& s = r.stats;
+  s.mode = std::string(mode_name(mode));
+  const auto start = std::chrono::steady_clock::now();
+  Framebuffer& fb = r.framebuffer;
+  fb.clear(pack_rgb(scene.background));
+
+  const FrameTransforms frame = frame_transforms(scene);
+  std::uint32_t global = 0;
+  for (const LoadedObject& object : loaded.objects) {
+    const Mesh& mesh = *object.mesh;
+    s.model += (s.model.empty() ? "" : "+") + mesh.name;
+    s.vertices += mesh.file_positions;
+    s.triangles += mesh.triangles.size();
+    r.objects.push_back({object.id, global, std::uint32_t(mesh.triangles.size())});
+
+    const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
+    const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, t, object.desc.diffuse, scene.light);
+    const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;
+    for (const glm::uvec3& tri : mesh.triangles) {
+      const std::uint32_t id = global++;
+      const WindowVertex& v0 = vertices[tri.x];
+      const WindowVertex& v1 = vertices[tri.y];
+      const WindowVertex& v2 = vertices[tri.z];
+      TriangleSetup setup;
+      const Cull cull = setup_triangle(v0.window, v1.window, v2.window, fb.width, fb.height, setup);
+      count_cull(cull, s);
+      if (cull != Cull::kept) continue;
+      if (mode == Mode::wireframe) {
+        draw_outline(setup, id, fb, pack_rgb(object.desc.diffuse));
+        continue;
+      }
+      TriangleAttributes a{{&v0, &v1, &v2}, glm::vec3(0.0f), texture};
+      if (mode == Mode::faceted || mode == Mode::texture_faceted)
+        a.faceted = faceted_lambert(t.to_light_frame, t.light_position, object.desc.diffuse,
+                                    scene.light.intensity, mesh.positions[tri.x], mesh.positions[tri.y],
+                                    mesh.positions[tri.z]);
+      fill_triangle(setup, a, mode, id, fb);
+    }
+  }
+  s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace ro

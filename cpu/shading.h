@@ -1,0 +1,43 @@
+// Fragment shading for each mode, from barycentric weights and the triangle's attributes.
+#pragma once
+#include "mode.h"
+#include "raster_shared.h"
+#include "texture.h"
+#include "vertex_stage.h"
+
+namespace ro {
+
+struct TriangleAttributes {
+  const WindowVertex* v[3];
+  glm::vec3 faceted;  // Lambert at the centroid
+  const Texture* texture;  // null, or the mesh has no UVs: texels are white
+};
+
+// Point-sampled texel at (s, t); T = 0 is the bottom row.
+inline glm::vec3 sample_texture(const Texture& tex, glm::vec2 uv) {
+  const int s = texel_index(uv.x, tex.width), t = texel_index(uv.y, tex.height);
+  const std::uint8_t* texel = &tex.rgb[(size_t(t) * tex.width + s) * 3];
+  return {texel_channel(texel[0]), texel_channel(texel[1]), texel_channel(texel[2])};
+}
+
+inline glm::vec3 shade(Mode mode, const TriangleAttributes& a, glm::vec3 w, float z) {
+  auto texel = [&] {
+    if (!a.texture) return glm::vec3(1.0f);
+    return sample_texture(*a.texture, glm::vec2(interpolate(a.v[0]->uv.x, a.v[1]->uv.x, a.v[2]->uv.x, w),
+                                                interpolate(a.v[0]->uv.y, a.v[1]->uv.y, a.v[2]->uv.y, w)));
+  };
+  auto gouraud = [&] { return interpolate3(a.v[0]->colour, a.v[1]->colour, a.v[2]->colour, w); };
+  switch (mode) {
+    case Mode::depth: return glm::vec3(z);
+    case Mode::faceted: return a.faceted;
+    case Mode::smooth: return gouraud();
+    case Mode::texture: return texel();
+    case Mode::texture_faceted: return modulate(texel(), a.faceted);
+    case Mode::texture_smooth:
+    case Mode::multi_object: return modulate(texel(), gouraud());
+    case Mode::wireframe: break;
+  }
+  return glm::vec3(1.0f);
+}
+
+}  // namespace ro

@@ -1,0 +1,28 @@
+// Triangle setup: snap to fixed point, cull, and prepare the edge functions and bounding box.
+#pragma once
+#include <glm/glm.hpp>
+
+#include "raster_shared.h"
+
+namespace ro {
+
+enum class Cull { kept, guard_band, degenerate, back_facing };
+
+struct TriangleSetup {
+  i64vec2 v[3];         // snapped window positions, SUBPIXEL_BITS fraction bits
+  int64_t area2 = 0;    // twice the signed area in fixed units^2; > 0 for kept triangles
+  int64_t bias[3]{};    // edge i (opposite vertex i) covers a sample when e_i >= bias[i]
+  int min_x = 0, min_y = 0, max_x = -1, max_y = -1;  // pixel bounding box clamped to the target
+  bool offscreen() const { return min_x > max_x || min_y > max_y; }
+  // Edge i runs from v[i+1] to v[i+2] (indices mod 3), so e_i is the weight of vertex i.
+  i64vec2 edge_start(int i) const { return v[(i + 1) % 3]; }
+  i64vec2 edge_end(int i) const { return v[(i + 2) % 3]; }
+};
+
+// Culls in a fixed order; `out` is complete only when the result is Cull::kept.
+Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& out);
+
+// Direct evaluation of edge i at pixel (x, y)'s centre (the tests compare it with stepping).
+int64_t edge_at(const TriangleSetup& t, int i, int x, int y);
+
+}  // namespace ro

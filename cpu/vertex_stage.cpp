@@ -1,0 +1,19 @@
+#include "vertex_stage.h"
+
+#include "raster_shared.h"
+
+namespace ro {
+
+std::vector<WindowVertex> run_vertex_stage(const Mesh& mesh, const ObjectTransforms& t,
+                                           const glm::vec3& diffuse, const Light& light) {
+  std::vector<WindowVertex> out(mesh.positions.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].window = transform_point(t.model_to_window, mesh.positions[i]);
+    out[i].colour = vertex_lambert(t.to_light_frame, t.normal_to_light_frame, t.light_position,
+                                   diffuse, light.intensity, mesh.positions[i], mesh.normals[i]);
+    out[i].uv = mesh.uvs[i];
+  }
+  return out;
+}
+
+}  // namespace ro

@@ -1,0 +1,180 @@
+// OBJ loading through tinyobjloader, plus the checks it does not make: tinyobjloader reads an
+// unparsable number as 0 and does not range-check face indices, so both are checked here.
+#include <tiny_obj_loader.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "errors.h"
+#include "mesh.h"
+
+namespace ro {
+namespace {
+
+bool parses_as_number(const std::string& token) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size();
+}
+
+// Rejects vertex lines whose numbers do not parse and faces with fewer than three corners,
+// with the line number, before tinyobjloader would read them as zeros.
+void check_obj_lines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) input_error(path, "cannot open file");
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, token;
+    words >> keyword;
+    std::vector<std::string> tokens;
+    while (words >> token) tokens.push_back(token);
+    size_t min_count = 0, max_count = 0;
+    if (keyword == "v") min_count = 3, max_count = 7;  // x y z [w] or x y z r g b
+    else if (keyword == "vn") min_count = 3, max_count = 3;
+    else if (keyword == "vt") min_count = 1, max_count = 3;
+    else if (keyword == "f" && tokens.size() < 3)
+      input_error(path + ":" + std::to_string(number), "face with fewer than 3 vertices");
+    if (max_count == 0) continue;
+    bool ok = tokens.size() >= min_count && tokens.size() <= max_count;
+    for (const std::string& t : tokens) ok = ok && parses_as_number(t);
+    if (!ok) input_error(path + ":" + std::to_string(number), "malformed line '" + line + "'");
+  }
+}
+
+bool all_finite(const std::vector<tinyobj::real_t>& values) {
+  for (float v : values)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+std::string resolve_material_texture(const std::string& obj_path, const std::string& name) {
+  if (name.empty()) return "";
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(obj_path).parent_path();
+  // The shared assets keep textures in ../textures beside meshes/ (SOURCES.md).
+  for (const fs::path& candidate : {dir / name, dir / ".." / "textures" / name})
+    if (fs::is_regular_file(candidate)) return candidate.lexically_normal().string();
+  return "";
+}
+
+void normalise_positions(Mesh& mesh) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  glm::vec3 extent = hi - lo;
+  float largest = std::max(extent.x, std::max(extent.y, extent.z));
+  if (!(largest > 0.0f)) input_error(mesh.path, "all vertices are at one point");
+  glm::vec3 centre = (lo + hi) * 0.5f;
+  float scale = NORMALISED_MESH_SIZE / largest;
+  for (glm::vec3& p : mesh.positions) p = (p - centre) * scale;
+}
+
+// Averages the unit normals of the faces around each file position (the seed parser's rule).
+std::vector<glm::vec3> averaged_position_normals(const tinyobj::attrib_t& attrib,
+                                                 const std::vector<tinyobj::index_t>& corners) {
+  auto position = [&](int i) {
+    return glm::vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  };
+  std::vector<glm::vec3> sums(attrib.vertices.size() / 3, glm::vec3(0.0f));
+  for (size_t c = 0; c + 2 < corners.size(); c += 3) {
+    int a = corners[c].vertex_index, b = corners[c + 1].vertex_index, d = corners[c + 2].vertex_index;
+    glm::vec3 n = glm::cross(position(b) - position(a), position(d) - position(a));
+    float len = glm::length(n);
+    if (!(len > 0.0f)) continue;  // degenerate face: no direction to contribute
+    n /= len;
+    sums[a] += n, sums[b] += n, sums[d] += n;
+  }
+  for (glm::vec3& n : sums) {
+    float len = glm::length(n);
+    n = len > 0.0f ? n / len : glm::vec3(0.0f);
+  }
+  return sums;
+}
+
+}  // namespace
+
+Mesh load_obj(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) input_error(path, "no such file");
+  check_obj_lines(path);
+
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;  // fan triangulation of quads and polygons
+  config.vertex_color = false;
+  config.mtl_search_path = std::filesystem::path(path).parent_path().string();
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path, config))
+    input_error(path, reader.Error().empty() ? "cannot parse" : reader.Error());
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+
+  Mesh mesh;
+  mesh.path = path;
+  mesh.name = std::filesystem::path(path).stem().string();
+  mesh.file_positions = attrib.vertices.size() / 3;
+  if (!all_finite(attrib.vertices)) input_error(path, "a vertex position is NaN or infinite");
+  if (!all_finite(attrib.normals)) input_error(path, "a normal is NaN or infinite");
+  if (!all_finite(attrib.texcoords)) input_error(path, "a texture coordinate is NaN or infinite");
+
+  std::vector<tinyobj::index_t> corners;
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
+  if (corners.empty()) input_error(path, "no faces");
+  if (corners.size() % 3 != 0) input_error(path, "faces could not be triangulated");
+  if (corners.size() / 3 > MAX_TRIANGLES) input_error(path, "more than 2^24 triangles");
+
+  const int positions = int(attrib.vertices.size() / 3);
+  const int normals = int(attrib.normals.size() / 3);
+  const int texcoords = int(attrib.texcoords.size() / 2);
+  bool every_normal = true, every_uv = true;
+  for (const tinyobj::index_t& c : corners) {
+    if (c.vertex_index < 0 || c.vertex_index >= positions ||
+        c.normal_index >= normals || c.texcoord_index >= texcoords)
+      input_error(path, "face index out of range (file has " + std::to_string(positions) +
+                            " positions, " + std::to_string(texcoords) + " texture coordinates, " +
+                            std::to_string(normals) + " normals)");
+    every_normal = every_normal && c.normal_index >= 0;
+    every_uv = every_uv && c.texcoord_index >= 0;
+  }
+  mesh.normals_computed = !every_normal;
+  mesh.has_uvs = every_uv;
+  std::vector<glm::vec3> computed;
+  if (mesh.normals_computed) computed = averaged_position_normals(attrib, corners);
+
+  // One render vertex per distinct corner; with computed normals the normal follows the position.
+  std::map<std::tuple<int, int, int>, unsigned> vertex_of_corner;
+  std::vector<unsigned> indices;
+  indices.reserve(corners.size());
+  for (const tinyobj::index_t& c : corners) {
+    int n = mesh.normals_computed ? -1 : c.normal_index;
+    int t = mesh.has_uvs ? c.texcoord_index : -1;
+    auto [it, inserted] = vertex_of_corner.try_emplace({c.vertex_index, t, n}, unsigned(mesh.positions.size()));
+    if (inserted) {
+      const float* p = &attrib.vertices[3 * c.vertex_index];
+      mesh.positions.emplace_back(p[0], p[1], p[2]);
+      if (n >= 0) {
+        const float* q = &attrib.normals[3 * n];
+        glm::vec3 normal(q[0], q[1], q[2]);
+        float len = glm::length(normal);
+        mesh.normals.push_back(len > 0.0f ? normal / len : glm::vec3(0.0f));
+      } else {
+        mesh.normals.push_back(computed[c.vertex_index]);
+      }
+      mesh.uvs.push_back(t >= 0 ? glm::vec2(attrib.texcoords[2 * t], attrib.texcoords[2 * t + 1])
+                                : glm::vec2(0.0f));
+    }
+    indices.push_back(it->second);
+  }
+  for (size_t i = 0; i < indices.size(); i += 3)
+    mesh.triangles.emplace_back(indices[i], indices[i + 1], indices[i + 2]);
+  normalise_positions(mesh);
+
+  const auto& materials = reader.GetMaterials();
+  if (!materials.empty()) mesh.material_texture = resolve_material_texture(path, materials[0].diffuse_texname);
+  return mesh;
+}
+
+}  // namespace ro

@@ -1,0 +1,79 @@
+// What to draw: window, camera, light and objects. Every default is DESIGN.md's seed default;
+// a scene file overrides them and command-line options override the scene file.
+#pragma once
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh.h"
+#include "texture.h"
+
+namespace ro {
+
+struct Camera {
+  glm::vec3 eye{0.0f, 0.0f, 10.0f};
+  glm::vec3 target{0.0f, 0.0f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float bottom = -1.5f, top = 1.5f, near = 8.0f, far = 12.0f;
+  // Left and right follow the aspect ratio (l = b*ar, r = t*ar) unless a scene fixes them.
+  std::optional<float> left, right;
+};
+
+struct Light {
+  glm::vec3 position{0.0f, 0.0f, 10.0f};
+  glm::vec3 intensity{1.0f, 1.0f, 1.0f};
+};
+
+struct ObjectDesc {
+  std::string mesh;     // OBJ path
+  std::string texture;  // .tex or image path; "" = the mesh's .mtl texture, else none
+  glm::vec3 diffuse{1.0f, 1.0f, 1.0f};
+  glm::vec3 scale{2.0f, 2.0f, 2.0f};
+  glm::vec3 translation{0.0f, 0.0f, 0.0f};
+  glm::vec3 rotation_axis{0.0f, 1.0f, 0.0f};
+  float angle_deg = 0.0f;              // rotation about rotation_axis at time 0
+  float rotation_speed_deg_s = 45.0f;  // for the animated window; still renders ignore it
+  int draw_order = 0;                  // smaller is drawn first (and wins exact depth ties)
+};
+
+struct Scene {
+  std::string path;  // the scene file, "" for the built-in default
+  int width = 1600, height = 900;
+  Camera camera;
+  Light light;
+  glm::vec3 background{0.0f, 0.0f, 0.0f};
+  std::vector<ObjectDesc> objects;
+};
+
+// An object with its mesh and texture loaded. `id` is its index in the scene file.
+struct LoadedObject {
+  int id = 0;
+  ObjectDesc desc;
+  std::shared_ptr<const Mesh> mesh;
+  std::shared_ptr<const Texture> texture;  // null: texture modes use white texels
+};
+
+struct LoadedScene {
+  Scene scene;
+  std::vector<LoadedObject> objects;  // in draw order
+};
+
+// The project's own assets folder (RASTER_ASSETS, else the one in the source tree).
+std::string asset_dir();
+// The default scene: the seed defaults with the project's procedural model and texture.
+Scene default_scene();
+// The bundled two-object scene for the multi-object mode.
+std::string multi_object_scene_path();
+
+// Reads a scene file (JSON; see docs/scene-format.md). Unknown keys and wrong types are errors.
+Scene load_scene_file(const std::string& path);
+
+// Loads every object's mesh and texture, and orders the objects for drawing.
+LoadedScene load_scene(const Scene& scene);
+
+// Checks a framebuffer size against the limits (1..MAX_FRAMEBUFFER_SIDE a side).
+void check_size(const std::string& where, long long width, long long height);
+
+}  // namespace ro

@@ -1,0 +1,179 @@
+// Scene files (JSON). Strict: an unknown key or a wrong type is an error naming the file and the
+// key's path, since a misspelt key silently falling back to a default is the worse failure.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "../shaders/raster_shared.h"
+#include "errors.h"
+#include "scene.h"
+
+namespace ro {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    input_error(file, key + ": " + problem);
+  }
+
+  void only_keys(const json& j, const std::string& where, std::set<std::string> allowed) const {
+    if (!j.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
+    for (const auto& [key, value] : j.items())
+      if (!allowed.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
+  }
+
+  float number(const json& j, const std::string& key) const {
+    if (!j.is_number()) fail(key, "expected a number");
+    double v = j.get<double>();
+    if (!std::isfinite(float(v))) fail(key, "not a finite float");
+    return float(v);
+  }
+
+  int integer(const json& j, const std::string& key) const {
+    if (!j.is_number_integer()) fail(key, "expected an integer");
+    long long v = j.get<long long>();
+    if (v < -1000000000LL || v > 1000000000LL) fail(key, "out of range");
+    return int(v);
+  }
+
+  glm::vec3 vec3(const json& j, const std::string& key) const {
+    if (!j.is_array() || j.size() != 3) fail(key, "expected an array of 3 numbers");
+    return {number(j[0], key + "[0]"), number(j[1], key + "[1]"), number(j[2], key + "[2]")};
+  }
+
+  std::string path(const json& j, const std::string& key) const {
+    if (!j.is_string()) fail(key, "expected a string (a file path)");
+    fs::path p = j.get<std::string>();
+    if (p.is_relative()) p = fs::path(file).parent_path() / p;  // relative to the scene file
+    return p.lexically_normal().string();
+  }
+};
+
+void read_camera(const Reader& r, const json& j, Camera& c) {
+  r.only_keys(j, "camera", {"eye", "target", "up", "left", "right", "bottom", "top", "near", "far"});
+  if (j.contains("eye")) c.eye = r.vec3(j["eye"], "camera.eye");
+  if (j.contains("target")) c.target = r.vec3(j["target"], "camera.target");
+  if (j.contains("up")) c.up = r.vec3(j["up"], "camera.up");
+  if (j.contains("left")) c.left = r.number(j["left"], "camera.left");
+  if (j.contains("right")) c.right = r.number(j["right"], "camera.right");
+  if (j.contains("bottom")) c.bottom = r.number(j["bottom"], "camera.bottom");
+  if (j.contains("top")) c.top = r.number(j["top"], "camera.top");
+  if (j.contains("near")) c.near = r.number(j["near"], "camera.near");
+  if (j.contains("far")) c.far = r.number(j["far"], "camera.far");
+  if (c.left.has_value() != c.right.has_value()) r.fail("camera", "give both left and right, or neither");
+  if (!(c.top > c.bottom)) r.fail("camera", "top must be greater than bottom");
+  if (c.left && !(*c.right > *c.left)) r.fail("camera", "right must be greater than left");
+  if (!(c.far > c.near)) r.fail("camera", "far must be greater than near");
+}
+
+ObjectDesc read_object(const Reader& r, const json& j, const std::string& key) {
+  r.only_keys(j, key, {"mesh", "texture", "diffuse", "scale", "translation", "rotation_axis",
+                       "angle_deg", "rotation_speed_deg_s", "draw_order"});
+  ObjectDesc o;
+  if (!j.contains("mesh")) r.fail(key + ".mesh", "missing (every object needs a mesh)");
+  o.mesh = r.path(j["mesh"], key + ".mesh");
+  if (j.contains("texture")) o.texture = r.path(j["texture"], key + ".texture");
+  if (j.contains("diffuse")) o.diffuse = r.vec3(j["diffuse"], key + ".diffuse");
+  if (j.contains("scale")) {
+    const json& s = j["scale"];
+    o.scale = s.is_number() ? glm::vec3(r.number(s, key + ".scale")) : r.vec3(s, key + ".scale");
+  }
+  if (j.contains("translation")) o.translation = r.vec3(j["translation"], key + ".translation");
+  if (j.contains("rotation_axis")) o.rotation_axis = r.vec3(j["rotation_axis"], key + ".rotation_axis");
+  if (j.contains("angle_deg")) o.angle_deg = r.number(j["angle_deg"], key + ".angle_deg");
+  if (j.contains("rotation_speed_deg_s"))
+    o.rotation_speed_deg_s = r.number(j["rotation_speed_deg_s"], key + ".rotation_speed_deg_s");
+  if (j.contains("draw_order")) o.draw_order = r.integer(j["draw_order"], key + ".draw_order");
+  if (glm::length(o.rotation_axis) == 0.0f) r.fail(key + ".rotation_axis", "must not be zero");
+  return o;
+}
+
+}  // namespace
+
+std::string asset_dir() {
+  if (const char* env = std::getenv("RASTER_ASSETS")) return env;
+  return RASTER_ASSET_DIR;
+}
+
+Scene default_scene() {
+  Scene s;
+  ObjectDesc o;
+  o.mesh = asset_dir() + "/meshes/torus_knot.obj";
+  o.texture = asset_dir() + "/textures/checker.tex";
+  s.objects.push_back(o);
+  return s;
+}
+
+std::string multi_object_scene_path() { return asset_dir() + "/scenes/multi_object.json"; }
+
+void check_size(const std::string& where, long long width, long long height) {
+  if (width < 1 || height < 1 || width > MAX_FRAMEBUFFER_SIDE || height > MAX_FRAMEBUFFER_SIDE)
+    input_error(where, "size " + std::to_string(width) + "x" + std::to_string(height) +
+                           " is outside 1x1 .. " + std::to_string(MAX_FRAMEBUFFER_SIDE) + "x" +
+                           std::to_string(MAX_FRAMEBUFFER_SIDE));
+}
+
+Scene load_scene_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) input_error(path, "cannot open scene file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    input_error(path, std::string("invalid JSON: ") + e.what());
+  }
+  Reader r{path};
+  r.only_keys(j, "", {"window", "camera", "light", "background", "objects"});
+  Scene s;
+  s.path = path;
+  if (j.contains("window")) {
+    const json& w = j["window"];
+    r.only_keys(w, "window", {"width", "height"});
+    if (w.contains("width")) s.width = r.integer(w["width"], "window.width");
+    if (w.contains("height")) s.height = r.integer(w["height"], "window.height");
+    check_size(path, s.width, s.height);
+  }
+  if (j.contains("camera")) read_camera(r, j["camera"], s.camera);
+  if (j.contains("light")) {
+    const json& l = j["light"];
+    r.only_keys(l, "light", {"position", "intensity"});
+    if (l.contains("position")) s.light.position = r.vec3(l["position"], "light.position");
+    if (l.contains("intensity")) s.light.intensity = r.vec3(l["intensity"], "light.intensity");
+  }
+  if (j.contains("background")) s.background = r.vec3(j["background"], "background");
+  if (!j.contains("objects")) r.fail("objects", "missing (a scene needs at least one object)");
+  const json& objects = j["objects"];
+  if (!objects.is_array() || objects.empty()) r.fail("objects", "expected a non-empty array");
+  for (size_t i = 0; i < objects.size(); ++i)
+    s.objects.push_back(read_object(r, objects[i], "objects[" + std::to_string(i) + "]"));
+  return s;
+}
+
+LoadedScene load_scene(const Scene& scene) {
+  LoadedScene loaded{scene, {}};
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    LoadedObject o;
+    o.id = int(i);
+    o.desc = scene.objects[i];
+    auto mesh = std::make_shared<Mesh>(load_obj(o.desc.mesh));
+    std::string texture = o.desc.texture.empty() ? mesh->material_texture : o.desc.texture;
+    if (!texture.empty()) o.texture = std::make_shared<Texture>(load_texture(texture));
+    o.mesh = mesh;
+    loaded.objects.push_back(o);
+  }
+  std::stable_sort(loaded.objects.begin(), loaded.objects.end(),
+                   [](const LoadedObject& a, const LoadedObject& b) { return a.desc.draw_order < b.desc.draw_order; });
+  return loaded;
+}
+
+}  // namespace ro
