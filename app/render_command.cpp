@@ -58,14 +58,17 @@ LoadedScene load_for(const Scene& s, const RenderOptions& o) {
   return loaded;
 }
 
-void render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single) {
+using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
+
+// Renders one mode and adds its files to `files`; returns the summary line.
+std::string render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single,
+                       OutputFiles& files) {
   const Scene scene = scene_for(mode, o);
   const LoadedScene loaded = load_for(scene, o);
   RenderResult r = render_cpu(loaded, mode, o.angle_deg);
   if (r.stats.rejected_guard_band)
     std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
   const Framebuffer& fb = r.framebuffer;
-  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
   files.emplace_back(png_path, encode_png(fb.width, fb.height, fb.colour));
   if (single && !o.depth_out.empty()) files.emplace_back(o.depth_out, depth_pfm(fb));
   if (single && !o.id_out.empty()) files.emplace_back(o.id_out, id_pfm(fb, r.objects));
@@ -73,8 +76,7 @@ void render_one(Mode mode, const RenderOptions& o, const std::string& png_path, 
     std::string j = stats_json(r.stats, fb.width, fb.height, o.angle_deg);
     files.emplace_back(o.stats_out, std::vector<std::uint8_t>(j.begin(), j.end()));
   }
-  write_files_atomically(files);
-  std::cout << summary_line(r.stats) << " -> " << png_path << "\n";
+  return summary_line(r.stats) + " -> " + png_path;
 }
 
 int run_render(const RenderOptions& o) {
@@ -85,11 +87,17 @@ int run_render(const RenderOptions& o) {
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
       input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out and --stats-json need one --mode");
-    std::filesystem::create_directories(o.out_dir);
+    // Every mode is rendered before any file is written: a failing mode leaves no images.
+    OutputFiles files;
+    std::vector<std::string> lines;
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = static_cast<Mode>(m);
-      render_one(mode, o, (std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png")).string(), false);
+      const auto png = std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png");
+      lines.push_back(render_one(mode, o, png.string(), false, files));
     }
+    std::filesystem::create_directories(o.out_dir);
+    write_files_atomically(files);
+    for (const std::string& line : lines) std::cout << line << "\n";
     std::cout << "wrote " << MODE_COUNT << " images to " << std::filesystem::absolute(o.out_dir).lexically_normal().string() << "\n";
     return 0;
   }
@@ -99,7 +107,10 @@ int run_render(const RenderOptions& o) {
     for (auto n : MODE_NAMES) names += " " + std::string(n);
     input_error("--mode", "unknown mode '" + o.mode + "' (one of:" + names + ", or all)");
   }
-  render_one(*mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true);
+  OutputFiles files;
+  const std::string line = render_one(*mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
+  write_files_atomically(files);
+  std::cout << line << "\n";
   return 0;
 }
 

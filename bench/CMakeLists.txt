@@ -1,1 +1,4 @@
-
+find_package(benchmark REQUIRED)
+add_executable(bench_cpu bench_cpu.cpp)
+target_link_libraries(bench_cpu PRIVATE raster_cpu benchmark::benchmark)
+target_compile_definitions(bench_cpu PRIVATE RASTER_SHARED_ASSET_DIR="${RASTER_SHARED_ASSET_DIR}")

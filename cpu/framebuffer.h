@@ -14,7 +14,11 @@ struct Framebuffer {
   std::vector<float> depth;           // window z, cleared to 1.0 (the far plane)
   std::vector<std::uint32_t> id;      // global triangle index of the winner, or ID_NONE
 
-  Framebuffer(int w, int h) : width(w), height(h) {
+  Framebuffer() = default;
+  Framebuffer(int w, int h) { resize(w, h); }
+
+  void resize(int w, int h) {
+    width = w, height = h;
     const size_t n = size_t(w) * size_t(h);
     colour.resize(n), depth.resize(n), id.resize(n);
   }

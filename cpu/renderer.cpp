@@ -51,12 +51,20 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
 }  // namespace
 
 RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
+  RenderResult r;
+  render_cpu(loaded, mode, angle_deg, r);
+  return r;
+}
+
+void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
   const Scene& scene = loaded.scene;
-  RenderResult r{Framebuffer(scene.width, scene.height), {}, {}};
+  const auto start = std::chrono::steady_clock::now();
+  r.stats = RenderStats{};
+  r.objects.clear();
   RenderStats& s = r.stats;
   s.mode = std::string(mode_name(mode));
-  const auto start = std::chrono::steady_clock::now();
   Framebuffer& fb = r.framebuffer;
+  if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
   fb.clear(pack_rgb(scene.background));
 
   const FrameTransforms frame = frame_transforms(scene);
@@ -93,7 +101,6 @@ RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
     }
   }
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return r;
 }
 
 }  // namespace ro

@@ -2,6 +2,8 @@
 // unparsable number as 0 and does not range-check face indices, so both are checked here.
 #include <tiny_obj_loader.h>
 
+#include <array>
+#include <cfloat>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,18 +17,61 @@
 namespace ro {
 namespace {
 
+// A number as tinyobjloader reads it: decimal digits, sign, point and exponent only. strtod alone
+// would also accept "nan", "inf" and hex, which tinyobjloader silently reads as 0.
 bool parses_as_number(const std::string& token) {
-  if (token.empty()) return false;
+  if (token.empty() || token.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   char* end = nullptr;
   std::strtod(token.c_str(), &end);
   return end == token.c_str() + token.size();
 }
 
-// Rejects vertex lines whose numbers do not parse and faces with fewer than three corners,
-// with the line number, before tinyobjloader would read them as zeros.
+// NaN, infinity, or beyond float32 (where tinyobjloader's value becomes infinite).
+bool non_finite_number(const std::string& token) {
+  char* end = nullptr;
+  const double value = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size() && !(std::fabs(value) <= double(FLT_MAX));
+}
+
+// One face corner, "v", "v/vt", "v//vn" or "v/vt/vn", against the v, vt and vn lines read so far
+// (`counts`), resolving negative indices relative to them as tinyobjloader does. Returns the
+// problem, or "" when it is fine. tinyobjloader itself neither range-checks indices nor rejects
+// "3.7" (read as 3), and a relative vt or vn index before the start can resolve to -1, its
+// "absent" value, so a bad index would silently drop the file's texture coordinates or normals.
+std::string corner_problem(const std::string& corner, const std::array<long long, 3>& counts) {
+  static const char* const names[3] = {"positions", "texture coordinates", "normals"};
+  std::array<std::string, 3> parts;
+  size_t count = 0;
+  for (size_t start = 0;; ++count) {
+    const size_t slash = corner.find('/', start);
+    if (count == 3) return "malformed face corner '" + corner + "'";
+    parts[count] = corner.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  for (size_t i = 0; i <= count; ++i) {
+    const std::string& p = parts[i];
+    if (p.empty() && i == 1 && count == 2) continue;  // v//vn
+    const size_t sign = !p.empty() && p[0] == '-' ? 1 : 0;  // 1..18 digits: std::stoll cannot overflow
+    if (p.size() <= sign || p.size() > sign + 18 || p.find_first_not_of("0123456789", sign) != std::string::npos)
+      return "malformed face corner '" + corner + "'";
+    const long long index = std::stoll(p);
+    if (index == 0) return "index 0 in face corner '" + corner + "' (OBJ indices start at 1)";
+    const long long resolved = index > 0 ? index - 1 : counts[i] + index;
+    if (resolved < 0 || resolved >= counts[i])
+      return "face index out of range: '" + corner + "' refers to " + names[i] + " " + p + " but " +
+             std::to_string(counts[i]) + " are defined before this line";
+  }
+  return "";
+}
+
+// Rejects vertex lines whose numbers do not parse or are not finite, faces with fewer than three
+// corners and corners with bad indices, with the line number, before tinyobjloader would read
+// them as zeros or out-of-range indices.
 void check_obj_lines(const std::string& path) {
   std::ifstream in(path);
   if (!in) input_error(path, "cannot open file");
+  std::array<long long, 3> counts{0, 0, 0};  // v, vt, vn lines so far
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     std::istringstream words(line);
@@ -34,16 +79,22 @@ void check_obj_lines(const std::string& path) {
     words >> keyword;
     std::vector<std::string> tokens;
     while (words >> token) tokens.push_back(token);
+    const std::string where = path + ":" + std::to_string(number);
     size_t min_count = 0, max_count = 0;
-    if (keyword == "v") min_count = 3, max_count = 7;  // x y z [w] or x y z r g b
-    else if (keyword == "vn") min_count = 3, max_count = 3;
-    else if (keyword == "vt") min_count = 1, max_count = 3;
-    else if (keyword == "f" && tokens.size() < 3)
-      input_error(path + ":" + std::to_string(number), "face with fewer than 3 vertices");
+    if (keyword == "v") min_count = 3, max_count = 7, ++counts[0];  // x y z [w] or x y z r g b
+    else if (keyword == "vt") min_count = 1, max_count = 3, ++counts[1];
+    else if (keyword == "vn") min_count = 3, max_count = 3, ++counts[2];
+    else if (keyword == "f") {
+      if (tokens.size() < 3) input_error(where, "face with fewer than 3 vertices");
+      for (const std::string& corner : tokens)
+        if (std::string problem = corner_problem(corner, counts); !problem.empty()) input_error(where, problem);
+    }
     if (max_count == 0) continue;
+    for (const std::string& t : tokens)
+      if (non_finite_number(t)) input_error(where, "value '" + t + "' is NaN, infinite or too large for a 32-bit float");
     bool ok = tokens.size() >= min_count && tokens.size() <= max_count;
     for (const std::string& t : tokens) ok = ok && parses_as_number(t);
-    if (!ok) input_error(path + ":" + std::to_string(number), "malformed line '" + line + "'");
+    if (!ok) input_error(where, "malformed line '" + line + "'");
   }
 }
 

@@ -41,6 +41,8 @@ struct Reader {
 
   int integer(const json& j, const std::string& key) const {
     if (!j.is_number_integer()) fail(key, "expected an integer");
+    // From 2^63 up nlohmann stores the value unsigned, and get<long long> would wrap it negative.
+    if (j.is_number_unsigned() && j.get<unsigned long long>() > 1000000000ULL) fail(key, "out of range");
     long long v = j.get<long long>();
     if (v < -1000000000LL || v > 1000000000LL) fail(key, "out of range");
     return int(v);

@@ -3,6 +3,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -73,7 +74,9 @@ Texture load_with_stb(const std::string& path) {
 
 Texture load_texture(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) input_error(path, "no such file");
-  if (std::filesystem::path(path).extension() == ".tex") return load_tex(path);
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".tex") return load_tex(path);
   return load_with_stb(path);
 }
 

@@ -1,0 +1,403 @@
+// Bad input through the real `raster` binary: every case must print a message naming the file
+// (or option) and the problem, exit with status 2 (not a signal, not 1), and write no output
+// (neither the --out PNG nor its .tmp). The positive controls at the end use the same command
+// shapes with valid fixtures, so a harness that always "fails correctly" is caught.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using ro::test::asset;
+using ro::test::CommandResult;
+using ro::test::run_raster;
+using ro::test::temp_dir;
+
+namespace {
+
+std::string shell_quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+void write_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  ASSERT_TRUE(out.good()) << "could not write fixture " << path;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A .tex file: 12-byte header (three little-endian int32) then `payload_bytes` texel bytes.
+std::string tex_bytes(std::int32_t width, std::int32_t height, std::int32_t texel_bytes, size_t payload_bytes) {
+  std::string s;
+  for (std::int32_t v : {width, height, texel_bytes}) {
+    const auto u = std::uint32_t(v);
+    for (int i = 0; i < 4; ++i) s.push_back(char((u >> (8 * i)) & 0xff));
+  }
+  s.append(payload_bytes, char(0x80));
+  return s;
+}
+
+// The cube of the project's assets: a valid mesh with UVs, for the texture cases.
+std::string good_mesh() { return asset("meshes/cube.obj"); }
+
+// A valid triangle OBJ with the given extra lines appended (or replacing the face).
+const char* const TRIANGLE_VERTICES = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+std::string render_mesh(const fs::path& mesh, const fs::path& out, const std::string& extra = "") {
+  return "render --backend cpu --mode faceted --mesh " + shell_quoted(mesh) + extra + " --out " + shell_quoted(out);
+}
+
+std::string render_scene(const fs::path& scene, const fs::path& out) {
+  return "render --backend cpu --mode faceted --scene " + shell_quoted(scene) + " --out " + shell_quoted(out);
+}
+
+// The checks every bad input shares: status exactly 2, an error message containing each of
+// `needles` (the file or option, and a word of the problem), and no output file left behind.
+void expect_input_error(const CommandResult& r, const fs::path& out, std::initializer_list<std::string> needles) {
+  EXPECT_EQ(r.status, 2) << "expected exit status 2 (input error); output:\n" << r.output;
+  EXPECT_NE(r.output.find("error"), std::string::npos) << "no error message; output:\n" << r.output;
+  for (const std::string& n : needles)
+    EXPECT_NE(r.output.find(n), std::string::npos) << "message does not mention '" << n << "'; output:\n" << r.output;
+  EXPECT_FALSE(fs::exists(out)) << out << " was written";
+  EXPECT_FALSE(fs::exists(out.string() + ".tmp")) << out << ".tmp was left behind";
+  for (const fs::directory_entry& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " was left behind";
+}
+
+}  // namespace
+
+// ---- OBJ ------------------------------------------------------------------------------------
+
+// Missing file: must be reported before tinyobjloader, which only says "cannot open".
+TEST(BadInput, MissingObj) {
+  const fs::path dir = temp_dir("missing_obj");
+  const fs::path mesh = dir / "no_such_mesh.obj", out = dir / "x.png";
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "no such file"});
+}
+
+// tinyobjloader reads an unparsable number as 0, so `v 1 x 3` would silently become (1,0,3).
+TEST(BadInput, ObjNonNumericCoordinate) {
+  const fs::path dir = temp_dir("obj_non_numeric");
+  const fs::path mesh = dir / "letters.obj", out = dir / "x.png";
+  write_file(mesh, "v 1 x 3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":1", "malformed"});
+}
+
+// A two-corner face is a line, not a triangle; fan triangulation would make zero triangles of it.
+TEST(BadInput, ObjFaceWithTwoVertices) {
+  const fs::path dir = temp_dir("obj_two_vertex_face");
+  const fs::path mesh = dir / "two.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "fewer than 3"});
+}
+
+// Vertices but no faces parse cleanly; the renderer would draw an empty image without a word.
+TEST(BadInput, ObjWithNoFaces) {
+  const fs::path dir = temp_dir("obj_no_faces");
+  const fs::path mesh = dir / "points.obj", out = dir / "x.png";
+  write_file(mesh, TRIANGLE_VERTICES);
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "no faces"});
+}
+
+// Binary bytes (NULs, high bytes, stray newlines) must not crash the line checker or the parser.
+TEST(BadInput, ObjBinaryGarbage) {
+  const fs::path dir = temp_dir("obj_garbage");
+  const fs::path mesh = dir / "garbage.obj", out = dir / "x.png";
+  std::string bytes;
+  std::uint32_t state = 12345;
+  for (int i = 0; i < 4096; ++i) {
+    state = state * 1664525u + 1013904223u;  // fixed LCG: the same garbage every run
+    bytes.push_back(char(state >> 24));
+  }
+  write_file(mesh, bytes);
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string()});
+}
+
+// tinyobjloader does not range-check indices: index 99 of 3 would read past the array.
+TEST(BadInput, ObjFaceIndexTooLarge) {
+  const fs::path dir = temp_dir("obj_index_too_large");
+  const fs::path mesh = dir / "big_index.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2 99\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "out of range"});
+}
+
+// A relative index -9 with 3 vertices resolves to -6: before the start, a negative array index.
+TEST(BadInput, ObjNegativeFaceIndexBeforeStart) {
+  const fs::path dir = temp_dir("obj_negative_index");
+  const fs::path mesh = dir / "negative_index.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f -1 -2 -9\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "out of range"});
+}
+
+// A relative texture-coordinate index one before the start (-2 with 1 vt) resolves to -1, which
+// is exactly how tinyobjloader stores "no texture coordinate": it would silently drop the UVs.
+TEST(BadInput, ObjNegativeTexcoordIndexBeforeStart) {
+  const fs::path dir = temp_dir("obj_negative_vt_index");
+  const fs::path mesh = dir / "negative_vt.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "vt 0 0\nf 1/1 2/-2 3/1\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":5", "out of range"});
+}
+
+// tinyobjloader reads an index with atoi, so "3.7" would silently become vertex 3.
+TEST(BadInput, ObjFractionalFaceIndex) {
+  const fs::path dir = temp_dir("obj_fractional_index");
+  const fs::path mesh = dir / "fractional.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2 3.7\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "malformed"});
+}
+
+// Index 0 is not an OBJ index (they start at 1); the message should say so, not "cannot parse".
+TEST(BadInput, ObjZeroFaceIndex) {
+  const fs::path dir = temp_dir("obj_zero_index");
+  const fs::path mesh = dir / "zero_index.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 0 1 2\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "start at 1"});
+}
+
+// strtod accepts "nan" but tinyobjloader's own parser does not (it reads 0): the check must
+// catch the NaN itself, not rely on the value tinyobjloader stores.
+TEST(BadInput, ObjNanPosition) {
+  const fs::path dir = temp_dir("obj_nan");
+  const fs::path mesh = dir / "nan.obj", out = dir / "x.png";
+  write_file(mesh, "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":2", "NaN"});
+}
+
+// Same as NaN for the literal "inf"; a NaN or Inf vertex would poison the bounding box.
+TEST(BadInput, ObjInfPosition) {
+  const fs::path dir = temp_dir("obj_inf");
+  const fs::path mesh = dir / "inf.obj", out = dir / "x.png";
+  write_file(mesh, "v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "infinite"});
+}
+
+// 1e39 is finite as a double but overflows float32: the check must be on the stored float.
+TEST(BadInput, ObjPositionOverflowsFloat) {
+  const fs::path dir = temp_dir("obj_float_overflow");
+  const fs::path mesh = dir / "huge.obj", out = dir / "x.png";
+  write_file(mesh, "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "infinite"});
+}
+
+// ---- .tex -----------------------------------------------------------------------------------
+
+// The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
+TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
+  const fs::path dir = temp_dir("tex_short");
+  const fs::path tex = dir / "short.tex", out = dir / "x.png";
+  write_file(tex, tex_bytes(4, 4, 3, 10));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
+                     {tex.string(), "holds"});
+}
+
+// 65536*65536 = 2^32 wraps to 0 in int32, which would pass a "file holds enough" check.
+TEST(BadInput, TexSizeOverflowsInt32) {
+  const fs::path dir = temp_dir("tex_overflow");
+  const fs::path tex = dir / "overflow.tex", out = dir / "x.png";
+  write_file(tex, tex_bytes(65536, 65536, 3, 48));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
+                     {tex.string(), "overflow"});
+}
+
+// A header shorter than 12 bytes: reading the three int32 would read past the end.
+TEST(BadInput, TexTruncatedHeader) {
+  const fs::path dir = temp_dir("tex_truncated_header");
+  const fs::path tex = dir / "truncated.tex", out = dir / "x.png";
+  write_file(tex, tex_bytes(4, 4, 3, 0).substr(0, 7));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
+                     {tex.string(), "truncated"});
+}
+
+// Width 0 makes 0 texels, which "fits" in any file; sampling it would divide or index by zero.
+TEST(BadInput, TexZeroWidth) {
+  const fs::path dir = temp_dir("tex_zero_width");
+  const fs::path tex = dir / "zero.tex", out = dir / "x.png";
+  write_file(tex, tex_bytes(0, 4, 3, 48));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
+                     {tex.string(), "positive"});
+}
+
+// A negative width times a negative height is positive: the sign must be checked per side.
+TEST(BadInput, TexNegativeWidthAndHeight) {
+  const fs::path dir = temp_dir("tex_negative");
+  const fs::path tex = dir / "negative.tex", out = dir / "x.png";
+  write_file(tex, tex_bytes(-4, -4, 3, 48));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
+                     {tex.string(), "positive"});
+}
+
+// ---- PNG ------------------------------------------------------------------------------------
+
+// The extension says PNG, the bytes do not: stb_image must fail and the failure be reported.
+TEST(BadInput, PngGarbage) {
+  const fs::path dir = temp_dir("png_garbage");
+  const fs::path png = dir / "garbage.png", out = dir / "x.png";
+  write_file(png, std::string(256, char(0x5a)));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(png))), out,
+                     {png.string(), "cannot read image"});
+}
+
+// A real PNG cut in the middle has a valid signature and IHDR, so only the decoder sees the end.
+TEST(BadInput, PngTruncated) {
+  const fs::path dir = temp_dir("png_truncated");
+  const fs::path png = dir / "cut.png", out = dir / "x.png";
+  const std::string whole = read_file(asset("textures/checker.png"));
+  ASSERT_GT(whole.size(), 100u) << "could not read " << asset("textures/checker.png");
+  write_file(png, whole.substr(0, whole.size() / 2));
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(png))), out,
+                     {png.string(), "cannot read image"});
+}
+
+// ---- options --------------------------------------------------------------------------------
+
+// A misspelt mode must not fall back to a default mode.
+TEST(BadInput, UnknownMode) {
+  const fs::path dir = temp_dir("unknown_mode");
+  const fs::path out = dir / "x.png";
+  const CommandResult r = run_raster("render --backend cpu --mode facetted --mesh " + shell_quoted(good_mesh()) +
+                                     " --out " + shell_quoted(out));
+  expect_input_error(r, out, {"--mode", "unknown mode", "facetted"});
+}
+
+// A zero-sized framebuffer is an empty allocation and a division by zero in the aspect ratio.
+TEST(BadInput, Size0x0) {
+  const fs::path dir = temp_dir("size_0x0");
+  const fs::path out = dir / "x.png";
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --size 0x0")), out, {"--size", "outside"});
+}
+
+// Only one side zero: a check on width*height > 0 would catch it, one on width alone would not.
+TEST(BadInput, Size0x100) {
+  const fs::path dir = temp_dir("size_0x100");
+  const fs::path out = dir / "x.png";
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --size 0x100")), out, {"--size", "outside"});
+}
+
+// 10^10 pixels: the allocation would fail (or be killed), and fixed-point sample positions overflow.
+TEST(BadInput, SizeTooLarge) {
+  const fs::path dir = temp_dir("size_huge");
+  const fs::path out = dir / "x.png";
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --size 100000x100000")), out,
+                     {"--size", "outside"});
+}
+
+// std::stoi on "abc" throws std::invalid_argument: it must become a usage message, not a crash.
+TEST(BadInput, SizeNotNumbers) {
+  const fs::path dir = temp_dir("size_abc");
+  const fs::path out = dir / "x.png";
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --size abc")), out, {"--size", "expected WIDTHxHEIGHT"});
+}
+
+// ---- scene files ----------------------------------------------------------------------------
+
+namespace {
+// A valid one-object scene, with `object_extra` added to the object and `top_extra` at top level.
+std::string scene_json(const std::string& object_extra = "", const std::string& top_extra = "") {
+  return "{" + top_extra + "\"objects\": [{\"mesh\": \"" + good_mesh() + "\"" + object_extra + "}]}";
+}
+}  // namespace
+
+// A misspelt top-level key would otherwise silently keep the default it meant to override.
+TEST(BadInput, SceneUnknownTopLevelKey) {
+  const fs::path dir = temp_dir("scene_unknown_top");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json("", "\"backgrund\": [1, 0, 0], "));
+  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "backgrund", "unknown key"});
+}
+
+// Nested keys need their full path in the message, or the user cannot find which object.
+TEST(BadInput, SceneUnknownNestedKey) {
+  const fs::path dir = temp_dir("scene_unknown_nested");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json(", \"scal\": 2"));
+  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "objects[0].scal", "unknown key"});
+}
+
+// nlohmann::json's get<int>() on a string throws type_error: it must be a message, not a crash.
+TEST(BadInput, SceneWidthAsString) {
+  const fs::path dir = temp_dir("scene_width_string");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json("", "\"window\": {\"width\": \"640\", \"height\": 360}, "));
+  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "window.width", "integer"});
+}
+
+// Two numbers for a vec3: indexing j[2] of a 2-element const array is undefined behaviour.
+TEST(BadInput, SceneTranslationWithTwoNumbers) {
+  const fs::path dir = temp_dir("scene_translation2");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json(", \"translation\": [1, 2]"));
+  expect_input_error(run_raster(render_scene(scene, out)), out,
+                     {scene.string(), "objects[0].translation", "3 numbers"});
+}
+
+// 2^64-1 is stored unsigned by the JSON parser; read as a signed integer it wraps to -1, which
+// is a valid draw order, so the scene would render with a silently changed order.
+TEST(BadInput, SceneDrawOrderBeyondInt64) {
+  const fs::path dir = temp_dir("scene_draw_order_huge");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json(", \"draw_order\": 18446744073709551615"));
+  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "objects[0].draw_order", "out of range"});
+}
+
+// A trailing comma is valid in many JSON-ish formats but not JSON; the parser throws.
+TEST(BadInput, SceneInvalidJson) {
+  const fs::path dir = temp_dir("scene_invalid_json");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, "{\"objects\": [{\"mesh\": \"" + good_mesh() + "\",}]");
+  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "invalid JSON"});
+}
+
+// Scale 0 parses fine and only fails when the model matrix is inverted for lighting.
+TEST(BadInput, SceneScaleZeroIsNotInvertible) {
+  const fs::path dir = temp_dir("scene_scale0");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json(", \"scale\": 0"));
+  expect_input_error(run_raster(render_scene(scene, out)), out, {"cube.obj", "not invertible"});
+}
+
+// ---- positive controls ----------------------------------------------------------------------
+
+// The same command shape with a valid hand-made mesh succeeds: the harness can see success.
+TEST(BadInput, PositiveControlValidObjRenders) {
+  const fs::path dir = temp_dir("control_obj");
+  const fs::path mesh = dir / "triangle.obj", out = dir / "x.png";
+  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2 3\n");
+  const CommandResult r = run_raster(render_mesh(mesh, out));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out)) << r.output;
+  EXPECT_GT(fs::exists(out) ? fs::file_size(out) : 0, 8u);
+  EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
+}
+
+// A valid .tex made by the same writer as the bad ones, and a whole PNG, are accepted.
+TEST(BadInput, PositiveControlValidTexturesRender) {
+  const fs::path dir = temp_dir("control_tex");
+  const fs::path tex = dir / "good.tex", png = dir / "good.png";
+  write_file(tex, tex_bytes(4, 4, 3, 48));
+  write_file(png, read_file(asset("textures/checker.png")));
+  for (const fs::path& texture : {tex, png}) {
+    const fs::path out = dir / (texture.stem().string() + texture.extension().string().substr(1) + ".png");
+    const CommandResult r = run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(texture)));
+    EXPECT_EQ(r.status, 0) << texture << ": " << r.output;
+    EXPECT_TRUE(fs::is_regular_file(out)) << texture << ": " << r.output;
+  }
+}
+
+// A valid scene file from the same template as the bad ones, with a valid --size, renders.
+TEST(BadInput, PositiveControlValidSceneRenders) {
+  const fs::path dir = temp_dir("control_scene");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json(", \"scale\": 1.5, \"translation\": [0.1, 0, 0]",
+                               "\"window\": {\"width\": 320, \"height\": 180}, "));
+  const CommandResult r = run_raster(render_scene(scene, out) + " --size 160x90");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out)) << r.output;
+}

@@ -1,0 +1,95 @@
+// Lighting, texel mapping and colour quantisation: the shared equations of raster_shared.h.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "errors.h"
+#include "raster_shared.h"
+#include "shading.h"
+#include "test_support.h"
+#include "texture.h"
+
+namespace ro {
+namespace {
+
+TEST(Lambert, SeedExampleAtSixtyDegrees) {
+  // The seed's worked example: I_L = (0.3, 1, 1), D = (0.8, 1, 0.8), 60 degrees between n and l
+  // (cos = 0.5) gives (0.12, 0.5, 0.4).
+  const vec3 n(0.0f, 0.0f, 1.0f);
+  const vec3 l(std::sin(glm::radians(60.0f)), 0.0f, std::cos(glm::radians(60.0f)));
+  const vec3 c = lambert(vec3(0.8f, 1.0f, 0.8f), vec3(0.3f, 1.0f, 1.0f), n, l);
+  EXPECT_NEAR(c.x, 0.12f, 1e-6f);
+  EXPECT_NEAR(c.y, 0.5f, 1e-6f);
+  EXPECT_NEAR(c.z, 0.4f, 1e-6f);
+}
+
+TEST(Lambert, LightBehindAndLightAtTheSurfacePoint) {
+  // Tricky: a light behind the surface must clamp to black, not go negative; a light exactly at
+  // the surface point makes l zero-length, where a plain normalize would give NaN.
+  const vec3 one(1.0f);
+  EXPECT_EQ(lambert(one, one, vec3(0, 0, 1), vec3(0, 0, -1)), vec3(0.0f));
+  const vec3 at = lambert_at(one, one, vec3(1, 2, 3), vec3(1, 2, 3), vec3(0, 0, 1));
+  EXPECT_EQ(at, vec3(0.0f));
+  EXPECT_EQ(safe_normalize(vec3(0.0f)), vec3(0.0f));
+  EXPECT_EQ(safe_normalize(vec3(0.0f, 3.0f, 4.0f)), vec3(0.0f, 0.6f, 0.8f));
+}
+
+TEST(Lambert, ModelFrameAndWorldFrameAgreeForASimilarity) {
+  // The two lighting paths (model frame with the light moved by the inverse model matrix, or
+  // world frame with inverse-transpose normals) must give the same colour for a similarity.
+  const mat4 model = glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 1, 0))), glm::vec3(2.0f));
+  const vec3 light(0, 0, 10), p(0.3f, -0.2f, 0.5f), n = glm::normalize(vec3(0.2f, 0.9f, 0.4f)), one(1.0f);
+  const vec3 light_model = vec3(glm::inverse(model) * glm::vec4(light, 1.0f));
+  const vec3 model_frame = vertex_lambert(mat4(1.0f), mat4(1.0f), light_model, one, one, p, n);
+  const mat4 normal_matrix = mat4(glm::transpose(glm::inverse(glm::mat3(model))));
+  const vec3 world_frame = vertex_lambert(model, normal_matrix, light, one, one, p, n);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(model_frame[i], world_frame[i], 1e-5f);
+  EXPECT_GT(model_frame.x, 0.1f);
+}
+
+TEST(Texel, FloorOfSizeTimesCoordinate) {
+  // Tricky: s = 1.0 would give S = w, one past the last texel; s just below 1 must give w-1;
+  // values outside [0,1] (spot's UVs reach -0.052 and 1.0007) are clamped to the edge.
+  EXPECT_EQ(texel_index(0.0f, 256), 0);
+  EXPECT_EQ(texel_index(std::nextafter(1.0f, 0.0f), 256), 255);
+  EXPECT_EQ(texel_index(1.0f, 256), 255);
+  EXPECT_EQ(texel_index(0.5f, 4), 2);
+  EXPECT_EQ(texel_index(0.2499999f, 4), 0);
+  EXPECT_EQ(texel_index(0.25f, 4), 1);
+  EXPECT_EQ(texel_index(-0.052f, 256), 0);
+  EXPECT_EQ(texel_index(1.0007f, 256), 255);
+  EXPECT_EQ(texel_index(0.7f, 1), 0);
+}
+
+TEST(Texel, BottomRowIsTZeroInTexAndPng) {
+  // Tricky: .tex stores the bottom row first, PNG the top row first; both must map T = 0 to the
+  // bottom. The project's checker exists in both formats and must load identically.
+  const Texture tex = load_texture(test::asset("textures/checker.tex"));
+  const Texture png = load_texture(test::asset("textures/checker.png"));
+  ASSERT_EQ(tex.width, png.width);
+  ASSERT_EQ(tex.height, png.height);
+  EXPECT_EQ(tex.rgb, png.rgb);
+
+  const auto dir = test::temp_dir("texel_rows");
+  Texture two{"", 2, 2, {10, 0, 0, 20, 0, 0, 30, 0, 0, 40, 0, 0}};  // bottom row: 10 20, top: 30 40
+  write_tex((dir / "t.tex").string(), two);
+  const Texture back = load_texture((dir / "t.tex").string());
+  EXPECT_EQ(sample_texture(back, {0.1f, 0.1f}).x, 10.0f / 255.0f);
+  EXPECT_EQ(sample_texture(back, {0.9f, 0.1f}).x, 20.0f / 255.0f);
+  EXPECT_EQ(sample_texture(back, {0.1f, 0.9f}).x, 30.0f / 255.0f);
+  EXPECT_EQ(sample_texture(back, {1.0f, 1.0f}).x, 40.0f / 255.0f);
+}
+
+TEST(Quantise, RoundsHalfUpAndSaturates) {
+  EXPECT_EQ(quantize_channel(0.0f), 0u);
+  EXPECT_EQ(quantize_channel(1.0f), 255u);
+  EXPECT_EQ(quantize_channel(0.5f), 128u);  // 127.5 rounds up
+  EXPECT_EQ(quantize_channel(-0.3f), 0u);
+  EXPECT_EQ(quantize_channel(7.0f), 255u);
+  EXPECT_EQ(pack_rgb(vec3(1.0f, 0.0f, 0.5f)), 0xff8000ffu);
+}
+
+}  // namespace
+}  // namespace ro
