@@ -21,7 +21,7 @@ std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<Object
       if (g >= o.first && g - o.first < o.count) {
         values[3 * i] = float(o.object_id);
         values[3 * i + 1] = float(g - o.first);
-        values[3 * i + 2] = 0.0f;
+        values[3 * i + 2] = fb.texel[i] == ID_NONE ? -1.0f : float(fb.texel[i]);
       }
   }
   return encode_pfm(fb.width, fb.height, 3, values);

@@ -10,8 +10,9 @@ namespace ro {
 
 // Depth as one-channel PFM: window z per pixel, 1.0 where nothing was drawn.
 std::vector<std::uint8_t> depth_pfm(const Framebuffer& fb);
-// Triangle ids as three-channel PFM: (object id, triangle index in its mesh, 0), or
-// (-1, -1, -1) where no triangle won. Exact, since both are below 2^24.
+// Triangle ids as three-channel PFM: (object id, triangle index in its mesh, texel index), or
+// (-1, -1, -1) where no triangle won; the texel index T*w + S is -1 where no texture was
+// sampled. Exact below 2^24 (meshes are limited to that; textures above 4096x4096 lose it).
 std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<ObjectRange>& objects);
 std::string stats_json(const RenderStats& stats, int width, int height, float angle_deg);
 // The one-line summary: model, vertices, triangles, culled (the seed's title order), mode, time.

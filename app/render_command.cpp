@@ -130,7 +130,7 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--out", o->out, "PNG to write (default: MODE.png)");
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();
   render->add_option("--depth-out", o->depth_out, "depth buffer as PFM (one channel, window z)");
-  render->add_option("--id-out", o->id_out, "triangle ids as PFM (object id, triangle index, 0; -1 for none)");
+  render->add_option("--id-out", o->id_out, "triangle ids as PFM (object id, triangle index, texel index; -1 for none)");
   render->add_option("--stats-json", o->stats_out, "counts and time as JSON");
   render->callback([o, &exit_status] { exit_status = run_render(*o); });
 }

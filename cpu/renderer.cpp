@@ -44,7 +44,8 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     if (!(z < fb.depth[i])) return;  // strictly less: the earlier triangle wins a tie
     fb.depth[i] = z;
     fb.id[i] = global;
-    fb.colour[i] = pack_rgb(shade(mode, a, w, z));
+    fb.texel[i] = ID_NONE;
+    fb.colour[i] = pack_rgb(shade(mode, a, w, z, fb.texel[i]));
   });
 }
 

@@ -13,18 +13,26 @@ struct TriangleAttributes {
   const Texture* texture;  // null, or the mesh has no UVs: texels are white
 };
 
-// Point-sampled texel at (s, t); T = 0 is the bottom row.
-inline glm::vec3 sample_texture(const Texture& tex, glm::vec2 uv) {
-  const int s = texel_index(uv.x, tex.width), t = texel_index(uv.y, tex.height);
-  const std::uint8_t* texel = &tex.rgb[(size_t(t) * tex.width + s) * 3];
+// Linear index T*width + S of the point-sampled texel at (s, t); T = 0 is the bottom row.
+inline std::uint32_t texel_at(const Texture& tex, glm::vec2 uv) {
+  return std::uint32_t(texel_index(uv.y, tex.height)) * std::uint32_t(tex.width) +
+         std::uint32_t(texel_index(uv.x, tex.width));
+}
+
+inline glm::vec3 texel_colour(const Texture& tex, std::uint32_t index) {
+  const std::uint8_t* texel = &tex.rgb[size_t(index) * 3];
   return {texel_channel(texel[0]), texel_channel(texel[1]), texel_channel(texel[2])};
 }
 
-inline glm::vec3 shade(Mode mode, const TriangleAttributes& a, glm::vec3 w, float z) {
+inline glm::vec3 sample_texture(const Texture& tex, glm::vec2 uv) { return texel_colour(tex, texel_at(tex, uv)); }
+
+// The fragment's colour; `texel` gets the sampled texel's index, or stays ID_NONE.
+inline glm::vec3 shade(Mode mode, const TriangleAttributes& a, glm::vec3 w, float z, std::uint32_t& texel_index_out) {
   auto texel = [&] {
     if (!a.texture) return glm::vec3(1.0f);
-    return sample_texture(*a.texture, glm::vec2(interpolate(a.v[0]->uv.x, a.v[1]->uv.x, a.v[2]->uv.x, w),
-                                                interpolate(a.v[0]->uv.y, a.v[1]->uv.y, a.v[2]->uv.y, w)));
+    texel_index_out = texel_at(*a.texture, glm::vec2(interpolate(a.v[0]->uv.x, a.v[1]->uv.x, a.v[2]->uv.x, w),
+                                                     interpolate(a.v[0]->uv.y, a.v[1]->uv.y, a.v[2]->uv.y, w)));
+    return texel_colour(*a.texture, texel_index_out);
   };
   auto gouraud = [&] { return interpolate3(a.v[0]->colour, a.v[1]->colour, a.v[2]->colour, w); };
   switch (mode) {
