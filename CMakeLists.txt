@@ -32,6 +32,7 @@ set(RASTER_SHARED_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets")
 
 add_subdirectory(scene)
 add_subdirectory(cpu)
+add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "errors.h"
+#include "compare_command.h"
 #include "render_command.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_status = 0;
   ro::add_render_command(app, exit_status);
+  ro::add_compare_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -19,6 +21,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   } catch (const ro::InputError& e) {
     std::cerr << "raster: error: " << e.what() << "\n";
+    return 2;
+  } catch (const ro::DeviceError& e) {
+    std::cerr << "raster: device error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "raster: error: " << e.what() << "\n";

@@ -1,16 +1,18 @@
 // `raster render`: one scene, one mode (or all of them), to PNG plus optional depth, id and stats.
 #include "render_command.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <regex>
 
+#include "backends.h"
 #include "errors.h"
 #include "frame_outputs.h"
 #include "image_io.h"
 #include "renderer.h"
+#include "scene_choice.h"
 
 namespace ro {
 namespace {
@@ -18,54 +20,18 @@ namespace {
 struct RenderOptions {
   std::string backend = "cpu";
   std::string mode = "all";
-  std::string scene, mesh, texture, size;
+  SceneChoice scene;
   float angle_deg = 0.0f;
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
 };
-
-void parse_size(const std::string& text, Scene& scene) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})x(\d{1,9}))")))
-    input_error("--size", "expected WIDTHxHEIGHT such as 1600x900, got '" + text + "'");
-  check_size("--size", std::stoll(m[1]), std::stoll(m[2]));
-  scene.width = std::stoi(m[1]), scene.height = std::stoi(m[2]);
-}
-
-// The scene for one mode: --scene, else the bundled two-object scene for multi-object and the
-// default scene for the rest; then the command-line overrides.
-Scene scene_for(Mode mode, const RenderOptions& o) {
-  Scene s = !o.scene.empty()                ? load_scene_file(o.scene)
-            : mode == Mode::multi_object    ? load_scene_file(multi_object_scene_path())
-                                            : default_scene();
-  if (!o.size.empty()) parse_size(o.size, s);
-  if (!o.mesh.empty()) s.objects[0].mesh = o.mesh, s.objects[0].texture = o.texture;
-  else if (!o.texture.empty()) s.objects[0].texture = o.texture;
-  return s;
-}
-
-LoadedScene load_for(const Scene& s, const RenderOptions& o) {
-  LoadedScene loaded = load_scene(s);
-  for (LoadedObject& obj : loaded.objects) {
-    const Mesh& m = *obj.mesh;
-    if (m.normals_computed) std::cerr << "note: " << m.path << " has no normals; using averaged face normals\n";
-    if (!m.has_uvs) std::cerr << "note: " << m.path << " has no texture coordinates; texture modes use white texels\n";
-    // A mesh given by --mesh with UVs but no texture anywhere gets the default checker.
-    if (obj.id == 0 && !o.mesh.empty() && !obj.texture && m.has_uvs) {
-      obj.texture = std::make_shared<Texture>(load_texture(default_scene().objects[0].texture));
-      std::cerr << "note: no texture for " << m.path << "; using the default checker\n";
-    }
-  }
-  return loaded;
-}
 
 using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
 
 // Renders one mode and adds its files to `files`; returns the summary line.
 std::string render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single,
                        OutputFiles& files) {
-  const Scene scene = scene_for(mode, o);
-  const LoadedScene loaded = load_for(scene, o);
-  RenderResult r = render_cpu(loaded, mode, o.angle_deg);
+  const LoadedScene loaded = load_chosen_scene(choose_scene(mode, o.scene), o.scene);
+  RenderResult r = render_with_backend(o.backend, loaded, mode, o.angle_deg);
   if (r.stats.rejected_guard_band)
     std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
   const Framebuffer& fb = r.framebuffer;
@@ -80,10 +46,7 @@ std::string render_one(Mode mode, const RenderOptions& o, const std::string& png
 }
 
 int run_render(const RenderOptions& o) {
-  if (o.backend == "gpu") {
-    std::cerr << "raster render: the gpu backend is not built yet (use --backend cpu)\n";
-    return 2;
-  }
+  if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
       input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out and --stats-json need one --mode");
@@ -122,10 +85,10 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--backend", o->backend, "cpu or gpu")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
   render->add_option("--mode", o->mode, "wireframe, depth, faceted, smooth, texture, texture-faceted, "
                                          "texture-smooth, multi-object, or all")->capture_default_str();
-  render->add_option("--scene", o->scene, "scene file (JSON); default: the built-in default scene");
-  render->add_option("--mesh", o->mesh, "OBJ that replaces the first object's mesh");
-  render->add_option("--texture", o->texture, "texture (.tex or PNG) for the first object");
-  render->add_option("--size", o->size, "framebuffer size WIDTHxHEIGHT (default from the scene: 1600x900)");
+  render->add_option("--scene", o->scene.scene, "scene file (JSON); default: the built-in default scene");
+  render->add_option("--mesh", o->scene.mesh, "OBJ that replaces the first object's mesh");
+  render->add_option("--texture", o->scene.texture, "texture (.tex or PNG) for the first object");
+  render->add_option("--size", o->scene.size, "framebuffer size WIDTHxHEIGHT (default from the scene: 1600x900)");
   render->add_option("--angle", o->angle_deg, "rotation angle in degrees, added to each object's own")->capture_default_str();
   render->add_option("--out", o->out, "PNG to write (default: MODE.png)");
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();

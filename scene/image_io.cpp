@@ -1,5 +1,6 @@
 #include "image_io.h"
 
+#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <cstring>
@@ -37,6 +38,49 @@ std::vector<std::uint8_t> encode_pfm(int width, int height, int channels, const 
   out.resize(offset + values.size() * sizeof(float));
   std::memcpy(out.data() + offset, values.data(), values.size() * sizeof(float));
   return out;
+}
+
+DecodedImage read_png(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) input_error(path, "no such file");
+  int width = 0, height = 0, channels = 0;
+  std::uint8_t* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
+  if (!pixels) input_error(path, std::string("cannot read image: ") + stbi_failure_reason());
+  DecodedImage image{width, height, 3, std::vector<std::uint32_t>(size_t(width) * height), {}};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* p = pixels + (size_t(height - 1 - y) * width + x) * 3;  // PNG: top row first
+      image.rgba[size_t(y) * width + x] = p[0] | p[1] << 8 | p[2] << 16 | 0xff000000u;
+    }
+  stbi_image_free(pixels);
+  return image;
+}
+
+DecodedImage read_pfm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) input_error(path, "cannot open file");
+  std::string magic;
+  long long width = 0, height = 0;
+  double scale = 0.0;
+  in >> magic >> width >> height >> scale;
+  if (!in || (magic != "PF" && magic != "Pf") || scale == 0.0)
+    input_error(path, "not a PFM file (expected 'PF' or 'Pf', width, height, scale)");
+  if (width < 1 || height < 1 || width > 65536 || height > 65536)
+    input_error(path, "PFM size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range");
+  in.get();  // the single whitespace character that ends the header
+  DecodedImage image{int(width), int(height), magic == "PF" ? 3 : 1, {}, {}};
+  image.values.resize(size_t(width) * size_t(height) * size_t(image.channels));
+  const std::streamsize bytes = std::streamsize(image.values.size() * sizeof(float));
+  in.read(reinterpret_cast<char*>(image.values.data()), bytes);
+  if (in.gcount() != bytes)
+    input_error(path, "truncated PFM: " + std::to_string(in.gcount()) + " of " + std::to_string(bytes) + " data bytes");
+  if (scale > 0.0)  // big-endian data: swap each value's bytes
+    for (float& v : image.values) {
+      std::uint32_t u;
+      std::memcpy(&u, &v, 4);
+      u = __builtin_bswap32(u);
+      std::memcpy(&v, &u, 4);
+    }
+  return image;
 }
 
 void write_files_atomically(const std::vector<std::pair<std::string, std::vector<std::uint8_t>>>& files) {

@@ -13,6 +13,17 @@ std::vector<std::uint8_t> encode_png(int width, int height, const std::vector<st
 // PFM ("Pf" one channel, "PF" three), little-endian, rows bottom first as PFM specifies.
 std::vector<std::uint8_t> encode_pfm(int width, int height, int channels, const std::vector<float>& values);
 
+struct DecodedImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint32_t> rgba;  // PNG: RGBA8, bottom row first
+  std::vector<float> values;        // PFM: width*height*channels, bottom row first
+};
+
+// Reads a PNG (or any stb_image format) as RGBA8 rows bottom first. Throws InputError.
+DecodedImage read_png(const std::string& path);
+// Reads a PFM ("Pf" or "PF", either byte order). Throws InputError on a bad header or short data.
+DecodedImage read_pfm(const std::string& path);
+
 // Writes all files or none: each goes to PATH.tmp first, and all are renamed at the end.
 void write_files_atomically(const std::vector<std::pair<std::string, std::vector<std::uint8_t>>>& files);
 

@@ -11,10 +11,12 @@ set(RASTER_TESTS
   test_bad_input
   test_shared_assets
   test_assets
-  test_render_command)
+  test_render_command
+  test_compare
+  test_compare_images)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE raster_cpu GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
+  target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
   target_compile_definitions(${name} PRIVATE
     RASTER_BINARY="$<TARGET_FILE:raster>"
     RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"

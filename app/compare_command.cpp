@@ -1,0 +1,205 @@
+// `raster compare`: renders a scene set on two backends (or reads two existing renders) and
+// explains every differing pixel. Exit status 0 within thresholds, 1 over, 2 for errors.
+#include "compare_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "backends.h"
+#include "errors.h"
+#include "frame_data.h"
+#include "image_io.h"
+#include "images.h"
+#include "report_html.h"
+#include "report_json.h"
+#include "scene_choice.h"
+#include "scene_set.h"
+
+namespace ro {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareOptions {
+  std::vector<std::string> files;  // image-pair mode: A.png B.png
+  std::string depth_a, id_a, depth_b, id_b;
+  std::string set;
+  std::string backends = "cpu,gpu";
+  std::string out = "compare-report";
+  std::vector<std::string> thresholds;  // CLASS=LIMIT
+  bool strict = false;
+};
+
+std::string format(const char* f, double a, double b = 0.0) {
+  char buffer[128];
+  std::snprintf(buffer, sizeof buffer, f, a, b);
+  return buffer;
+}
+
+std::string describe(const Threshold& t) {
+  std::string s;
+  if (t.pixels) s += format("%g pixels", *t.pixels);
+  if (t.percent) s += (s.empty() ? "" : " and ") + format("%g%%", *t.percent);
+  return s;
+}
+
+std::vector<std::string> threshold_failures(const PairDiff& d, const Thresholds& t) {
+  std::vector<std::string> failures;
+  for (int c = 1; c < DIFF_CLASS_COUNT; ++c) {
+    const DiffStats& s = d.per_class[c];
+    if (!t.per_class[c].allows(s))
+      failures.push_back(std::string(DIFF_CLASS_NAMES[c]) + ": " + std::to_string(s.pixels) + " pixels (" +
+                         format("%.4g%%", s.percent) + ") over the limit of " + describe(t.per_class[c]));
+  }
+  return failures;
+}
+
+std::vector<std::uint8_t> png_of(int width, int height, const std::vector<std::uint32_t>& rgba) {
+  return encode_png(width, height, rgba);
+}
+
+// Writes the case's four images under out/cases/<folder>/ and fills in their relative paths.
+void write_case_images(const fs::path& out, const std::string& folder, const FrameData& reference,
+                       const FrameData& test, CaseReport& c) {
+  const fs::path dir = out / "cases" / folder;
+  fs::create_directories(dir);
+  const Image heat = heatmap_image(c.diff), mask = class_mask_image(c.diff, reference);
+  c.reference_png = "cases/" + folder + "/reference.png";
+  c.test_png = "cases/" + folder + "/test.png";
+  c.heatmap_png = "cases/" + folder + "/heatmap.png";
+  c.mask_png = "cases/" + folder + "/mask.png";
+  write_files_atomically({{(out / c.reference_png).string(), png_of(reference.width, reference.height, reference.colour)},
+                          {(out / c.test_png).string(), png_of(test.width, test.height, test.colour)},
+                          {(out / c.heatmap_png).string(), png_of(heat.width, heat.height, heat.rgba)},
+                          {(out / c.mask_png).string(), png_of(mask.width, mask.height, mask.rgba)}});
+}
+
+void print_case_line(size_t index, size_t count, const CaseReport& c) {
+  const auto& k = c.diff.per_class;
+  std::printf("[%3zu/%zu] %-40s %s  differing %zu (coverage %zu, visibility %zu, shading %zu+%zu, texel %zu)\n",
+              index + 1, count, c.name.c_str(), c.passed() ? "PASS" : "FAIL", c.diff.differing(),
+              k[int(DiffClass::coverage)].pixels, k[int(DiffClass::visibility)].pixels,
+              k[int(DiffClass::shading_1lsb)].pixels, k[int(DiffClass::shading_more)].pixels,
+              k[int(DiffClass::texel)].pixels);
+  for (const std::string& f : c.failures) std::printf("          %s\n", f.c_str());
+  std::fflush(stdout);
+}
+
+Thresholds thresholds_for(const CompareOptions& o, const Thresholds& from_set) {
+  Thresholds t = o.strict ? strict_thresholds() : from_set;
+  for (const std::string& spec : o.thresholds) {
+    const size_t eq = spec.find('=');
+    if (eq == std::string::npos) input_error("--threshold", "expected CLASS=LIMIT such as coverage=0 or shading_1lsb=0.5%, got '" + spec + "'");
+    t.per_class[int(parse_class("--threshold", spec.substr(0, eq)))] = parse_threshold("--threshold", spec.substr(eq + 1));
+  }
+  return t;
+}
+
+BackendFigures figures_of(const std::string& backend, const RenderStats& s) {
+  return {backend, s.triangles, s.culled(), s.ms};
+}
+
+// Finishes a case: thresholds, images, console line; drops the per-pixel data.
+void finish_case(const fs::path& out, const std::string& folder, const FrameData& a, const FrameData& b,
+                 const Thresholds& t, CaseReport& c, RunReport& run, size_t count) {
+  c.failures = threshold_failures(c.diff, t);
+  write_case_images(out, folder, a, b, c);
+  c.diff.classes.clear(), c.diff.classes.shrink_to_fit();
+  c.diff.magnitude.clear(), c.diff.magnitude.shrink_to_fit();
+  print_case_line(run.cases.size(), count, c);
+  run.cases.push_back(std::move(c));
+}
+
+void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) {
+  const FrameData a = frame_from_files(o.files[0], o.depth_a, o.id_a);
+  const FrameData b = frame_from_files(o.files[1], o.depth_b, o.id_b);
+  if (a.width != b.width || a.height != b.height)
+    input_error(o.files[1], "size " + std::to_string(b.width) + "x" + std::to_string(b.height) + " differs from " +
+                                o.files[0] + " (" + std::to_string(a.width) + "x" + std::to_string(a.height) + ")");
+  run.reference_backend = o.files[0], run.test_backend = o.files[1];
+  CaseReport c;
+  c.name = c.scene = "pair";
+  c.diff = compare_frames(a, b);
+  c.backends = {BackendFigures{o.files[0], 0, 0, 0.0}, BackendFigures{o.files[1], 0, 0, 0.0}};
+  finish_case(out, "pair", a, b, run.thresholds, c, run, 1);
+}
+
+void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
+  const size_t comma = o.backends.find(',');
+  if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
+  run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
+  size_t count = 0;
+  for (const SceneSetEntry& e : set.scenes) count += e.modes.size() * e.angles.size();
+  std::map<std::string, std::shared_ptr<const LoadedScene>> loaded;  // meshes loaded once per scene
+  for (const SceneSetEntry& e : set.scenes) {
+    const SceneChoice choice{e.scene, e.mesh, e.texture, e.size};
+    for (Mode mode : e.modes) {
+      const Scene scene = choose_scene(mode, choice);
+      const std::string key = e.name + (mode == Mode::multi_object && e.scene.empty() ? "#multi" : "");
+      if (!loaded.count(key)) loaded[key] = std::make_shared<LoadedScene>(load_chosen_scene(scene, choice));
+      LoadedScene frame_scene = *loaded[key];
+      frame_scene.scene = scene;
+      for (float angle : e.angles) {
+        const RenderResult ra = render_with_backend(run.reference_backend, frame_scene, mode, angle);
+        const RenderResult rb = render_with_backend(run.test_backend, frame_scene, mode, angle);
+        const FrameData a = frame_from_render(ra), b = frame_from_render(rb);
+        CaseReport c;
+        c.scene = e.name, c.mode = std::string(mode_name(mode)), c.angle_deg = angle;
+        c.name = e.name + "/" + c.mode + "/" + format("%g", angle);
+        c.diff = compare_frames(a, b);
+        c.backends = {figures_of(run.reference_backend, ra.stats), figures_of(run.test_backend, rb.stats)};
+        finish_case(out, e.name + "/" + c.mode + "_" + format("%g", angle), a, b, run.thresholds, c, run, count);
+      }
+    }
+  }
+}
+
+int run_compare(const CompareOptions& o) {
+  if (!o.files.empty() && o.files.size() != 2)
+    input_error("raster compare", "give two images to compare (A.png B.png), or none to render a scene set");
+  const bool pair = o.files.size() == 2;
+  const SceneSet set = pair ? SceneSet{} : load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/default.json" : o.set);
+  RunReport run;
+  run.scene_set = set.path;
+  run.thresholds = thresholds_for(o, pair ? default_thresholds() : set.thresholds);
+  const fs::path out = o.out;
+  fs::create_directories(out);
+  // A report left from an earlier run must not pass for this one's while it is incomplete.
+  fs::remove(out / "report.json"), fs::remove(out / "index.html");
+  if (pair) compare_pair(o, out, run);
+  else compare_set(o, set, out, run);
+
+  const std::string json = report_json(run), html = index_html(run);
+  write_files_atomically({{(out / "report.json").string(), {json.begin(), json.end()}},
+                          {(out / "index.html").string(), {html.begin(), html.end()}}});
+  size_t failed = 0;
+  for (const CaseReport& c : run.cases) failed += !c.passed();
+  std::printf("%zu cases, %zu over the thresholds (%s against %s); report: %s\n", run.cases.size(), failed,
+              run.test_backend.c_str(), run.reference_backend.c_str(),
+              fs::absolute(out / "index.html").lexically_normal().c_str());
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, int& exit_status) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* c = app.add_subcommand("compare", "Render a scene set on two backends, or compare two renders, and "
+                                              "explain every differing pixel");
+  c->add_option("images", o->files, "two renders to compare (A.png B.png) instead of rendering a scene set");
+  c->add_option("--depth-a", o->depth_a, "depth PFM of image A");
+  c->add_option("--id-a", o->id_a, "id PFM of image A");
+  c->add_option("--depth-b", o->depth_b, "depth PFM of image B");
+  c->add_option("--id-b", o->id_b, "id PFM of image B");
+  c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
+  c->add_option("--backends", o->backends, "REFERENCE,TEST")->capture_default_str();
+  c->add_option("--out", o->out, "report folder")->capture_default_str();
+  c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
+  c->add_flag("--strict", o->strict, "fail on any differing pixel");
+  c->callback([o, &exit_status] { exit_status = run_compare(*o); });
+}
+
+}  // namespace ro

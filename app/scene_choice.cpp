@@ -1,0 +1,43 @@
+#include "scene_choice.h"
+
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include "errors.h"
+
+namespace ro {
+
+void parse_size(const std::string& where, const std::string& text, int& width, int& height) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})x(\d{1,9}))")))
+    input_error(where, "expected WIDTHxHEIGHT such as 1600x900, got '" + text + "'");
+  check_size(where, std::stoll(m[1]), std::stoll(m[2]));
+  width = std::stoi(m[1]), height = std::stoi(m[2]);
+}
+
+Scene choose_scene(Mode mode, const SceneChoice& c) {
+  Scene s = !c.scene.empty()              ? load_scene_file(c.scene)
+            : mode == Mode::multi_object  ? load_scene_file(multi_object_scene_path())
+                                          : default_scene();
+  if (!c.size.empty()) parse_size("--size", c.size, s.width, s.height);
+  if (!c.mesh.empty()) s.objects[0].mesh = c.mesh, s.objects[0].texture = c.texture;
+  else if (!c.texture.empty()) s.objects[0].texture = c.texture;
+  return s;
+}
+
+LoadedScene load_chosen_scene(const Scene& s, const SceneChoice& c) {
+  LoadedScene loaded = load_scene(s);
+  for (LoadedObject& obj : loaded.objects) {
+    const Mesh& m = *obj.mesh;
+    if (m.normals_computed) std::cerr << "note: " << m.path << " has no normals; using averaged face normals\n";
+    if (!m.has_uvs) std::cerr << "note: " << m.path << " has no texture coordinates; texture modes use white texels\n";
+    if (obj.id == 0 && !c.mesh.empty() && !obj.texture && m.has_uvs) {
+      obj.texture = std::make_shared<Texture>(load_texture(default_scene().objects[0].texture));
+      std::cerr << "note: no texture for " << m.path << "; using the default checker\n";
+    }
+  }
+  return loaded;
+}
+
+}  // namespace ro

@@ -1,0 +1,52 @@
+// A compare run: its cases (scene x mode x angle), their figures and files, and the thresholds.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diff.h"
+
+namespace ro {
+
+// What one backend said about a case besides its image.
+struct BackendFigures {
+  std::string backend;
+  std::size_t triangles = 0, culled = 0;
+  double ms = 0.0;
+};
+
+// A limit on one class: at most `pixels`, or at most `percent` of the frame's pixels.
+struct Threshold {
+  std::optional<double> pixels;
+  std::optional<double> percent;
+  bool allows(const DiffStats& s) const {
+    return (!pixels || double(s.pixels) <= *pixels) && (!percent || s.percent <= *percent);
+  }
+};
+
+struct Thresholds {
+  std::array<Threshold, DIFF_CLASS_COUNT> per_class;  // index by DiffClass; [same] unused
+};
+
+struct CaseReport {
+  std::string name;   // e.g. "cube/faceted/30"
+  std::string scene;  // scene-set entry name
+  std::string mode;
+  float angle_deg = 0.0f;
+  PairDiff diff;      // per-pixel vectors may be dropped after the images are written
+  std::array<BackendFigures, 2> backends;  // reference, test
+  std::vector<std::string> failures;       // one line per class over its threshold
+  bool passed() const { return failures.empty(); }
+  // Files, relative to the report folder.
+  std::string reference_png, test_png, heatmap_png, mask_png;
+};
+
+struct RunReport {
+  std::string reference_backend, test_backend;
+  std::string scene_set;  // file, or "" for the built-in default set
+  Thresholds thresholds;
+  std::vector<CaseReport> cases;
+};
+
+}  // namespace ro
