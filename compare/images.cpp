@@ -1,9 +1,10 @@
-// Heatmap and class-mask pictures, each with a legend strip below the frame, drawn with a tiny
-// bitmap font so the PNGs explain themselves without the HTML page.
+// Heatmap (magma on a log scale) and class-mask pictures, each with a legend strip below the
+// frame, drawn with a tiny bitmap font so the PNGs explain themselves without the HTML page.
 #include "images.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -35,7 +36,7 @@ constexpr Glyph FONT[] = {
     {'O', 025552}, {'P', 065644}, {'Q', 025563}, {'R', 065655}, {'S', 034716}, {'T', 072222},
     {'U', 055557}, {'V', 055552}, {'W', 055775}, {'X', 055255}, {'Y', 055222}, {'Z', 071247},
     {'|', 022222}, {'(', 012221}, {')', 042224}, {'-', 000700}, {'+', 002720}, {'.', 000002},
-    {':', 002020}, {'>', 042124}, {' ', 000000},
+    {':', 002020}, {',', 000024}, {'>', 042124}, {' ', 000000},
 };
 constexpr int GLYPH_W = 3, GLYPH_H = 5, GLYPH_ADVANCE = 4;  // one column of space between glyphs
 
@@ -97,12 +98,13 @@ void check_size(const PairDiff& diff, size_t actual, const char* what) {
                                 std::to_string(diff.height) + " frame");
 }
 
-// Magma entry of a magnitude: 0 -> 0, `top` -> 255, rounded to the nearest entry.
-int magma_index(int magnitude, int top) { return (magnitude * 255 + top / 2) / top; }
+// Where a magnitude lies on the scale, 0 to 1, with `top` at 1. Logarithmic, so that 1-LSB noise
+// stays visible beside a few large differences: on a linear scale a 1 next to a 223 would be
+// magma entry 1, as black as no difference at all; here it is entry 33.
+double scale_position(int magnitude, int top) { return std::log1p(double(magnitude)) / std::log1p(double(top)); }
 
-std::string format_half(int value) {  // value / 2, with ".5" only when it is odd
-  return std::to_string(value / 2) + (value % 2 ? ".5" : "");
-}
+// Magma entry of a magnitude: 0 -> 0, `top` -> 255 (x / x is exactly 1), rounded to the nearest.
+int magma_index(int magnitude, int top) { return int(std::lround(255.0 * scale_position(magnitude, top))); }
 
 // Layout, in font pixels of `scale`: padding 3, colour bar 6, tick gap 2, labels 5, padding 2.
 Strip heatmap_legend(int width, int top, bool any) {
@@ -112,9 +114,7 @@ Strip heatmap_legend(int width, int top, bool any) {
   const int spare = height - 18 * s;  // the minimum height's extra rows, shared above and below
   const int bar_y = spare / 2 + 3 * s, bar_h = 6 * s, label_y = bar_y + bar_h + 2 * s;
   const int margin = 4 * s;
-  const std::string title = "|diff| (8-bit)";
-  // With no difference at all the scale still runs to 1; say so rather than "max 1".
-  const std::string max_label = any ? "max " + std::to_string(top) : "1 (none differ)";
+  const std::string title = "|diff| (8-bit, log)";
   // The title goes left of the bar when the bar keeps at least half the width; else it is left out.
   int bar_x0 = margin;
   if (text_width(title, s) + 3 * margin <= width / 2) {
@@ -127,16 +127,30 @@ Strip heatmap_legend(int width, int top, bool any) {
     const int entry = bar_w > 1 ? (x - bar_x0) * 255 / (bar_w - 1) : 255;
     strip.fill(x, bar_y, 1, bar_h, pack(MAGMA[size_t(entry)]));
   }
-  // Ticks and labels at 0, the middle and the top of the scale.
-  const int mid_x = bar_x0 + (bar_w - 1) / 2;
-  for (int tick_x : {bar_x0, mid_x, bar_x1 - s}) strip.fill(tick_x, bar_y + bar_h, s, s, LEGEND_TEXT);
-  strip.text(bar_x0, label_y, "0", s);
-  const std::string mid = format_half(top);
-  const int max_x = bar_x1 - text_width(max_label, s);
-  const int mid_x0 = mid_x - text_width(mid, s) / 2;
-  if (mid_x0 > bar_x0 + text_width("0", s) + s && mid_x0 + text_width(mid, s) + s < max_x)
-    strip.text(mid_x0, label_y, mid, s);
-  strip.text(std::max(bar_x0, max_x), label_y, max_label, s);
+  // Labels with ticks at their magnitudes, in order of importance; one that would touch a label
+  // already drawn is left out. The middle of the bar is sqrt(1 + top) - 1 on this scale.
+  struct Label {
+    int value;
+    std::string text;
+  };
+  // With no difference at all the scale still runs to 1; say so rather than "max 1".
+  std::vector<Label> labels = {{0, "0"}, {top, any ? "max " + std::to_string(top) : "1 (none differ)"}};
+  if (top > 1) labels.push_back({1, "1"});
+  const int mid = int(std::lround(std::sqrt(1.0 + top) - 1.0));
+  if (mid > 1 && mid < top) labels.push_back({mid, std::to_string(mid)});
+  std::vector<std::pair<int, int>> taken;  // [x0, x1) of each label drawn
+  for (const Label& label : labels) {
+    const int tick = bar_x0 + int(std::lround(scale_position(label.value, top) * (bar_w - 1)));
+    const int w = text_width(label.text, s);
+    const int x0 = std::clamp(tick - w / 2, bar_x0, std::max(bar_x0, bar_x1 - w));
+    const bool clear = std::all_of(taken.begin(), taken.end(), [&](const std::pair<int, int>& t) {
+      return x0 + w + 2 * s <= t.first || x0 >= t.second + 2 * s;
+    });
+    if (!clear) continue;
+    taken.push_back({x0, x0 + w});
+    strip.fill(std::clamp(tick - s / 2, bar_x0, bar_x1 - s), bar_y + bar_h, s, s, LEGEND_TEXT);
+    strip.text(x0, label_y, label.text, s);
+  }
   return strip;
 }
 
@@ -177,9 +191,10 @@ Image heatmap_image(const PairDiff& diff) {
   check_size(diff, diff.magnitude.size(), "magnitude");
   const int largest = *std::max_element(diff.magnitude.begin(), diff.magnitude.end());
   const int top = std::max(1, largest);
+  std::array<std::uint32_t, 256> colour_of{};  // per magnitude
+  for (int m = 0; m <= top; ++m) colour_of[size_t(m)] = pack(MAGMA[size_t(magma_index(m, top))]);
   std::vector<std::uint32_t> frame(diff.magnitude.size());
-  for (size_t i = 0; i < frame.size(); ++i)
-    frame[i] = pack(MAGMA[size_t(magma_index(diff.magnitude[i], top))]);
+  for (size_t i = 0; i < frame.size(); ++i) frame[i] = colour_of[diff.magnitude[i]];
   return stack(heatmap_legend(diff.width, top, largest > 0), std::move(frame), diff.width, diff.height);
 }
 

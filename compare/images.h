@@ -24,8 +24,9 @@ inline constexpr std::array<std::array<std::uint8_t, 3>, DIFF_CLASS_COUNT> CLASS
     {48, 220, 96},    // texel: green
 }};
 
-// Magnitude (largest channel difference) through magma, scaled so the largest difference in the
-// frame (at least 1) is the top of the map; a legend strip below shows the scale with labels.
+// Magnitude (largest channel difference) through magma on a log scale, so the largest difference
+// in the frame (at least 1) is the top of the map and 1 LSB stays visible beside large ones; a
+// legend strip below shows the scale with labels.
 Image heatmap_image(const PairDiff& diff);
 
 // Each differing pixel in its class colour over the reference at a quarter of its brightness.

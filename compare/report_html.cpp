@@ -125,8 +125,10 @@ std::string legend(const RunReport& r) {
   for (const ClassInfo& c : CLASSES)
     h += "<tr><td>" + swatch(c.cls) + "<b>" + c.title + "</b></td><td>" + c.meaning +
          "</td><td class=\"note\">limit: " + limit(r.thresholds.per_class[size_t(c.cls)]) + "</td></tr>\n";
-  h += "</table>\n<p class=\"note\">Heatmap: the largest channel difference of each pixel through magma, "
-       "scaled so the frame's largest difference is the top of the map (its legend gives the scale). "
+  h += "</table>\n<p class=\"note\">Heatmap: the largest channel difference d of each "
+       "pixel through magma on a log scale, entry 255&middot;ln(1+d)/ln(1+max), so the frame's largest "
+       "difference is the top of the map and 1-LSB noise stays visible beside it (the legend under each "
+       "heatmap gives the scale). "
        "Mask: each differing pixel in its class colour; equal pixels show the reference at a quarter of "
        "its brightness. Coordinates are (x, y) with y up from the bottom row. Click an image for full "
        "size.</p>\n";
@@ -202,7 +204,8 @@ std::string name_cell(const CaseReport& c) {
 std::string heatmap_caption(const PairDiff& d) {
   const int top = std::max({d.all.max_abs[0], d.all.max_abs[1], d.all.max_abs[2]});
   return "<div class=\"caption\">" +
-         (top ? "black 0 &rarr; light " + std::to_string(top) + " (largest |&Delta;|)" : std::string("no difference")) +
+         (top ? "log scale, black 0 &rarr; light " + std::to_string(top) + " (largest |&Delta;|)"
+             : std::string("no difference")) +
          "</div>";
 }
 
