@@ -32,12 +32,14 @@ set(RASTER_SHARED_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets")
 
 add_subdirectory(scene)
 add_subdirectory(cpu)
+add_subdirectory(gpu)
 add_subdirectory(app)
 add_subdirectory(assets)
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(tests/gpu)
 endif()
 
 option(RASTER_BENCH "Build the benchmarks in bench/" ON)

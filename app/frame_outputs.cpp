@@ -41,6 +41,11 @@ std::string stats_json(const RenderStats& s, int width, int height, float angle_
                       {"width", width},
                       {"height", height},
                       {"angle_deg", angle_deg}};
+  if (!s.stage_ms.empty()) {
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& [stage, ms] : s.stage_ms) stages[stage] = ms;
+    j["gpu_stage_ms"] = stages;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -10,6 +10,7 @@
 #include "errors.h"
 #include "frame_outputs.h"
 #include "image_io.h"
+#include "gpu_renderer.h"
 #include "renderer.h"
 
 namespace ro {
@@ -20,6 +21,7 @@ struct RenderOptions {
   std::string mode = "all";
   std::string scene, mesh, texture, size;
   float angle_deg = 0.0f;
+  int device = -1;  // gpu: physical device index (-1: RASTER_DEVICE, else the first suitable)
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
 };
 
@@ -58,10 +60,10 @@ LoadedScene load_for(const Scene& s, const RenderOptions& o) {
   return loaded;
 }
 
-void render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single) {
+void render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single, GpuRenderer* gpu) {
   const Scene scene = scene_for(mode, o);
   const LoadedScene loaded = load_for(scene, o);
-  RenderResult r = render_cpu(loaded, mode, o.angle_deg);
+  RenderResult r = gpu ? gpu->render(loaded, mode, o.angle_deg) : render_cpu(loaded, mode, o.angle_deg);
   if (r.stats.rejected_guard_band)
     std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
   const Framebuffer& fb = r.framebuffer;
@@ -78,9 +80,11 @@ void render_one(Mode mode, const RenderOptions& o, const std::string& png_path, 
 }
 
 int run_render(const RenderOptions& o) {
+  std::unique_ptr<GpuRenderer> gpu;  // one device for every mode of the run
   if (o.backend == "gpu") {
-    std::cerr << "raster render: the gpu backend is not built yet (use --backend cpu)\n";
-    return 2;
+    GpuOptions options;
+    options.device = o.device;
+    gpu = std::make_unique<GpuRenderer>(options);
   }
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
@@ -88,7 +92,7 @@ int run_render(const RenderOptions& o) {
     std::filesystem::create_directories(o.out_dir);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = static_cast<Mode>(m);
-      render_one(mode, o, (std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png")).string(), false);
+      render_one(mode, o, (std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png")).string(), false, gpu.get());
     }
     std::cout << "wrote " << MODE_COUNT << " images to " << std::filesystem::absolute(o.out_dir).lexically_normal().string() << "\n";
     return 0;
@@ -99,7 +103,7 @@ int run_render(const RenderOptions& o) {
     for (auto n : MODE_NAMES) names += " " + std::string(n);
     input_error("--mode", "unknown mode '" + o.mode + "' (one of:" + names + ", or all)");
   }
-  render_one(*mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true);
+  render_one(*mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, gpu.get());
   return 0;
 }
 
@@ -116,6 +120,7 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--texture", o->texture, "texture (.tex or PNG) for the first object");
   render->add_option("--size", o->size, "framebuffer size WIDTHxHEIGHT (default from the scene: 1600x900)");
   render->add_option("--angle", o->angle_deg, "rotation angle in degrees, added to each object's own")->capture_default_str();
+  render->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices` (default: RASTER_DEVICE, else the first suitable)");
   render->add_option("--out", o->out, "PNG to write (default: MODE.png)");
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();
   render->add_option("--depth-out", o->depth_out, "depth buffer as PFM (one channel, window z)");

@@ -1,6 +1,7 @@
 // The CPU reference renderer: one frame of a loaded scene in one mode.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framebuffer.h"
@@ -26,6 +27,7 @@ struct RenderStats {
   size_t culled_degenerate = 0;
   size_t rejected_guard_band = 0;
   double ms = 0.0;          // the frame, from clear to last fragment
+  std::vector<std::pair<std::string, double>> stage_ms;  // gpu: device time per stage (timestamps)
   size_t culled() const { return culled_back_facing + culled_degenerate; }
 };
 

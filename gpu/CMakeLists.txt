@@ -1,0 +1,30 @@
+# The Vulkan compute backend. Shaders are compiled at build time, one custom command each,
+# depending on the shared headers; the SPIR-V lives in the build tree (never committed) and the
+# library finds it through RASTER_SPIRV_DIR (compile definition; the environment overrides it).
+find_package(Vulkan REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+set(RASTER_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
+set(RASTER_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+set(RASTER_SHADER_HEADERS ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/gpu_shared.h
+    ${RASTER_SHADER_DIR}/common.glsl)
+set(RASTER_SPIRV_FILES)
+foreach(stage vertex triangle_setup binning raster wireframe resolve)
+  set(spv ${RASTER_SPIRV_DIR}/${stage}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RASTER_SPIRV_DIR}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${RASTER_SHADER_DIR}
+            -o ${spv} ${RASTER_SHADER_DIR}/${stage}.comp
+    DEPENDS ${RASTER_SHADER_DIR}/${stage}.comp ${RASTER_SHADER_HEADERS}
+    COMMENT "glslangValidator ${stage}.comp"
+    VERBATIM)
+  list(APPEND RASTER_SPIRV_FILES ${spv})
+endforeach()
+add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
+
+add_library(raster_gpu STATIC vk_check.cpp gpu_context.cpp gpu_renderer.cpp)
+target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raster_gpu PUBLIC raster_cpu Vulkan::Vulkan)
+target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
+add_dependencies(raster_gpu raster_shaders)

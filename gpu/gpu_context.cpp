@@ -1,0 +1,226 @@
+#include "gpu_context.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace ro::gpu {
+namespace {
+
+constexpr const char* VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation";
+constexpr std::uint32_t REQUIRED_API = VK_API_VERSION_1_2;
+
+VkInstance create_instance(bool validation) {
+  VkApplicationInfo app{};
+  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  app.pApplicationName = "raster-oracle";
+  app.apiVersion = REQUIRED_API;
+  std::vector<const char*> layers, extensions;
+  if (validation) {
+    std::uint32_t n = 0;
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
+    std::vector<VkLayerProperties> available(n);
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&n, available.data()));
+    bool found = false;
+    for (const auto& l : available) found |= std::strcmp(l.layerName, VALIDATION_LAYER) == 0;
+    if (!found)
+      throw DeviceError("RASTER_VALIDATION=1 but the Vulkan layer " + std::string(VALIDATION_LAYER) +
+                        " is not installed (Debian: vulkan-validationlayers)");
+    layers.push_back(VALIDATION_LAYER);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkInstanceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = std::uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = std::uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult r = vkCreateInstance(&info, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw DeviceError(std::string("no Vulkan driver could be loaded (vkCreateInstance: ") + vk_result_name(r) +
+                      "); install one, e.g. Mesa's lavapipe (mesa-vulkan-drivers)");
+  VK_CHECK(r);
+  return instance;
+}
+
+std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
+  std::uint32_t n = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+  std::vector<VkPhysicalDevice> devices(n);
+  if (n) VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+  devices.resize(n);
+  return devices;
+}
+
+// The first queue family with compute, or UINT32_MAX.
+std::uint32_t compute_family(VkPhysicalDevice d, std::uint32_t* timestamp_bits) {
+  std::uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, families.data());
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
+      if (timestamp_bits) *timestamp_bits = families[i].timestampValidBits;
+      return i;
+    }
+  return UINT32_MAX;
+}
+
+std::string unsuitable_reason(VkPhysicalDevice d) {
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(d, &p);
+  if (p.apiVersion < REQUIRED_API) return "needs Vulkan 1.2, has " + api_version_string(p.apiVersion);
+  VkPhysicalDeviceVulkan12Features f12{};
+  f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
+  VkPhysicalDeviceFeatures2 f{};
+  f.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  f.pNext = &f12;
+  vkGetPhysicalDeviceFeatures2(d, &f);
+  if (!f.features.shaderInt64) return "no shaderInt64";
+  if (!f12.shaderBufferInt64Atomics) return "no shaderBufferInt64Atomics";
+  if (compute_family(d, nullptr) == UINT32_MAX) return "no compute queue";
+  return "";
+}
+
+const char* type_name(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+    default: return "other";
+  }
+}
+
+int device_from_env() {
+  const char* env = std::getenv("RASTER_DEVICE");
+  if (!env || !*env) return -1;
+  char* end = nullptr;
+  const long v = std::strtol(env, &end, 10);
+  if (*end != '\0' || v < 0 || v > 1000000) throw DeviceError(std::string("RASTER_DEVICE='") + env + "' is not a device index (see `raster devices`)");
+  return int(v);
+}
+
+}  // namespace
+
+std::string api_version_string(std::uint32_t v) {
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+bool validation_requested() {
+  const char* env = std::getenv("RASTER_VALIDATION");
+  return env && std::strcmp(env, "1") == 0;
+}
+
+std::vector<DeviceInfo> list_devices() {
+  VkInstance instance = create_instance(false);
+  std::vector<DeviceInfo> out;
+  try {
+    const auto devices = physical_devices(instance);
+    for (std::uint32_t i = 0; i < devices.size(); ++i) {
+      VkPhysicalDeviceProperties p;
+      vkGetPhysicalDeviceProperties(devices[i], &p);
+      out.push_back({i, p.deviceName, type_name(p.deviceType), p.apiVersion, unsuitable_reason(devices[i])});
+    }
+  } catch (...) {
+    vkDestroyInstance(instance, nullptr);
+    throw;
+  }
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL GpuContext::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                      VkDebugUtilsMessageTypeFlagsEXT,
+                                                      const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+  auto* c = static_cast<GpuContext*>(self);
+  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+  std::cerr << "vulkan validation " << level << ": " << (data && data->pMessage ? data->pMessage : "") << "\n";
+  if (c->messages_.fetch_add(1) == 0) c->first_message_ = data && data->pMessage ? data->pMessage : "";
+  return VK_FALSE;
+}
+
+GpuContext::GpuContext(int device_index, bool validation) {
+  instance_ = create_instance(validation);
+  try {
+    if (validation) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+      if (!create) throw DeviceError("VK_EXT_debug_utils is not available for the validation messenger");
+      VkDebugUtilsMessengerCreateInfoEXT info{};
+      info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+      info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+      info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+      info.pfnUserCallback = &GpuContext::on_message;
+      info.pUserData = this;
+      VK_CHECK(create(instance_, &info, nullptr, &messenger_));
+    }
+    const auto devices = physical_devices(instance_);
+    if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
+    if (device_index < 0) device_index = device_from_env();
+    if (device_index >= 0) {
+      if (std::size_t(device_index) >= devices.size())
+        throw DeviceError("Vulkan device " + std::to_string(device_index) + " does not exist (" +
+                          std::to_string(devices.size()) + " found; see `raster devices`)");
+      const std::string why = unsuitable_reason(devices[device_index]);
+      if (!why.empty()) throw DeviceError("Vulkan device " + std::to_string(device_index) + " cannot run the gpu backend: " + why);
+      physical_ = devices[device_index];
+    } else {
+      std::string reasons;
+      for (std::size_t i = 0; i < devices.size() && !physical_; ++i) {
+        const std::string why = unsuitable_reason(devices[i]);
+        if (why.empty()) physical_ = devices[i];
+        else reasons += " device " + std::to_string(i) + ": " + why + ";";
+      }
+      if (!physical_) throw DeviceError("no Vulkan device can run the gpu backend:" + reasons);
+    }
+    vkGetPhysicalDeviceProperties(physical_, &properties_);
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+    queue_family_ = compute_family(physical_, &timestamp_bits_);
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue{};
+    queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+    queue.queueFamilyIndex = queue_family_;
+    queue.queueCount = 1;
+    queue.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan12Features f12{};
+    f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
+    f12.shaderBufferInt64Atomics = VK_TRUE;
+    VkPhysicalDeviceFeatures2 features{};
+    features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+    features.pNext = &f12;
+    features.features.shaderInt64 = VK_TRUE;
+    VkDeviceCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+    info.pNext = &features;
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queue;
+    VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+GpuContext::~GpuContext() { release(); }
+
+void GpuContext::release() {
+  if (device_) vkDestroyDevice(device_, nullptr);
+  device_ = VK_NULL_HANDLE;
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+  instance_ = VK_NULL_HANDLE;
+}
+
+}  // namespace ro::gpu

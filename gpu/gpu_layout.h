@@ -1,0 +1,37 @@
+// gpu_shared.h's records on the C++ side, with their std430 sizes and offsets checked.
+#pragma once
+#include <cstddef>
+
+#include "gpu_shared.h"
+
+namespace ro::gpu {
+
+static_assert(sizeof(GpuParams) == 48);
+static_assert(offsetof(GpuParams, work_count) == 28 && offsetof(GpuParams, background) == 36);
+
+static_assert(sizeof(mat4) == 64 && alignof(GpuObject) <= 16);
+static_assert(offsetof(GpuObject, to_light_frame) == 64);
+static_assert(offsetof(GpuObject, normal_to_light_frame) == 128);
+static_assert(offsetof(GpuObject, light_position) == 192);
+static_assert(offsetof(GpuObject, diffuse) == 208);
+static_assert(offsetof(GpuObject, intensity) == 224);
+static_assert(offsetof(GpuObject, first_vertex) == 240);
+static_assert(offsetof(GpuObject, texel_offset) == 256);
+static_assert(offsetof(GpuObject, wire_colour) == 268);
+static_assert(sizeof(GpuObject) == 272);  // a multiple of 16, the std430 alignment of mat4
+
+static_assert(offsetof(GpuVertex, colour) == 12 && offsetof(GpuVertex, uv) == 24);
+static_assert(sizeof(GpuVertex) == 32);
+
+static_assert(offsetof(GpuTriangle, y) == 24 && offsetof(GpuTriangle, area2) == 48);
+static_assert(offsetof(GpuTriangle, bias) == 56 && offsetof(GpuTriangle, min_x) == 68);
+static_assert(offsetof(GpuTriangle, flags) == 84 && offsetof(GpuTriangle, object) == 88);
+static_assert(offsetof(GpuTriangle, v) == 92 && offsetof(GpuTriangle, z) == 104);
+static_assert(offsetof(GpuTriangle, faceted) == 116);
+static_assert(sizeof(GpuTriangle) == 128);  // a multiple of 8, the std430 alignment of int64
+
+static_assert(LOCAL_SIZE == 64, "common.glsl's local_size_x");
+static_assert((1 << TILE_SHIFT) == TILE_SIZE);
+static_assert(MAX_FRAMEBUFFER_SIDE / TILE_SIZE <= 0x10000, "tile coordinates are packed in 16 bits");
+
+}  // namespace ro::gpu

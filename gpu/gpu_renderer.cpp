@@ -1,0 +1,512 @@
+#include "gpu_renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <vector>
+
+#include "gpu_context.h"
+#include "gpu_layout.h"
+#include "transforms.h"
+
+namespace ro {
+namespace gpu {
+namespace {
+
+// The compute pipelines, in the order they run (wireframe replaces binning and raster).
+enum Stage { VERTEX, SETUP, BINNING, RASTER, WIREFRAME, RESOLVE, STAGE_COUNT };
+constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex", "triangle_setup", "binning",
+                                                               "raster", "wireframe", "resolve"};
+
+// Timestamps: 0 start, 1 after vertex, 2 after setup, 3 after binning (first submission);
+// 4 start, 5 after raster (or wireframe), 6 after resolve (second submission).
+constexpr std::uint32_t TIMESTAMPS = 7;
+
+std::string spirv_dir() {
+  if (const char* env = std::getenv("RASTER_SPIRV_DIR")) return env;
+  return RASTER_SPIRV_DIR;
+}
+
+std::vector<std::uint32_t> read_spirv(const std::string& name) {
+  const std::string path = spirv_dir() + "/" + name + ".spv";
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw DeviceError("cannot open compiled shader " + path + " (build the raster_shaders target, or set RASTER_SPIRV_DIR)");
+  const std::streamsize size = in.tellg();
+  if (size <= 0 || size % 4) throw DeviceError(path + ": not a SPIR-V module");
+  std::vector<std::uint32_t> words(std::size_t(size) / 4);
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(words.data()), size);
+  return words;
+}
+
+}  // namespace
+
+// A host-visible, coherent storage buffer, persistently mapped. On lavapipe (and integrated
+// GPUs) all memory is host-visible; a discrete GPU would rather use device-local memory and
+// staging copies (not done here).
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr;
+  VkDeviceSize size = 0;
+};
+
+struct Buffers {
+  const GpuContext* context = nullptr;
+  std::array<Buffer, BINDING_COUNT> b;
+  bool changed = true;  // a buffer was (re)created: rewrite the descriptor set
+
+  ~Buffers() {
+    for (Buffer& x : b) release(x);
+  }
+  void release(Buffer& x) {
+    VkDevice d = context->device();
+    if (x.mapped) vkUnmapMemory(d, x.memory);
+    if (x.buffer) vkDestroyBuffer(d, x.buffer, nullptr);
+    if (x.memory) vkFreeMemory(d, x.memory, nullptr);
+    x = Buffer{};
+  }
+  // Makes binding `i` hold at least `bytes`; a new buffer does not keep the old contents.
+  void ensure(std::uint32_t i, VkDeviceSize bytes, const char* what) {
+    bytes = std::max<VkDeviceSize>(bytes, 256);
+    if (b[i].size >= bytes) return;
+    const VkPhysicalDeviceLimits& limits = context->properties().limits;
+    if (bytes > limits.maxStorageBufferRange)
+      throw DeviceError(std::string("the ") + what + " buffer needs " + std::to_string(bytes) +
+                        " bytes, more than this device's maxStorageBufferRange (" +
+                        std::to_string(limits.maxStorageBufferRange) + "); use a smaller size or mesh");
+    release(b[i]);
+    VkDevice d = context->device();
+    VkBufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
+    info.size = bytes;
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VK_CHECK(vkCreateBuffer(d, &info, nullptr, &b[i].buffer));
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(d, b[i].buffer, &req);
+    const VkPhysicalDeviceMemoryProperties& mem = context->memory_properties();
+    const VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    std::uint32_t type = UINT32_MAX;
+    for (int pass = 0; pass < 2 && type == UINT32_MAX; ++pass) {
+      const VkMemoryPropertyFlags want = pass == 0 ? need | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT : need;
+      for (std::uint32_t t = 0; t < mem.memoryTypeCount; ++t)
+        if ((req.memoryTypeBits & (1u << t)) && (mem.memoryTypes[t].propertyFlags & want) == want) {
+          type = t;
+          break;
+        }
+    }
+    if (type == UINT32_MAX) throw DeviceError("no host-visible coherent memory type for the device buffers");
+    VkMemoryAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = type;
+    VK_CHECK(vkAllocateMemory(d, &alloc, nullptr, &b[i].memory));
+    VK_CHECK(vkBindBufferMemory(d, b[i].buffer, b[i].memory, 0));
+    VK_CHECK(vkMapMemory(d, b[i].memory, 0, VK_WHOLE_SIZE, 0, &b[i].mapped));
+    b[i].size = bytes;
+    changed = true;
+  }
+  template <class T>
+  void upload(std::uint32_t i, const std::vector<T>& data, const char* what) {
+    ensure(i, data.size() * sizeof(T), what);
+    if (!data.empty()) std::memcpy(b[i].mapped, data.data(), data.size() * sizeof(T));
+  }
+  template <class T>
+  const T* view(std::uint32_t i) const { return static_cast<const T*>(b[i].mapped); }
+};
+
+// Shader modules, the one descriptor set and pipeline layout, the pipelines, and the command
+// buffer, fence and timestamp pool of the frame.
+class Pipelines {
+ public:
+  explicit Pipelines(const GpuContext& c) : c_(c) {
+    VkDevice d = c.device();
+    try {
+      std::array<VkDescriptorSetLayoutBinding, BINDING_COUNT> bindings{};
+      for (std::uint32_t i = 0; i < BINDING_COUNT; ++i)
+        bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+      VkDescriptorSetLayoutCreateInfo set_info{};
+      set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+      set_info.bindingCount = BINDING_COUNT;
+      set_info.pBindings = bindings.data();
+      VK_CHECK(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout));
+      VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams)};
+      VkPipelineLayoutCreateInfo layout_info{};
+      layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+      layout_info.setLayoutCount = 1;
+      layout_info.pSetLayouts = &set_layout;
+      layout_info.pushConstantRangeCount = 1;
+      layout_info.pPushConstantRanges = &push;
+      VK_CHECK(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout));
+      for (int s = 0; s < STAGE_COUNT; ++s) {
+        const std::vector<std::uint32_t> code = read_spirv(SHADER_NAMES[s]);
+        VkShaderModuleCreateInfo module_info{};
+        module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+        module_info.codeSize = code.size() * 4;
+        module_info.pCode = code.data();
+        VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules[s]));
+        VkComputePipelineCreateInfo info{};
+        info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
+        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                      modules[s], "main", nullptr};
+        info.layout = layout;
+        VK_CHECK(vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, &pipelines[s]));
+      }
+      VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
+      VkDescriptorPoolCreateInfo pool_info{};
+      pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+      pool_info.maxSets = 1;
+      pool_info.poolSizeCount = 1;
+      pool_info.pPoolSizes = &pool_size;
+      VK_CHECK(vkCreateDescriptorPool(d, &pool_info, nullptr, &descriptor_pool));
+      VkDescriptorSetAllocateInfo alloc{};
+      alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+      alloc.descriptorPool = descriptor_pool;
+      alloc.descriptorSetCount = 1;
+      alloc.pSetLayouts = &set_layout;
+      VK_CHECK(vkAllocateDescriptorSets(d, &alloc, &set));
+      VkCommandPoolCreateInfo cmd_pool{};
+      cmd_pool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
+      cmd_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+      cmd_pool.queueFamilyIndex = c.queue_family();
+      VK_CHECK(vkCreateCommandPool(d, &cmd_pool, nullptr, &command_pool));
+      VkCommandBufferAllocateInfo cb{};
+      cb.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+      cb.commandPool = command_pool;
+      cb.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+      cb.commandBufferCount = 1;
+      VK_CHECK(vkAllocateCommandBuffers(d, &cb, &cmd));
+      VkFenceCreateInfo fence_info{};
+      fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+      VK_CHECK(vkCreateFence(d, &fence_info, nullptr, &fence));
+      if (c.timestamp_valid_bits() > 0) {
+        VkQueryPoolCreateInfo q{};
+        q.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+        q.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        q.queryCount = TIMESTAMPS;
+        VK_CHECK(vkCreateQueryPool(d, &q, nullptr, &queries));
+      }
+    } catch (...) {
+      release();
+      throw;
+    }
+  }
+  ~Pipelines() { release(); }
+
+  void write_descriptors(const Buffers& buffers) {
+    std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
+    std::array<VkWriteDescriptorSet, BINDING_COUNT> writes{};
+    for (std::uint32_t i = 0; i < BINDING_COUNT; ++i) {
+      infos[i] = {buffers.b[i].buffer, 0, VK_WHOLE_SIZE};
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, i, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                   nullptr, &infos[i], nullptr};
+    }
+    vkUpdateDescriptorSets(c_.device(), BINDING_COUNT, writes.data(), 0, nullptr);
+  }
+
+  void begin() {
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &info));
+  }
+  void submit_and_wait() {
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    VkSubmitInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+    info.commandBufferCount = 1;
+    info.pCommandBuffers = &cmd;
+    VK_CHECK(vkQueueSubmit(c_.queue(), 1, &info, fence));
+    VK_CHECK(vkWaitForFences(c_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(c_.device(), 1, &fence));
+  }
+  // Earlier transfers and shader writes are visible to later shader reads and writes.
+  void barrier() {
+    VkMemoryBarrier b{};
+    b.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &b, 0, nullptr, 0, nullptr);
+  }
+  void host_barrier() {
+    VkMemoryBarrier b{};
+    b.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &b, 0, nullptr, 0, nullptr);
+  }
+  void timestamp(std::uint32_t i) {
+    if (queries) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
+  }
+  void reset_timestamps() {
+    if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
+  }
+  // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
+  void dispatch(Stage s, const GpuParams& params, std::uint64_t n) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[s]);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
+    if (n == 0) return;
+    const std::uint64_t groups = (n + LOCAL_SIZE - 1) / LOCAL_SIZE;
+    const std::uint64_t rows = (groups + DISPATCH_ROW_GROUPS - 1) / DISPATCH_ROW_GROUPS;
+    const std::uint32_t max_rows = c_.properties().limits.maxComputeWorkGroupCount[1];
+    if (rows > max_rows) throw DeviceError("dispatch of " + std::to_string(n) + " invocations exceeds the device's workgroup count limit");
+    vkCmdDispatch(cmd, std::uint32_t(rows == 1 ? groups : DISPATCH_ROW_GROUPS), std::uint32_t(rows), 1);
+  }
+  // Stage times in ms from the timestamps, or empty when the queue has none.
+  std::vector<std::pair<std::string, double>> stage_ms(bool wireframe) {
+    if (!queries) return {};
+    std::array<std::uint64_t, TIMESTAMPS> t{};
+    VK_CHECK(vkGetQueryPoolResults(c_.device(), queries, 0, TIMESTAMPS, sizeof t, t.data(), sizeof(std::uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const double ms = double(c_.properties().limits.timestampPeriod) * 1e-6;
+    auto d = [&](int a, int b) { return double(t[b] - t[a]) * ms; };
+    if (wireframe) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"wireframe", d(4, 5)}, {"resolve", d(5, 6)}};
+    return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"binning", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
+  }
+
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+
+ private:
+  void release() {
+    VkDevice d = c_.device();
+    if (queries) vkDestroyQueryPool(d, queries, nullptr);
+    if (fence) vkDestroyFence(d, fence, nullptr);
+    if (command_pool) vkDestroyCommandPool(d, command_pool, nullptr);
+    if (descriptor_pool) vkDestroyDescriptorPool(d, descriptor_pool, nullptr);
+    for (VkPipeline p : pipelines)
+      if (p) vkDestroyPipeline(d, p, nullptr);
+    for (VkShaderModule m : modules)
+      if (m) vkDestroyShaderModule(d, m, nullptr);
+    if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
+    if (set_layout) vkDestroyDescriptorSetLayout(d, set_layout, nullptr);
+    queries = VK_NULL_HANDLE, fence = VK_NULL_HANDLE, command_pool = VK_NULL_HANDLE;
+    descriptor_pool = VK_NULL_HANDLE, layout = VK_NULL_HANDLE, set_layout = VK_NULL_HANDLE;
+    pipelines.fill(VK_NULL_HANDLE), modules.fill(VK_NULL_HANDLE);
+  }
+
+  const GpuContext& c_;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  std::array<VkShaderModule, STAGE_COUNT> modules{};
+  std::array<VkPipeline, STAGE_COUNT> pipelines{};
+  VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VkCommandPool command_pool = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  VkQueryPool queries = VK_NULL_HANDLE;
+};
+
+namespace {
+
+// The scene flattened into the device's input arrays: objects in draw order, vertices and
+// triangles concatenated (global triangle index = position in this order, as on the CPU).
+struct FrameInputs {
+  std::vector<GpuObject> objects;
+  std::vector<float> positions, normals, uvs;
+  std::vector<std::uint32_t> indices, texels;
+};
+
+void copy4(float out[4], glm::vec3 v) { out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = 0.0f; }
+
+FrameInputs flatten(const LoadedScene& loaded, float angle_deg, RenderResult& r) {
+  const Scene& scene = loaded.scene;
+  const FrameTransforms frame = frame_transforms(scene);
+  FrameInputs in;
+  std::map<const Texture*, std::uint32_t> texel_offsets;
+  std::uint32_t first_vertex = 0, first_triangle = 0;
+  for (const LoadedObject& object : loaded.objects) {
+    const Mesh& mesh = *object.mesh;
+    RenderStats& s = r.stats;
+    s.model += (s.model.empty() ? "" : "+") + mesh.name;
+    s.vertices += mesh.file_positions;
+    s.triangles += mesh.triangles.size();
+    r.objects.push_back({object.id, first_triangle, std::uint32_t(mesh.triangles.size())});
+
+    const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
+    GpuObject o{};
+    o.model_to_window = t.model_to_window;
+    o.to_light_frame = t.to_light_frame;
+    o.normal_to_light_frame = t.normal_to_light_frame;
+    copy4(o.light_position, t.light_position);
+    copy4(o.diffuse, object.desc.diffuse);
+    copy4(o.intensity, scene.light.intensity);
+    o.first_vertex = first_vertex;
+    o.vertex_count = std::uint32_t(mesh.positions.size());
+    o.first_triangle = first_triangle;
+    o.triangle_count = std::uint32_t(mesh.triangles.size());
+    o.wire_colour = pack_rgb(object.desc.diffuse);
+    const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;  // as cpu/renderer.cpp
+    if (texture) {
+      auto [it, fresh] = texel_offsets.emplace(texture, std::uint32_t(in.texels.size()));
+      if (fresh) {
+        const std::size_t n = std::size_t(texture->width) * std::size_t(texture->height);
+        if (in.texels.size() + n > UINT32_MAX) throw DeviceError("textures too large for the gpu backend");
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::uint8_t* c = &texture->rgb[3 * k];
+          in.texels.push_back(std::uint32_t(c[0]) | std::uint32_t(c[1]) << 8 | std::uint32_t(c[2]) << 16);
+        }
+      }
+      o.texel_offset = it->second;
+      o.texture_width = std::uint32_t(texture->width);
+      o.texture_height = std::uint32_t(texture->height);
+    }
+    in.objects.push_back(o);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      for (int k = 0; k < 3; ++k) in.positions.push_back(mesh.positions[i][k]);
+      for (int k = 0; k < 3; ++k) in.normals.push_back(mesh.normals[i][k]);
+      for (int k = 0; k < 2; ++k) in.uvs.push_back(mesh.uvs[i][k]);
+    }
+    for (const glm::uvec3& tri : mesh.triangles)
+      for (int k = 0; k < 3; ++k) in.indices.push_back(first_vertex + tri[k]);
+    if (std::uint64_t(first_vertex) + mesh.positions.size() > UINT32_MAX / 3 ||
+        std::uint64_t(first_triangle) + mesh.triangles.size() > UINT32_MAX / 3)
+      throw DeviceError("scene too large for the gpu backend");
+    first_vertex += std::uint32_t(mesh.positions.size());
+    first_triangle += std::uint32_t(mesh.triangles.size());
+  }
+  return in;
+}
+
+}  // namespace
+}  // namespace gpu
+
+using namespace gpu;
+
+GpuRenderer::GpuRenderer(const GpuOptions& options)
+    : context_(std::make_unique<GpuContext>(options.device, options.validation.value_or(validation_requested()))),
+      pipelines_(std::make_unique<Pipelines>(*context_)),
+      buffers_(std::make_unique<Buffers>()),
+      work_capacity_(std::max<std::uint32_t>(options.initial_work_items, 1)) {
+  buffers_->context = context_.get();
+}
+
+GpuRenderer::~GpuRenderer() {
+  if (context_) vkDeviceWaitIdle(context_->device());
+  buffers_.reset();
+  pipelines_.reset();
+}
+
+std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
+
+RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg) {
+  const Scene& scene = loaded.scene;
+  RenderResult r{Framebuffer(scene.width, scene.height), {}, {}};
+  RenderStats& s = r.stats;
+  s.mode = std::string(mode_name(mode));
+  s.backend = "gpu";
+  const auto start = std::chrono::steady_clock::now();
+  const FrameInputs in = flatten(loaded, angle_deg, r);
+  const bool wireframe = mode == Mode::wireframe;
+
+  GpuParams params{};
+  params.width = std::uint32_t(scene.width);
+  params.height = std::uint32_t(scene.height);
+  params.mode = std::uint32_t(mode);
+  params.object_count = std::uint32_t(in.objects.size());
+  params.vertex_count = std::uint32_t(in.positions.size() / 3);
+  params.triangle_count = std::uint32_t(in.indices.size() / 3);
+  params.tiles_x = (params.width + TILE_SIZE - 1) / TILE_SIZE;
+  params.background = pack_rgb(scene.background);
+  const std::uint64_t pixels = std::uint64_t(params.width) * params.height;
+
+  Buffers& b = *buffers_;
+  b.upload(BINDING_OBJECTS, in.objects, "objects");
+  b.upload(BINDING_POSITIONS, in.positions, "positions");
+  b.upload(BINDING_NORMALS, in.normals, "normals");
+  b.upload(BINDING_UVS, in.uvs, "uvs");
+  b.upload(BINDING_INDICES, in.indices, "indices");
+  b.upload(BINDING_TEXELS, in.texels, "texels");
+  b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
+  b.ensure(BINDING_SETUP, std::uint64_t(params.triangle_count) * sizeof(GpuTriangle), "triangle setup");
+  b.ensure(BINDING_COUNTERS, COUNTER_COUNT * sizeof(std::uint64_t), "counters");
+  b.ensure(BINDING_DEPTH_KEYS, pixels * sizeof(std::uint64_t), "depth keys");
+  b.ensure(BINDING_COLOUR, pixels * 4, "colour");
+  b.ensure(BINDING_DEPTH, pixels * 4, "depth");
+  b.ensure(BINDING_ID, pixels * 4, "id");
+  b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
+  Pipelines& p = *pipelines_;
+  const std::uint64_t max_items = context_->properties().limits.maxStorageBufferRange / 8;
+  work_capacity_ = std::uint32_t(std::min<std::uint64_t>(work_capacity_, max_items));
+
+  // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
+  // work buffer while the binning counter says the buffer was too small.
+  regrows_ = 0;
+  const std::uint64_t* counters = b.view<std::uint64_t>(BINDING_COUNTERS);
+  for (;;) {
+    b.ensure(BINDING_WORK, std::uint64_t(work_capacity_) * 8, "work items");
+    if (b.changed) p.write_descriptors(b), b.changed = false;
+    params.work_capacity = work_capacity_;
+    p.begin();
+    p.reset_timestamps();
+    vkCmdFillBuffer(p.cmd, b.b[BINDING_COUNTERS].buffer, 0, VK_WHOLE_SIZE, 0);
+    if (wireframe) {
+      vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
+      vkCmdFillBuffer(p.cmd, b.b[BINDING_WIRE_LAST].buffer, 0, pixels * 4, 0);
+    } else {
+      // All ones: index ID_NONE, and above every fragment's key, since fragments have z < 1.
+      vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
+    }
+    p.barrier();
+    p.timestamp(0);
+    p.dispatch(VERTEX, params, params.vertex_count);
+    p.barrier();
+    p.timestamp(1);
+    p.dispatch(SETUP, params, params.triangle_count);
+    p.barrier();
+    p.timestamp(2);
+    if (!wireframe) p.dispatch(BINNING, params, params.triangle_count);
+    p.host_barrier();
+    p.timestamp(3);
+    p.submit_and_wait();
+    const std::uint64_t wanted = counters[COUNTER_WORK_ITEMS];
+    if (wanted <= work_capacity_) break;
+    if (wanted > max_items)
+      throw DeviceError("binning needs " + std::to_string(wanted) + " work items, more than the device's storage buffer range holds (" +
+                        std::to_string(max_items) + ")");
+    work_capacity_ = std::uint32_t(std::min<std::uint64_t>(std::max<std::uint64_t>(wanted, 2ull * work_capacity_), max_items));
+    ++regrows_;
+  }
+  s.culled_back_facing = counters[COUNTER_BACK_FACING];
+  s.culled_degenerate = counters[COUNTER_DEGENERATE];
+  s.rejected_guard_band = counters[COUNTER_GUARD_BAND];
+  params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
+
+  // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
+  p.begin();
+  p.timestamp(4);
+  if (wireframe) p.dispatch(WIREFRAME, params, 3ull * params.triangle_count);
+  else p.dispatch(RASTER, params, params.work_count);
+  p.barrier();
+  p.timestamp(5);
+  p.dispatch(RESOLVE, params, pixels);
+  p.host_barrier();
+  p.timestamp(6);
+  p.submit_and_wait();
+
+  Framebuffer& fb = r.framebuffer;
+  std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
+  std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
+  std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
+  s.stage_ms = p.stage_ms(wireframe);
+  s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (context_->validation_messages() > 0)
+    throw DeviceError(std::to_string(context_->validation_messages()) + " Vulkan validation message(s); the first: " +
+                      context_->first_validation_message());
+  return r;
+}
+
+RenderResult render_gpu(const LoadedScene& scene, Mode mode, float angle_deg, const GpuOptions& options) {
+  GpuRenderer renderer(options);
+  return renderer.render(scene, mode, angle_deg);
+}
+
+}  // namespace ro

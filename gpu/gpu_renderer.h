@@ -1,0 +1,54 @@
+// The Vulkan compute backend: the same pipeline as cpu/renderer.h, every stage on the device
+// (vertex, triangle setup, binning, rasterization, resolve/shading; wireframe), returning the
+// same RenderResult. See docs/gpu.md.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "mode.h"
+#include "renderer.h"
+#include "scene.h"
+
+namespace ro {
+
+struct GpuOptions {
+  int device = -1;                       // physical device index; < 0: RASTER_DEVICE, else the first suitable
+  std::optional<bool> validation;        // unset: RASTER_VALIDATION=1 in the environment
+  std::uint32_t initial_work_items = 1u << 16;  // (triangle, tile) items; grown and re-run on overflow
+};
+
+namespace gpu {
+class GpuContext;
+class Pipelines;
+struct Buffers;
+}  // namespace gpu
+
+// A device, its pipelines and buffers, reused frame after frame (buffers grow as needed).
+// Throws gpu::DeviceError (a std::runtime_error) for device problems and validation messages.
+class GpuRenderer {
+ public:
+  explicit GpuRenderer(const GpuOptions& options = {});
+  ~GpuRenderer();
+  GpuRenderer(const GpuRenderer&) = delete;
+  GpuRenderer& operator=(const GpuRenderer&) = delete;
+
+  RenderResult render(const LoadedScene& scene, Mode mode, float angle_deg);
+
+  std::string device_name() const;
+  // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
+  unsigned last_work_regrows() const { return regrows_; }
+  std::uint32_t work_capacity() const { return work_capacity_; }
+
+ private:
+  std::unique_ptr<gpu::GpuContext> context_;
+  std::unique_ptr<gpu::Pipelines> pipelines_;
+  std::unique_ptr<gpu::Buffers> buffers_;
+  std::uint32_t work_capacity_;
+  unsigned regrows_ = 0;
+};
+
+// One frame with a fresh device (the `raster render --backend gpu` path).
+RenderResult render_gpu(const LoadedScene& scene, Mode mode, float angle_deg, const GpuOptions& options = {});
+
+}  // namespace ro

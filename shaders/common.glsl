@@ -1,0 +1,47 @@
+// Declarations shared by every compute shader: extensions, the shared headers, the one
+// descriptor set layout (gpu_shared.h's BINDING_*), the push constants and 1-D dispatch ids.
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+
+#include "raster_shared.h"
+#include "gpu_shared.h"
+
+layout(local_size_x = 64) in;  // gpu_shared.h's LOCAL_SIZE
+
+layout(push_constant, std430) uniform Params { GpuParams params; };
+
+layout(std430, set = 0, binding = 0) readonly buffer Objects { GpuObject objects[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Uvs { float uvs[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Indices { uint indices[]; };
+layout(std430, set = 0, binding = 5) buffer VerticesOut { GpuVertex vertices[]; };
+layout(std430, set = 0, binding = 6) buffer Setup { GpuTriangle triangles[]; };
+layout(std430, set = 0, binding = 7) buffer Counters { uint64_t counters[]; };
+layout(std430, set = 0, binding = 8) buffer Work { uint work[]; };
+layout(std430, set = 0, binding = 9) buffer DepthKeys { uint64_t depth_keys[]; };
+layout(std430, set = 0, binding = 10) buffer ColourOut { uint colour_out[]; };
+layout(std430, set = 0, binding = 11) buffer DepthOut { float depth_out[]; };
+layout(std430, set = 0, binding = 12) buffer IdOut { uint id_out[]; };
+layout(std430, set = 0, binding = 13) readonly buffer Texels { uint texels[]; };
+layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
+
+// Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
+uint linear_id() {
+  return gl_GlobalInvocationID.y * (DISPATCH_ROW_GROUPS * LOCAL_SIZE) + gl_GlobalInvocationID.x;
+}
+
+vec3 vec3_of(float a[3]) { return vec3(a[0], a[1], a[2]); }
+vec3 vec3_of4(float a[4]) { return vec3(a[0], a[1], a[2]); }
+
+// The object a global vertex / triangle belongs to (objects are few: a linear scan).
+uint object_of_vertex(uint v) {
+  uint o = 0u;
+  while (o + 1u < params.object_count && v >= objects[o + 1u].first_vertex) ++o;
+  return o;
+}
+uint object_of_triangle(uint t) {
+  uint o = 0u;
+  while (o + 1u < params.object_count && t >= objects[o + 1u].first_triangle) ++o;
+  return o;
+}

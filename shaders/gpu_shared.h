@@ -1,0 +1,122 @@
+// Records shared between the Vulkan host code (gpu/) and the compute shaders (shaders/*.comp):
+// declared once here, read as C++ and as GLSL (std430 layout). The C++ side checks every size
+// and offset with static_assert (gpu/gpu_layout.h), so the two cannot drift apart.
+//
+// Only 4- and 8-byte scalars, scalar arrays and mat4 are used (no vec3, whose std430 alignment
+// of 16 differs from glm's 4), so the C++ and the std430 layouts agree field for field.
+#ifndef RASTER_GPU_SHARED_H
+#define RASTER_GPU_SHARED_H
+
+#include "raster_shared.h"
+
+#ifdef __cplusplus
+namespace ro::gpu {
+using ro::int64_t;
+using ro::mat4;
+using ro::uint;
+#endif
+
+// Threads per workgroup of every 1-D stage.
+RO_CONST uint LOCAL_SIZE = 64u;
+// Workgroups per row of a 1-D dispatch; more are laid out as further rows (gl_WorkGroupID.y),
+// since maxComputeWorkGroupCount[0] is only guaranteed to be 65535.
+RO_CONST uint DISPATCH_ROW_GROUPS = 32768u;
+
+// Binning: a kept triangle gets one work item per TILE_SIZE x TILE_SIZE screen tile its pixel
+// bounding box touches; one raster thread then walks the box inside that tile. A 3-pixel
+// triangle costs one thread, a full-screen one ~5700 threads of at most 256 pixels each.
+RO_CONST int TILE_SIZE = 16;
+RO_CONST int TILE_SHIFT = 4;
+
+// Descriptor bindings (set 0), one layout for every pipeline.
+RO_CONST uint BINDING_OBJECTS = 0u;       // GpuObject[]
+RO_CONST uint BINDING_POSITIONS = 1u;     // float[3 * vertices], model frame
+RO_CONST uint BINDING_NORMALS = 2u;       // float[3 * vertices]
+RO_CONST uint BINDING_UVS = 3u;           // float[2 * vertices]
+RO_CONST uint BINDING_INDICES = 4u;       // uint[3 * triangles], global vertex indices
+RO_CONST uint BINDING_VERTICES_OUT = 5u;  // GpuVertex[vertices]
+RO_CONST uint BINDING_SETUP = 6u;         // GpuTriangle[triangles]
+RO_CONST uint BINDING_COUNTERS = 7u;      // uint64[COUNTER_COUNT] (64-bit: a sum of tile counts cannot wrap)
+RO_CONST uint BINDING_WORK = 8u;          // uint[2 * capacity]: (triangle, tile_y << 16 | tile_x)
+RO_CONST uint BINDING_DEPTH_KEYS = 9u;    // uint64[pixels]
+RO_CONST uint BINDING_COLOUR = 10u;       // uint[pixels], RGBA8
+RO_CONST uint BINDING_DEPTH = 11u;        // float[pixels]
+RO_CONST uint BINDING_ID = 12u;           // uint[pixels]
+RO_CONST uint BINDING_TEXELS = 13u;       // uint[all textures' texels], RGB8 packed, R low
+RO_CONST uint BINDING_WIRE_LAST = 14u;    // uint[pixels]: largest global index plotted (wireframe)
+RO_CONST uint BINDING_COUNT = 15u;
+
+// Device counters (BINDING_COUNTERS). WORK_ITEMS counts every item the binning stage wanted to
+// write, also those beyond the buffer's capacity, so the host can grow the buffer and re-run.
+RO_CONST uint COUNTER_BACK_FACING = 0u;
+RO_CONST uint COUNTER_DEGENERATE = 1u;
+RO_CONST uint COUNTER_GUARD_BAND = 2u;
+RO_CONST uint COUNTER_WORK_ITEMS = 3u;
+RO_CONST uint COUNTER_COUNT = 4u;
+
+// Triangle setup flags.
+RO_CONST uint TRIANGLE_KEPT = 1u;  // front-facing, non-degenerate, inside the guard band
+
+// Push constants: the same block for every pipeline.
+struct GpuParams {
+  uint width;
+  uint height;
+  uint mode;            // ro::Mode
+  uint object_count;
+  uint vertex_count;    // all objects
+  uint triangle_count;  // all objects
+  uint work_capacity;   // work items the work buffer holds
+  uint work_count;      // raster: work items to process (<= work_capacity)
+  uint tiles_x;
+  uint background;      // pack_rgb(scene background)
+  uint pad0;
+  uint pad1;
+};
+
+// One object: its composed matrices (from scene/transforms, composed on the host), lighting,
+// and where its vertices, triangles and texture lie in the concatenated buffers.
+struct GpuObject {
+  mat4 model_to_window;
+  mat4 to_light_frame;
+  mat4 normal_to_light_frame;
+  float light_position[4];  // xyz in the lighting frame
+  float diffuse[4];         // xyz
+  float intensity[4];       // xyz
+  uint first_vertex;
+  uint vertex_count;
+  uint first_triangle;
+  uint triangle_count;
+  uint texel_offset;  // into BINDING_TEXELS
+  uint texture_width;  // 0: no texture (or no UVs): white texels
+  uint texture_height;
+  uint wire_colour;  // pack_rgb(diffuse)
+};
+
+// Vertex stage output, as cpu/vertex_stage.h's WindowVertex.
+struct GpuVertex {
+  float window[3];
+  float colour[3];
+  float uv[2];
+};
+
+// Triangle setup output, as cpu/triangle_setup.h's TriangleSetup plus what shading needs.
+struct GpuTriangle {
+  int64_t x[3];  // snapped window positions, SUBPIXEL_BITS fraction bits
+  int64_t y[3];
+  int64_t area2;
+  int bias[3];   // edge i covers a sample when e_i >= bias[i]
+  int min_x;     // pixel bounding box clamped to the target
+  int min_y;
+  int max_x;
+  int max_y;
+  uint flags;    // TRIANGLE_KEPT
+  uint object;   // index into GpuObject[]
+  uint v[3];     // global vertex indices
+  float z[3];    // window depth of the vertices
+  float faceted[3];  // Lambert at the centroid (faceted modes)
+};
+
+#ifdef __cplusplus
+}  // namespace ro::gpu
+#endif
+#endif  // RASTER_GPU_SHARED_H

@@ -1,0 +1,63 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Rasterization (cpu/rasterizer.h): one thread per (triangle, tile) work item walks the
+// triangle's bounding box inside the tile with the same int64 edge functions, stepped
+// incrementally (exact in integers), and the same top-left biases. Each covered fragment inside
+// the near/far planes competes for its pixel with one 64-bit atomicMin on
+//   (float bits of z) << 32 | global triangle index.
+// z is in [0,1), so its bit pattern orders like its value (-0.0 is mapped to +0.0, which the
+// CPU's strictly-less test treats as equal); ties go to the smaller index, which is the
+// earlier triangle, as the CPU's strictly-less test in draw order. The result therefore does
+// not depend on the order the threads run in.
+#include "common.glsl"
+
+void main() {
+  const uint i = linear_id();
+  if (i >= params.work_count) return;
+  const uint t = work[2u * i];
+  const uint tile = work[2u * i + 1u];
+  const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
+  const int x0 = max(triangles[t].min_x, tx << TILE_SHIFT);
+  const int x1 = min(triangles[t].max_x, (tx << TILE_SHIFT) + TILE_SIZE - 1);
+  const int y0 = max(triangles[t].min_y, ty << TILE_SHIFT);
+  const int y1 = min(triangles[t].max_y, (ty << TILE_SHIFT) + TILE_SIZE - 1);
+  i64vec2 v[3];
+  int64_t bias[3];
+  for (int k = 0; k < 3; ++k) {
+    v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
+    bias[k] = int64_t(triangles[t].bias[k]);
+  }
+  const int64_t area2 = triangles[t].area2;
+  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  const i64vec2 first = i64vec2(pixel_centre(x0), pixel_centre(y0));
+  int64_t row[3], step_x[3], step_y[3];
+  for (int k = 0; k < 3; ++k) {
+    const i64vec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+    row[k] = edge_function(a, b, first);
+    // dE/dx = -(b.y - a.y), dE/dy = b.x - a.x, times one pixel in fixed units.
+    step_x[k] = -(b.y - a.y) * SUBPIXEL_ONE;
+    step_y[k] = (b.x - a.x) * SUBPIXEL_ONE;
+  }
+  for (int y = y0; y <= y1; ++y) {
+    int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+    for (int x = x0; x <= x1; ++x) {
+      if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
+        const vec3 w = barycentric(e0, e1, e2, area2);
+        const float z = interpolate(z0, z1, z2, w);
+        // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0
+        if (z >= 0.0 && z < 1.0) {
+          const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
+          const uint64_t key = (uint64_t(bits) << 32) | uint64_t(t);
+          const uint p = uint(y) * params.width + uint(x);
+          atomicMin(depth_keys[p], key);
+        }
+      }
+      e0 += step_x[0];
+      e1 += step_x[1];
+      e2 += step_x[2];
+    }
+    row[0] += step_y[0];
+    row[1] += step_y[1];
+    row[2] += step_y[2];
+  }
+}

@@ -1,0 +1,24 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Vertex stage (cpu/vertex_stage.cpp): model frame -> window coordinates with the host-composed
+// model-to-window matrix, and the Gouraud colour of each vertex, by the shared equations.
+#include "common.glsl"
+
+void main() {
+  const uint i = linear_id();
+  if (i >= params.vertex_count) return;
+  const GpuObject o = objects[object_of_vertex(i)];
+  const vec3 p = vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+  const vec3 n = vec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+  const vec3 w = transform_point(o.model_to_window, p);
+  const vec3 c = vertex_lambert(o.to_light_frame, o.normal_to_light_frame, vec3_of4(o.light_position),
+                                vec3_of4(o.diffuse), vec3_of4(o.intensity), p, n);
+  vertices[i].window[0] = w.x;
+  vertices[i].window[1] = w.y;
+  vertices[i].window[2] = w.z;
+  vertices[i].colour[0] = c.x;
+  vertices[i].colour[1] = c.y;
+  vertices[i].colour[2] = c.z;
+  vertices[i].uv[0] = uvs[2 * i];
+  vertices[i].uv[1] = uvs[2 * i + 1];
+}
