@@ -1,0 +1,128 @@
+// Hand-made triangles in a 64x64 frame whose camera maps model units to pixels exactly
+// (left=0, right=64, bottom=0, top=64; model z=0 is window depth 0.5, z=+-2 the near/far
+// planes), each case checked CPU vs GPU in every mode. Coordinates are multiples of 1/256, so
+// window positions are exact and the cases hit the integer rules precisely.
+#include <gtest/gtest.h>
+
+#include "gpu_test_util.h"
+#include "scene.h"
+
+namespace ro::test {
+namespace {
+
+constexpr int SIDE = 64;
+
+struct Tri {
+  glm::vec3 a, b, c;
+};
+
+// One object made of the given triangles (three vertices each, normal +z unless given, UVs
+// from the position unless given), with a 4x4 texture of distinct texels.
+LoadedScene hand_scene(const std::vector<Tri>& tris, std::vector<glm::vec2> uvs = {},
+                       std::vector<glm::vec3> normals = {}) {
+  LoadedScene s;
+  s.scene.width = SIDE, s.scene.height = SIDE;
+  s.scene.camera.left = 0.0f, s.scene.camera.right = float(SIDE);
+  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(SIDE);
+  auto mesh = std::make_shared<Mesh>();
+  mesh->name = "hand";
+  for (const Tri& t : tris) {
+    const std::uint32_t base = std::uint32_t(mesh->positions.size());
+    for (glm::vec3 p : {t.a, t.b, t.c}) {
+      mesh->positions.push_back(p);
+      mesh->uvs.push_back(glm::vec2(p.x / SIDE, p.y / SIDE));
+      mesh->normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+    mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
+  }
+  for (size_t i = 0; i < uvs.size(); ++i) mesh->uvs[i] = uvs[i];
+  for (size_t i = 0; i < normals.size(); ++i) mesh->normals[i] = normals[i];
+  mesh->file_positions = mesh->positions.size();
+  mesh->has_uvs = true;
+  auto texture = std::make_shared<Texture>();
+  texture->width = 4, texture->height = 4;
+  for (int i = 0; i < 16; ++i)
+    for (int k = 0; k < 3; ++k) texture->rgb.push_back(std::uint8_t(i * 16 + k * 5));
+  LoadedObject o;
+  o.desc.scale = glm::vec3(1.0f);
+  o.mesh = mesh;
+  o.texture = texture;
+  s.objects.push_back(o);
+  s.scene.objects.push_back(o.desc);
+  return s;
+}
+
+void check_all_modes(const LoadedScene& s) {
+  for (int m = 0; m < MODE_COUNT; ++m) expect_agreement(s, static_cast<Mode>(m), 0.0f);
+}
+
+// Two triangles of a square whose shared diagonal and outer edges run exactly through pixel
+// centres: every centre on an edge is decided by the top-left rule alone, and each must go to
+// exactly one triangle, identically on both backends.
+TEST(EdgeCases, SharedEdgeThroughPixelCentres) {
+  const glm::vec3 p0(0.5f, 0.5f, 0), p1(40.5f, 0.5f, 0), p2(40.5f, 40.5f, 0), p3(0.5f, 40.5f, 0);
+  check_all_modes(hand_scene({{p0, p1, p2}, {p0, p2, p3}}));
+}
+
+// The same triangle twice at the same depth: an exact depth tie on every pixel, which the
+// earlier triangle (smaller global index) must win on both backends.
+TEST(EdgeCases, ExactDepthTieEarlierWins) {
+  const Tri t{{4, 4, 0.25f}, {50, 9, 0.25f}, {20, 60, 0.25f}};
+  const LoadedScene s = hand_scene({t, t});
+  check_all_modes(s);
+  const RenderResult gpu = gpu_renderer().render(s, Mode::depth, 0.0f);
+  for (std::uint32_t id : gpu.framebuffer.id) EXPECT_TRUE(id == 0 || id == ID_NONE);
+}
+
+// A later, nearer triangle must beat an earlier one: the winner is by depth, not order.
+TEST(EdgeCases, NearerLaterTriangleWins) {
+  check_all_modes(hand_scene({{{2, 2, -1}, {60, 2, -1}, {30, 60, -1}}, {{2, 30, 1}, {60, 30, 1}, {30, 62, 1}}}));
+}
+
+// Culls of each kind: beyond the guard band (a vertex at 3e6 pixels), degenerate (collinear,
+// and distinct points that snap to one), back-facing (clockwise). The device counters must
+// equal the CPU's.
+TEST(EdgeCases, CullCounters) {
+  const LoadedScene s = hand_scene({{{0, 0, 0}, {3.0e6f, 0, 0}, {0, 10, 0}},
+                                    {{1, 1, 0}, {5, 5, 0}, {9, 9, 0}},
+                                    {{10, 10, 0}, {10.001f, 10, 0}, {10, 10.001f, 0}},
+                                    {{5, 5, 0}, {5, 50, 0}, {50, 5, 0}},
+                                    {{5, 5, 0}, {50, 5, 0}, {5, 50, 0}}});
+  check_all_modes(s);
+  const RenderResult gpu = gpu_renderer().render(s, Mode::depth, 0.0f);
+  EXPECT_EQ(gpu.stats.rejected_guard_band, 1u);
+  EXPECT_EQ(gpu.stats.culled_degenerate, 2u);
+  EXPECT_EQ(gpu.stats.culled_back_facing, 1u);
+}
+
+// Inside the guard band but far off screen (1e6 pixels): the bounding box is clamped to the
+// frame, the edge products are near the int64 bound, and the wireframe walks a million pixels
+// of line to plot the few on screen.
+TEST(EdgeCases, HugeTriangleInsideGuardBand) {
+  check_all_modes(hand_scene({{{-1.0e6f, -1.0e6f, 0}, {1.0e6f, -5.0e5f, 0}, {30, 1.0e6f, 0}}}));
+}
+
+// Depth crosses the near and far planes inside the triangle: fragments are clipped one by
+// one (z < 0 or z > 1), and z == 1.0 exactly (model z = -2) never beats the cleared depth.
+TEST(EdgeCases, NearFarClippingPerFragment) {
+  check_all_modes(hand_scene({{{2, 2, -3}, {62, 2, 3}, {30, 62, 0}}, {{2, 40, -2}, {62, 40, -2}, {30, 62, -2}},
+                              {{2, 2, 2}, {30, 2, 2}, {2, 30, 2}}}));
+}
+
+// A sliver between pixel centres covers no sample: nothing drawn, no crash, same stats.
+TEST(EdgeCases, SliverCoversNoCentre) {
+  check_all_modes(hand_scene({{{10.6f, 3, 0}, {10.9f, 3, 0}, {10.7f, 60, 0}}}));
+}
+
+// Texture coordinates outside [0,1] and exactly 1.0 (clamp to edge, the last texel), a zero
+// normal and a light at a vertex (zero-length l): no NaN, same colours.
+TEST(EdgeCases, TextureCoordinatesAndDegenerateLighting) {
+  LoadedScene s = hand_scene({{{2, 2, 0}, {62, 2, 0}, {30, 62, 0}}},
+                             {{-0.5f, -0.25f}, {1.0f, 1.0f}, {1.5f, 0.5f}},
+                             {{0, 0, 0}, {0, 0, 1}, {0.6f, 0, 0.8f}});
+  s.scene.light.position = glm::vec3(62, 2, 0);  // model frame = world frame here
+  check_all_modes(s);
+}
+
+}  // namespace
+}  // namespace ro::test
