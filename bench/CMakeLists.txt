@@ -1,1 +1,2 @@
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench_gpu.cmake)

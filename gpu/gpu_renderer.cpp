@@ -150,12 +150,7 @@ class Pipelines {
         module_info.codeSize = code.size() * 4;
         module_info.pCode = code.data();
         VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules[s]));
-        VkComputePipelineCreateInfo info{};
-        info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
-        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                      modules[s], "main", nullptr};
-        info.layout = layout;
-        VK_CHECK(vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, &pipelines[s]));
+        if (s != RESOLVE) pipelines[s] = create_pipeline(modules[s], nullptr);
       }
       VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
       VkDescriptorPoolCreateInfo pool_info{};
@@ -197,6 +192,18 @@ class Pipelines {
     }
   }
   ~Pipelines() { release(); }
+
+  // The resolve pipeline of a mode (its specialization constant 0), created on first use.
+  VkPipeline resolve(Mode mode) {
+    VkPipeline& p = resolve_pipelines[int(mode)];
+    if (!p) {
+      const std::uint32_t value = std::uint32_t(mode);
+      const VkSpecializationMapEntry entry{0, 0, sizeof value};
+      const VkSpecializationInfo spec{1, &entry, sizeof value, &value};
+      p = create_pipeline(modules[RESOLVE], &spec);
+    }
+    return p;
+  }
 
   void write_descriptors(const Buffers& buffers) {
     std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
@@ -250,8 +257,9 @@ class Pipelines {
     if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
-  void dispatch(Stage s, const GpuParams& params, std::uint64_t n) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[s]);
+  void dispatch(Stage s, const GpuParams& params, std::uint64_t n) { dispatch(pipelines[s], params, n); }
+  void dispatch(VkPipeline pipeline, const GpuParams& params, std::uint64_t n) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
     if (n == 0) return;
@@ -276,8 +284,21 @@ class Pipelines {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
+  VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
+    VkComputePipelineCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                  module, "main", spec};
+    info.layout = layout;
+    VkPipeline p = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(c_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &p));
+    return p;
+  }
   void release() {
     VkDevice d = c_.device();
+    for (VkPipeline p : resolve_pipelines)
+      if (p) vkDestroyPipeline(d, p, nullptr);
+    resolve_pipelines.fill(VK_NULL_HANDLE);
     if (queries) vkDestroyQueryPool(d, queries, nullptr);
     if (fence) vkDestroyFence(d, fence, nullptr);
     if (command_pool) vkDestroyCommandPool(d, command_pool, nullptr);
@@ -297,7 +318,8 @@ class Pipelines {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
-  std::array<VkPipeline, STAGE_COUNT> pipelines{};
+  std::array<VkPipeline, STAGE_COUNT> pipelines{};  // RESOLVE: see resolve_pipelines
+  std::array<VkPipeline, MODE_COUNT> resolve_pipelines{};
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -487,7 +509,7 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   else p.dispatch(RASTER, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch(RESOLVE, params, pixels);
+  p.dispatch(p.resolve(mode), params, pixels);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

@@ -6,17 +6,35 @@
 // Wireframe: colour of the last (largest-index) outline drawn, id from the atomicMin, depth 1.
 #include "common.glsl"
 
-vec3 texel_at(GpuObject o, vec2 uv) {
-  const int s = texel_index(uv.x, int(o.texture_width));
-  const int t = texel_index(uv.y, int(o.texture_height));
-  const uint c = texels[o.texel_offset + uint(t) * o.texture_width + uint(s)];
+// The mode is a specialization constant, one pipeline per mode: llvmpipe runs both sides of a
+// branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
+layout(constant_id = 0) const uint MODE = 1u;
+
+// Point-sampled texel of object o (cpu/shading.h's sample_texture); white without a texture.
+vec3 texel_at(uint o, vec2 uv) {
+  const uint width = objects[o].texture_width, height = objects[o].texture_height;
+  if (width == 0u) return vec3(1.0);
+  const int s = texel_index(uv.x, int(width));
+  const int t = texel_index(uv.y, int(height));
+  const uint c = texels[objects[o].texel_offset + uint(t) * width + uint(s)];
   return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
+}
+
+vec2 uv_at(uint t, vec3 w) {
+  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
+  return vec2(interpolate(vertices[v0].uv[0], vertices[v1].uv[0], vertices[v2].uv[0], w),
+              interpolate(vertices[v0].uv[1], vertices[v1].uv[1], vertices[v2].uv[1], w));
+}
+
+vec3 gouraud_at(uint t, vec3 w) {
+  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
+  return interpolate3(vec3_of(vertices[v0].colour), vec3_of(vertices[v1].colour), vec3_of(vertices[v2].colour), w);
 }
 
 void main() {
   const uint p = linear_id();
   if (p >= params.width * params.height) return;
-  if (params.mode == 0u) {  // wireframe
+  if (MODE == 0u) {  // wireframe
     const uint id = id_out[p];
     colour_out[p] = id == ID_NONE ? params.background : objects[object_of_triangle(wire_last[p])].wire_colour;
     depth_out[p] = 1.0;
@@ -38,26 +56,16 @@ void main() {
   const int64_t e2 = edge_function(v[0], v[1], c);
   const vec3 w = barycentric(e0, e1, e2, triangles[t].area2);
   const float z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
-  const GpuObject o = objects[triangles[t].object];
-  const GpuVertex a0 = vertices[triangles[t].v[0]];
-  const GpuVertex a1 = vertices[triangles[t].v[1]];
-  const GpuVertex a2 = vertices[triangles[t].v[2]];
-  const vec3 faceted = vec3_of(triangles[t].faceted);
-  vec3 texel = vec3(1.0);
-  if (params.mode >= 4u && o.texture_width != 0u)
-    texel = texel_at(o, vec2(interpolate(a0.uv[0], a1.uv[0], a2.uv[0], w),
-                             interpolate(a0.uv[1], a1.uv[1], a2.uv[1], w)));
-  vec3 gouraud = vec3(0.0);
-  if (params.mode == 3u || params.mode >= 6u)
-    gouraud = interpolate3(vec3_of(a0.colour), vec3_of(a1.colour), vec3_of(a2.colour), w);
+  // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
+  const uint o = triangles[t].object;
   vec3 colour = vec3(1.0);
-  switch (params.mode) {
-    case 1u: colour = vec3(z); break;                             // depth
-    case 2u: colour = faceted; break;                             // faceted
-    case 3u: colour = gouraud; break;                             // smooth
-    case 4u: colour = texel; break;                               // texture
-    case 5u: colour = modulate(texel, faceted); break;            // texture-faceted
-    case 6u: case 7u: colour = modulate(texel, gouraud); break;   // texture-smooth, multi-object
+  switch (MODE) {
+    case 1u: colour = vec3(z); break;                                                 // depth
+    case 2u: colour = vec3_of(triangles[t].faceted); break;                           // faceted
+    case 3u: colour = gouraud_at(t, w); break;                                        // smooth
+    case 4u: colour = texel_at(o, uv_at(t, w)); break;                                // texture
+    case 5u: colour = modulate(texel_at(o, uv_at(t, w)), vec3_of(triangles[t].faceted)); break;
+    case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w)), gouraud_at(t, w)); break;
   }
   colour_out[p] = pack_rgb(colour);
   depth_out[p] = z;
