@@ -9,7 +9,7 @@ set(RASTER_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 set(RASTER_SHADER_HEADERS ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/gpu_shared.h
     ${RASTER_SHADER_DIR}/common.glsl)
 set(RASTER_SPIRV_FILES)
-foreach(stage vertex triangle_setup binning raster wireframe resolve)
+foreach(stage vertex_stage triangle_setup binning rasterizer wireframe shading)
   set(spv ${RASTER_SPIRV_DIR}/${stage}.spv)
   add_custom_command(
     OUTPUT ${spv}

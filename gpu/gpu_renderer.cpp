@@ -19,8 +19,8 @@ namespace {
 
 // The compute pipelines, in the order they run (wireframe replaces binning and raster).
 enum Stage { VERTEX, SETUP, BINNING, RASTER, WIREFRAME, RESOLVE, STAGE_COUNT };
-constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex", "triangle_setup", "binning",
-                                                               "raster", "wireframe", "resolve"};
+constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex_stage", "triangle_setup", "binning",
+                                                               "rasterizer", "wireframe", "shading"};
 
 // Timestamps: 0 start, 1 after vertex, 2 after setup, 3 after binning (first submission);
 // 4 start, 5 after raster (or wireframe), 6 after resolve (second submission).

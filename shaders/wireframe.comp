@@ -3,7 +3,7 @@
 // Wireframe (cpu/wireframe.h, cpu/renderer.cpp draw_outline): one thread per edge of a kept
 // triangle walks the same integer Bresenham line. Where outlines cross, the id buffer keeps the
 // smallest global index (atomicMin); the colour is the CPU's last writer, the largest index
-// (atomicMax into wire_last), resolved to its object's colour in resolve.comp. No depth test.
+// (atomicMax into wire_last), resolved to its object's colour in shading.comp. No depth test.
 #include "common.glsl"
 
 void plot(int x, int y, uint t) {
