@@ -269,6 +269,13 @@ class Pipelines {
     if (rows > max_rows) throw DeviceError("dispatch of " + std::to_string(n) + " invocations exceeds the device's workgroup count limit");
     vkCmdDispatch(cmd, std::uint32_t(rows == 1 ? groups : DISPATCH_ROW_GROUPS), std::uint32_t(rows), 1);
   }
+  // One invocation per pixel: rows of ceil(width / LOCAL_SIZE) workgroups, one row per pixel row.
+  void dispatch_pixels(VkPipeline pipeline, const GpuParams& params) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
+    vkCmdDispatch(cmd, (params.width + LOCAL_SIZE - 1) / LOCAL_SIZE, params.height, 1);  // height <= 16384
+  }
   // Stage times in ms from the timestamps, or empty when the queue has none.
   std::vector<std::pair<std::string, double>> stage_ms(bool wireframe) {
     if (!queries) return {};
@@ -509,7 +516,7 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   else p.dispatch(RASTER, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch(p.resolve(mode), params, pixels);
+  p.dispatch_pixels(p.resolve(mode), params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

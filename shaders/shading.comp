@@ -32,8 +32,10 @@ vec3 gouraud_at(uint t, vec3 w) {
 }
 
 void main() {
-  const uint p = linear_id();
-  if (p >= params.width * params.height) return;
+  // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
+  const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
+  if (x >= int(params.width)) return;
+  const uint p = uint(y) * params.width + uint(x);
   if (MODE == 0u) {  // wireframe
     const uint id = id_out[p];
     colour_out[p] = id == ID_NONE ? params.background : objects[object_of_triangle(wire_last[p])].wire_colour;
@@ -47,7 +49,6 @@ void main() {
     id_out[p] = ID_NONE;
     return;
   }
-  const int x = int(p % params.width), y = int(p / params.width);
   const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
   i64vec2 v[3];
   for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
