@@ -1,4 +1,4 @@
-// ms per frame of every mode on the ogre at 1600x900: the gpu backend (Vulkan compute, one
+// ms per frame of every mode on the ogre (and the cube) at 1600x900: the gpu backend (Vulkan compute, one
 // device reused frame after frame) beside the cpu reference, in the same run. Wall-clock time
 // (the device's work runs on other threads on lavapipe). The gpu rows also report the device
 // time per stage from the timestamp queries (ms per frame, averaged).
@@ -21,13 +21,24 @@ std::string shared_asset_dir() {
   return RASTER_SHARED_ASSET_DIR;
 }
 
+ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture) {
+  ro::Scene s = ro::default_scene();  // 1600x900, the seed camera and light
+  s.objects[0].mesh = mesh;
+  s.objects[0].texture = texture;
+  return ro::load_scene(s);
+}
+
+// 40k triangles of a few pixels each: the small-triangle path.
 const ro::LoadedScene& ogre() {
-  static const ro::LoadedScene scene = [] {
-    ro::Scene s = ro::default_scene();  // 1600x900, the seed camera and light
-    s.objects[0].mesh = shared_asset_dir() + "/meshes/ogre.obj";
-    s.objects[0].texture = shared_asset_dir() + "/textures/ogre.png";
-    return ro::load_scene(s);
-  }();
+  static const ro::LoadedScene scene =
+      load_mesh(shared_asset_dir() + "/meshes/ogre.obj", shared_asset_dir() + "/textures/ogre.png");
+  return scene;
+}
+
+// 12 triangles covering hundreds of thousands of pixels each: the big-triangle (binning) path.
+const ro::LoadedScene& cube() {
+  static const ro::LoadedScene scene =
+      load_mesh(ro::asset_dir() + "/meshes/cube.obj", ro::asset_dir() + "/textures/checker.tex");
   return scene;
 }
 
@@ -36,15 +47,15 @@ ro::GpuRenderer& gpu() {
   return renderer;
 }
 
-void bench_cpu(benchmark::State& state, ro::Mode mode) {
-  for (auto _ : state) benchmark::DoNotOptimize(ro::render_cpu(ogre(), mode, 30.0f));
+void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {
+  for (auto _ : state) benchmark::DoNotOptimize(ro::render_cpu(*scene, mode, 30.0f));
 }
 
-void bench_gpu(benchmark::State& state, ro::Mode mode) {
+void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {
   std::map<std::string, double> stage_sum;
-  gpu().render(ogre(), mode, 30.0f);  // warm-up: buffers sized, shaders compiled by the driver
+  gpu().render(*scene, mode, 30.0f);  // warm-up: llvmpipe JIT-compiles at first dispatch; buffers get sized
   for (auto _ : state) {
-    ro::RenderResult r = gpu().render(ogre(), mode, 30.0f);
+    ro::RenderResult r = gpu().render(*scene, mode, 30.0f);
     for (const auto& [stage, ms] : r.stats.stage_ms) stage_sum[stage] += ms;
     benchmark::DoNotOptimize(r);
   }
@@ -55,14 +66,18 @@ void bench_gpu(benchmark::State& state, ro::Mode mode) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int m = 0; m < ro::MODE_COUNT; ++m) {
-    const ro::Mode mode = static_cast<ro::Mode>(m);
-    const std::string name(ro::mode_name(mode));
-    benchmark::RegisterBenchmark(("ogre_1600x900/cpu/" + name).c_str(), bench_cpu, mode)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
-    benchmark::RegisterBenchmark(("ogre_1600x900/gpu/" + name).c_str(), bench_gpu, mode)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
-  }
+  const std::pair<const char*, const ro::LoadedScene* (*)()> scenes[] = {{"ogre", [] { return &ogre(); }},
+                                                                         {"cube", [] { return &cube(); }}};
+  for (const auto& [scene_name, scene] : scenes)
+    for (int m = 0; m < ro::MODE_COUNT; ++m) {
+      const ro::Mode mode = static_cast<ro::Mode>(m);
+      const std::string prefix = std::string(scene_name) + "_1600x900/", mode_part = "/" + std::string(ro::mode_name(mode));
+      const ro::LoadedScene* loaded = scene();
+      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
