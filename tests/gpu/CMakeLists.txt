@@ -13,3 +13,17 @@ gtest_discover_tests(raster_gpu_tests
   TEST_PREFIX "gpu."
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
+
+# The command line: `raster devices` lists at least one usable device; a render with no Vulkan
+# driver at all (an ICD list pointing nowhere) fails cleanly with exit status 2 and a message;
+# a gpu render under validation writes gpu_stage_ms into --stats-json.
+add_test(NAME gpu.cli.devices_lists_a_device COMMAND raster devices)
+set_tests_properties(gpu.cli.devices_lists_a_device PROPERTIES PASS_REGULAR_EXPRESSION "^0: ")
+add_test(NAME gpu.cli.no_driver_exits_2
+  COMMAND sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" render --backend gpu --mode depth --size 32x32 --out \"$1\"; test $? -eq 2"
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/no_driver.png)
+add_test(NAME gpu.cli.stats_json_has_stage_times
+  COMMAND sh -c "\"$0\" render --backend gpu --mode texture-smooth --size 96x54 --out \"$1.png\" --stats-json \"$1.json\" && grep -q gpu_stage_ms \"$1.json\" && grep -q '\"backend\": \"gpu\"' \"$1.json\""
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/stats_check)
+set_tests_properties(gpu.cli.devices_lists_a_device gpu.cli.no_driver_exits_2 gpu.cli.stats_json_has_stage_times
+  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" LABELS gpu)
