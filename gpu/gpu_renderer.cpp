@@ -283,7 +283,9 @@ class Pipelines {
     VK_CHECK(vkGetQueryPoolResults(c_.device(), queries, 0, TIMESTAMPS, sizeof t, t.data(), sizeof(std::uint64_t),
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     const double ms = double(c_.properties().limits.timestampPeriod) * 1e-6;
-    auto d = [&](int a, int b) { return double(t[b] - t[a]) * ms; };
+    const std::uint32_t bits = c_.timestamp_valid_bits();
+    const std::uint64_t mask = bits >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << bits) - 1;
+    auto d = [&](int a, int b) { return double((t[b] - t[a]) & mask) * ms; };  // modulo the valid bits
     if (wireframe) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"wireframe", d(4, 5)}, {"resolve", d(5, 6)}};
     return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"binning", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
   }
