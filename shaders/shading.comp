@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Resolve and shade (cpu/shading.h): per pixel, decode the depth test's winner, recompute its
 // edge functions directly at the pixel centre (equal to the rasterizer's stepped values, being
-// exact integers), and shade with the shared equations; write colour, depth and id.
+// exact integers) where the mode needs barycentrics, and shade with the shared equations;
+// write colour, depth and id.
 // Wireframe: colour of the last (largest-index) outline drawn, id from the atomicMin, depth 1.
 #include "common.glsl"
 
@@ -42,21 +43,30 @@ void main() {
     depth_out[p] = 1.0;
     return;
   }
-  const uint t = uint(depth_keys[p] & uint64_t(0xffffffffu));
+  const uint64_t key = depth_keys[p];
+  const uint t = uint(key & uint64_t(0xffffffffu));
   if (t == ID_NONE) {
     colour_out[p] = params.background;
     depth_out[p] = 1.0;
     id_out[p] = ID_NONE;
     return;
   }
-  const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
-  i64vec2 v[3];
-  for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-  const int64_t e0 = edge_function(v[1], v[2], c);
-  const int64_t e1 = edge_function(v[2], v[0], c);
-  const int64_t e2 = edge_function(v[0], v[1], c);
-  const vec3 w = barycentric(e0, e1, e2, triangles[t].area2);
-  const float z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
+  // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
+  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign.
+  // The barycentrics are recomputed when shading needs them (smooth and texture modes).
+  const uint z_bits = uint(key >> 32);
+  float z = uintBitsToFloat(z_bits);
+  vec3 w = vec3(0.0);
+  if (MODE >= 3u || z_bits == 0u) {
+    const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
+    i64vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
+    const int64_t e0 = edge_function(v[1], v[2], c);
+    const int64_t e1 = edge_function(v[2], v[0], c);
+    const int64_t e2 = edge_function(v[0], v[1], c);
+    w = barycentric(e0, e1, e2, triangles[t].area2);
+    z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
+  }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
   const uint o = triangles[t].object;
   vec3 colour = vec3(1.0);
