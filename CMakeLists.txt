@@ -32,9 +32,9 @@ set(RASTER_SHARED_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets")
 
 add_subdirectory(scene)
 add_subdirectory(cpu)
-add_subdirectory(gpu)
 add_subdirectory(app)
 add_subdirectory(assets)
+add_subdirectory(gpu)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -4,16 +4,16 @@
 
 #include <iostream>
 
+#include "devices_command.h"
 #include "errors.h"
 #include "render_command.h"
-#include "devices_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"raster-oracle: a CPU reference and a Vulkan compute rasterizer that cross-check each other"};
   app.require_subcommand(1);
   int exit_status = 0;
-  ro::add_render_command(app, exit_status);
   ro::add_devices_command(app, exit_status);
+  ro::add_render_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

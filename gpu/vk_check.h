@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "errors.h"
+
 namespace ro::gpu {
 
-struct DeviceError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using ro::DeviceError;  // scene/errors.h: exit status 2
 
 const char* vk_result_name(VkResult r);
 

@@ -10,6 +10,11 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// No usable device for a backend (no Vulkan device, a missing feature). Also exit status 2.
+struct DeviceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 [[noreturn]] inline void input_error(const std::string& where, const std::string& problem) {
   throw InputError(where + ": " + problem);
 }

@@ -25,6 +25,7 @@ layout(std430, set = 0, binding = 11) buffer DepthOut { float depth_out[]; };
 layout(std430, set = 0, binding = 12) buffer IdOut { uint id_out[]; };
 layout(std430, set = 0, binding = 13) readonly buffer Texels { uint texels[]; };
 layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
+layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
 uint linear_id() {

@@ -44,7 +44,8 @@ RO_CONST uint BINDING_DEPTH = 11u;        // float[pixels]
 RO_CONST uint BINDING_ID = 12u;           // uint[pixels]
 RO_CONST uint BINDING_TEXELS = 13u;       // uint[all textures' texels], RGB8 packed, R low
 RO_CONST uint BINDING_WIRE_LAST = 14u;    // uint[pixels]: largest global index plotted (wireframe)
-RO_CONST uint BINDING_COUNT = 15u;
+RO_CONST uint BINDING_TEXEL = 15u;        // uint[pixels]: the winner's texel T*width + S, or ID_NONE
+RO_CONST uint BINDING_COUNT = 16u;
 
 // Device counters (BINDING_COUNTERS). WORK_ITEMS counts every item the binning stage wanted to
 // write, also those beyond the buffer's capacity, so the host can grow the buffer and re-run.

@@ -11,13 +11,15 @@
 // branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
 layout(constant_id = 0) const uint MODE = 1u;
 
-// Point-sampled texel of object o (cpu/shading.h's sample_texture); white without a texture.
-vec3 texel_at(uint o, vec2 uv) {
+// Point-sampled texel of object o (cpu/shading.h's texel_at, texel_colour); white without a
+// texture. `index` gets the texel's T*width + S, or stays ID_NONE.
+vec3 texel_at(uint o, vec2 uv, inout uint index) {
   const uint width = objects[o].texture_width, height = objects[o].texture_height;
   if (width == 0u) return vec3(1.0);
   const int s = texel_index(uv.x, int(width));
   const int t = texel_index(uv.y, int(height));
-  const uint c = texels[objects[o].texel_offset + uint(t) * width + uint(s)];
+  index = uint(t) * width + uint(s);
+  const uint c = texels[objects[o].texel_offset + index];
   return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
 }
 
@@ -41,6 +43,7 @@ void main() {
     const uint id = id_out[p];
     colour_out[p] = id == ID_NONE ? params.background : objects[object_of_triangle(wire_last[p])].wire_colour;
     depth_out[p] = 1.0;
+    texel_out[p] = ID_NONE;
     return;
   }
   const uint64_t key = depth_keys[p];
@@ -49,6 +52,7 @@ void main() {
     colour_out[p] = params.background;
     depth_out[p] = 1.0;
     id_out[p] = ID_NONE;
+    texel_out[p] = ID_NONE;
     return;
   }
   // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
@@ -70,15 +74,17 @@ void main() {
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
   const uint o = triangles[t].object;
   vec3 colour = vec3(1.0);
+  uint texel = ID_NONE;
   switch (MODE) {
     case 1u: colour = vec3(z); break;                                                 // depth
     case 2u: colour = vec3_of(triangles[t].faceted); break;                           // faceted
     case 3u: colour = gouraud_at(t, w); break;                                        // smooth
-    case 4u: colour = texel_at(o, uv_at(t, w)); break;                                // texture
-    case 5u: colour = modulate(texel_at(o, uv_at(t, w)), vec3_of(triangles[t].faceted)); break;
-    case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w)), gouraud_at(t, w)); break;
+    case 4u: colour = texel_at(o, uv_at(t, w), texel); break;                                // texture
+    case 5u: colour = modulate(texel_at(o, uv_at(t, w), texel), vec3_of(triangles[t].faceted)); break;
+    case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w), texel), gouraud_at(t, w)); break;
   }
   colour_out[p] = pack_rgb(colour);
   depth_out[p] = z;
   id_out[p] = t;
+  texel_out[p] = texel;
 }

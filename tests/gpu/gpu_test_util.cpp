@@ -22,6 +22,15 @@ GpuRenderer& gpu_renderer() {
   return *renderer;
 }
 
+namespace {
+// Framebuffer::texel (the winner's sampled texel), where this checkout's Framebuffer has it.
+template <class F>
+bool texel_differs(const F& c, const F& g, size_t i) {
+  if constexpr (requires { c.texel; }) return c.texel[i] != g.texel[i];
+  return false;
+}
+}  // namespace
+
 Agreement compare(const RenderResult& cpu, const RenderResult& gpu) {
   Agreement a;
   const Framebuffer &c = cpu.framebuffer, &g = gpu.framebuffer;
@@ -40,6 +49,7 @@ Agreement compare(const RenderResult& cpu, const RenderResult& gpu) {
       const bool depth = std::memcmp(&c.depth[i], &g.depth[i], sizeof(float)) != 0;
       const bool colour = c.colour[i] != g.colour[i];
       a.id_differ += id, a.depth_differ += depth, a.colour_differ += colour;
+      a.texel_differ += texel_differs(c, g, i);
       if ((id || depth || colour) && a.where.empty())
         a.where = "first difference at (" + std::to_string(x) + "," + std::to_string(y) + "): id " +
                   std::to_string(c.id[i]) + " vs " + std::to_string(g.id[i]) + ", depth " + std::to_string(c.depth[i]) +
@@ -63,6 +73,7 @@ void expect_agreement(const LoadedScene& scene, Mode mode, float angle_deg, size
   EXPECT_EQ(a.id_differ, 0u) << what;
   EXPECT_EQ(a.depth_differ, 0u) << what;
   EXPECT_LE(a.colour_differ, max_colour_differ) << what;
+  EXPECT_EQ(a.texel_differ, 0u) << what;
   EXPECT_EQ(cpu.objects.size(), gpu.objects.size());
   EXPECT_EQ(gpu.stats.model, cpu.stats.model);
   EXPECT_EQ(gpu.stats.backend, "gpu");
