@@ -1,2 +1,1 @@
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/bench_gpu.cmake)
