@@ -4,9 +4,16 @@
 
 namespace ro {
 
-RenderResult render_with_backend(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg) {
+RenderResult Backends::render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg) {
   if (backend == "cpu") return render_cpu(scene, mode, angle_deg);
-  if (backend == "gpu") throw DeviceError("the gpu backend is not built yet (use --backend cpu)");
+  if (backend == "gpu") {
+    if (!gpu_) {
+      GpuOptions options;
+      options.device = device_;
+      gpu_ = std::make_unique<GpuRenderer>(options);
+    }
+    return gpu_->render(scene, mode, angle_deg);
+  }
   input_error("--backend", "unknown backend '" + backend + "' (cpu or gpu)");
 }
 

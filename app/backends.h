@@ -1,12 +1,24 @@
-// The backends by name, so render and compare can pick one from the command line.
+// The backends by name, so render and compare can pick them from the command line. The GPU
+// device is opened on first use and kept for the rest of the run.
 #pragma once
+#include <memory>
 #include <string>
 
+#include "gpu_renderer.h"
 #include "renderer.h"
 
 namespace ro {
 
-// "cpu" or "gpu". Throws DeviceError when the backend cannot run here.
-RenderResult render_with_backend(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
+class Backends {
+ public:
+  explicit Backends(int device = -1) : device_(device) {}
+
+  // "cpu" or "gpu". Throws DeviceError when the backend cannot run here.
+  RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
+
+ private:
+  int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable
+  std::unique_ptr<GpuRenderer> gpu_;
+};
 
 }  // namespace ro

@@ -31,6 +31,7 @@ struct CompareOptions {
   std::string out = "compare-report";
   std::vector<std::string> thresholds;  // CLASS=LIMIT
   bool strict = false;
+  int device = -1;
 };
 
 std::string format(const char* f, double a, double b = 0.0) {
@@ -128,6 +129,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
 }
 
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
+  Backends backends(o.device);
   const size_t comma = o.backends.find(',');
   if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
@@ -143,8 +145,8 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
       LoadedScene frame_scene = *loaded[key];
       frame_scene.scene = scene;
       for (float angle : e.angles) {
-        const RenderResult ra = render_with_backend(run.reference_backend, frame_scene, mode, angle);
-        const RenderResult rb = render_with_backend(run.test_backend, frame_scene, mode, angle);
+        const RenderResult ra = backends.render(run.reference_backend, frame_scene, mode, angle);
+        const RenderResult rb = backends.render(run.test_backend, frame_scene, mode, angle);
         const FrameData a = frame_from_render(ra), b = frame_from_render(rb);
         CaseReport c;
         c.scene = e.name, c.mode = std::string(mode_name(mode)), c.angle_deg = angle;
@@ -198,6 +200,7 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--backends", o->backends, "REFERENCE,TEST")->capture_default_str();
   c->add_option("--out", o->out, "report folder")->capture_default_str();
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
+  c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
   c->add_flag("--strict", o->strict, "fail on any differing pixel");
   c->callback([o, &exit_status] { exit_status = run_compare(*o); });
 }

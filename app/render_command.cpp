@@ -22,16 +22,17 @@ struct RenderOptions {
   std::string mode = "all";
   SceneChoice scene;
   float angle_deg = 0.0f;
+  int device = -1;  // gpu: physical device index (-1: RASTER_DEVICE, else the first suitable)
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
 };
 
 using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
 
 // Renders one mode and adds its files to `files`; returns the summary line.
-std::string render_one(Mode mode, const RenderOptions& o, const std::string& png_path, bool single,
-                       OutputFiles& files) {
+std::string render_one(Backends& backends, Mode mode, const RenderOptions& o, const std::string& png_path,
+                       bool single, OutputFiles& files) {
   const LoadedScene loaded = load_chosen_scene(choose_scene(mode, o.scene), o.scene);
-  RenderResult r = render_with_backend(o.backend, loaded, mode, o.angle_deg);
+  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
   if (r.stats.rejected_guard_band)
     std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
   const Framebuffer& fb = r.framebuffer;
@@ -47,6 +48,7 @@ std::string render_one(Mode mode, const RenderOptions& o, const std::string& png
 
 int run_render(const RenderOptions& o) {
   if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
+  Backends backends(o.device);  // one device for every mode of the run
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
       input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out and --stats-json need one --mode");
@@ -56,7 +58,7 @@ int run_render(const RenderOptions& o) {
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = static_cast<Mode>(m);
       const auto png = std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png");
-      lines.push_back(render_one(mode, o, png.string(), false, files));
+      lines.push_back(render_one(backends, mode, o, png.string(), false, files));
     }
     std::filesystem::create_directories(o.out_dir);
     write_files_atomically(files);
@@ -71,7 +73,7 @@ int run_render(const RenderOptions& o) {
     input_error("--mode", "unknown mode '" + o.mode + "' (one of:" + names + ", or all)");
   }
   OutputFiles files;
-  const std::string line = render_one(*mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
+  const std::string line = render_one(backends, *mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
   write_files_atomically(files);
   std::cout << line << "\n";
   return 0;
@@ -83,6 +85,7 @@ void add_render_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (and depth, id, stats)");
   render->add_option("--backend", o->backend, "cpu or gpu")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
+  render->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices` (default: RASTER_DEVICE, else the first suitable)");
   render->add_option("--mode", o->mode, "wireframe, depth, faceted, smooth, texture, texture-faceted, "
                                          "texture-smooth, multi-object, or all")->capture_default_str();
   render->add_option("--scene", o->scene.scene, "scene file (JSON); default: the built-in default scene");

@@ -1,0 +1,90 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Resolve and shade (cpu/shading.h): per pixel, decode the depth test's winner, recompute its
+// edge functions directly at the pixel centre (equal to the rasterizer's stepped values, being
+// exact integers) where the mode needs barycentrics, and shade with the shared equations;
+// write colour, depth and id.
+// Wireframe: colour of the last (largest-index) outline drawn, id from the atomicMin, depth 1.
+#include "common.glsl"
+
+// The mode is a specialization constant, one pipeline per mode: llvmpipe runs both sides of a
+// branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
+layout(constant_id = 0) const uint MODE = 1u;
+
+// Point-sampled texel of object o (cpu/shading.h's texel_at, texel_colour); white without a
+// texture. `index` gets the texel's T*width + S, or stays ID_NONE.
+vec3 texel_at(uint o, vec2 uv, inout uint index) {
+  const uint width = objects[o].texture_width, height = objects[o].texture_height;
+  if (width == 0u) return vec3(1.0);
+  const int s = texel_index(uv.x, int(width));
+  const int t = texel_index(uv.y, int(height));
+  index = uint(t) * width + uint(s);
+  const uint c = texels[objects[o].texel_offset + index];
+  return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
+}
+
+vec2 uv_at(uint t, vec3 w) {
+  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
+  return vec2(interpolate(vertices[v0].uv[0], vertices[v1].uv[0], vertices[v2].uv[0], w),
+              interpolate(vertices[v0].uv[1], vertices[v1].uv[1], vertices[v2].uv[1], w));
+}
+
+vec3 gouraud_at(uint t, vec3 w) {
+  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
+  return interpolate3(vec3_of(vertices[v0].colour), vec3_of(vertices[v1].colour), vec3_of(vertices[v2].colour), w);
+}
+
+void main() {
+  // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
+  const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
+  if (x >= int(params.width)) return;
+  const uint p = uint(y) * params.width + uint(x);
+  if (MODE == 0u) {  // wireframe
+    const uint id = id_out[p];
+    colour_out[p] = id == ID_NONE ? params.background : objects[object_of_triangle(wire_last[p])].wire_colour;
+    depth_out[p] = 1.0;
+    texel_out[p] = ID_NONE;
+    return;
+  }
+  const uint64_t key = depth_keys[p];
+  const uint t = uint(key & uint64_t(0xffffffffu));
+  if (t == ID_NONE) {
+    colour_out[p] = params.background;
+    depth_out[p] = 1.0;
+    id_out[p] = ID_NONE;
+    texel_out[p] = ID_NONE;
+    return;
+  }
+  // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
+  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign.
+  // The barycentrics are recomputed when shading needs them (smooth and texture modes).
+  const uint z_bits = uint(key >> 32);
+  float z = uintBitsToFloat(z_bits);
+  vec3 w = vec3(0.0);
+  if (MODE >= 3u || z_bits == 0u) {
+    const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
+    i64vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
+    const int64_t e0 = edge_function(v[1], v[2], c);
+    const int64_t e1 = edge_function(v[2], v[0], c);
+    const int64_t e2 = edge_function(v[0], v[1], c);
+    w = barycentric(e0, e1, e2, triangles[t].area2);
+    z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
+  }
+  // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
+  const uint o = triangles[t].object;
+  vec3 colour = vec3(1.0);
+  uint texel = ID_NONE;
+  switch (MODE) {
+    case 1u: colour = vec3(z); break;                                                 // depth
+    case 2u: colour = vec3_of(triangles[t].faceted); break;                           // faceted
+    case 3u: colour = gouraud_at(t, w); break;                                        // smooth
+    case 4u: colour = texel_at(o, uv_at(t, w), texel); break;                                // texture
+    case 5u: colour = modulate(texel_at(o, uv_at(t, w), texel), vec3_of(triangles[t].faceted)); break;
+    case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w), texel), gouraud_at(t, w)); break;
+  }
+  colour_out[p] = pack_rgb(colour);
+  depth_out[p] = z;
+  id_out[p] = t;
+  texel_out[p] = texel;
+}
