@@ -25,3 +25,12 @@ foreach(name IN LISTS RASTER_TESTS)
   add_dependencies(${name} raster raster_make_assets)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# CI's cross-check: raster compare, the CPU reference against the GPU backend on the device
+# (lavapipe), over the bundled scene set in all 8 modes, validation layers on. It fails on any
+# coverage or visibility disagreement (and on the other classes' default limits); the HTML
+# report is kept as a folder of files in the build tree.
+add_test(NAME compare.ci_scene_set
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json
+          --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
+set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
