@@ -346,13 +346,6 @@ struct FrameInputs {
   std::vector<std::uint32_t> indices, texels;
 };
 
-// The winner's texel per pixel, into Framebuffer::texel where the framebuffer has one (the
-// compare tool's texel class); a framebuffer without it has nothing to fill.
-template <class F>
-void copy_texels(F& fb, const std::uint32_t* texels, std::uint64_t pixels) {
-  if constexpr (requires { fb.texel; }) std::memcpy(fb.texel.data(), texels, pixels * 4);
-}
-
 void copy4(float out[4], glm::vec3 v) { out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = 0.0f; }
 
 FrameInputs flatten(const LoadedScene& loaded, float angle_deg, RenderResult& r) {
@@ -535,7 +528,7 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
   std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
   std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
-  copy_texels(fb, b.view<std::uint32_t>(BINDING_TEXEL), pixels);
+  std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);  // for compare's texel class
   s.stage_ms = p.stage_ms(wireframe);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (context_->validation_messages() > 0)

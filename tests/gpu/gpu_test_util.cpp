@@ -22,15 +22,6 @@ GpuRenderer& gpu_renderer() {
   return *renderer;
 }
 
-namespace {
-// Framebuffer::texel (the winner's sampled texel), where this checkout's Framebuffer has it.
-template <class F>
-bool texel_differs(const F& c, const F& g, size_t i) {
-  if constexpr (requires { c.texel; }) return c.texel[i] != g.texel[i];
-  return false;
-}
-}  // namespace
-
 Agreement compare(const RenderResult& cpu, const RenderResult& gpu) {
   Agreement a;
   const Framebuffer &c = cpu.framebuffer, &g = gpu.framebuffer;
@@ -49,7 +40,7 @@ Agreement compare(const RenderResult& cpu, const RenderResult& gpu) {
       const bool depth = std::memcmp(&c.depth[i], &g.depth[i], sizeof(float)) != 0;
       const bool colour = c.colour[i] != g.colour[i];
       a.id_differ += id, a.depth_differ += depth, a.colour_differ += colour;
-      a.texel_differ += texel_differs(c, g, i);
+      a.texel_differ += (c.texel[i] != g.texel[i]);
       if ((id || depth || colour) && a.where.empty())
         a.where = "first difference at (" + std::to_string(x) + "," + std::to_string(y) + "): id " +
                   std::to_string(c.id[i]) + " vs " + std::to_string(g.id[i]) + ", depth " + std::to_string(c.depth[i]) +
