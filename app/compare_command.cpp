@@ -124,7 +124,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
   CaseReport c;
   c.name = c.scene = "pair";
   c.diff = compare_frames(a, b);
-  c.backends = {BackendFigures{o.files[0], 0, 0, 0.0}, BackendFigures{o.files[1], 0, 0, 0.0}};
+  c.backends = {BackendFigures{o.files[0], 0, 0, 0.0, false}, BackendFigures{o.files[1], 0, 0, 0.0, false}};
   finish_case(out, "pair", a, b, run.thresholds, c, run, 1);
 }
 

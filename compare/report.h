@@ -14,6 +14,7 @@ struct BackendFigures {
   std::string backend;
   std::size_t triangles = 0, culled = 0;
   double ms = 0.0;
+  bool rendered = true;  // false in image-pair mode: the files carry no counts or times
 };
 
 // A limit on one class: at most `pixels`, or at most `percent` of the frame's pixels.

@@ -174,7 +174,9 @@ std::string backend_table(const CaseReport& c) {
   for (int b = 0; b < 2; ++b) {
     const BackendFigures& f = c.backends[size_t(b)];
     h += "<tr>" + td(escape(f.backend.empty() ? roles[b] : f.backend) + " <span class=\"note\">" + roles[b] + "</span>") +
-         td(std::to_string(f.triangles)) + td(std::to_string(f.culled)) + td(format("%.2f", f.ms)) + "</tr>\n";
+         (f.rendered ? td(std::to_string(f.triangles)) + td(std::to_string(f.culled)) + td(format("%.2f", f.ms))
+                     : td("&mdash;") + td("&mdash;") + td("&mdash;")) +
+         "</tr>\n";
   }
   h += "</table>\n<div class=\"note\">depth: " + std::to_string(c.diff.depth_differing) +
        " pixels differ, max |&Delta;z| " + number(c.diff.depth_max_abs) + "</div>\n";

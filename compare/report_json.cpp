@@ -48,7 +48,8 @@ json case_json(const CaseReport& c) {
   for (const DiffExample& e : c.diff.examples) examples.push_back(example_json(e));
   json backends = json::array();
   for (const BackendFigures& b : c.backends)
-    backends.push_back({{"backend", b.backend}, {"triangles", b.triangles}, {"culled", b.culled}, {"ms", b.ms}});
+    backends.push_back(b.rendered ? json{{"backend", b.backend}, {"triangles", b.triangles}, {"culled", b.culled}, {"ms", b.ms}}
+                                  : json{{"backend", b.backend}, {"triangles", nullptr}, {"culled", nullptr}, {"ms", nullptr}});
   return {{"name", c.name},
           {"scene", c.scene},
           {"mode", c.mode},
