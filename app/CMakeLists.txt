@@ -1,9 +1,17 @@
+find_package(glfw3 3.3 REQUIRED)
 add_executable(raster
   main.cpp
   render_command.cpp
   compare_command.cpp
-  scene_choice.cpp
   backends.cpp
   devices_command.cpp
-  frame_outputs.cpp)
-target_link_libraries(raster PRIVATE raster_cpu raster_gpu raster_compare CLI11::CLI11 nlohmann_json::nlohmann_json)
+  frame_outputs.cpp
+  view_command.cpp
+  view_window.cpp
+  view_frame.cpp)
+target_link_libraries(raster PRIVATE raster_cpu raster_gpu raster_compare raster_view_logic CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
+
+# The window's pure logic (keys, title, animation, scene choice), also linked by its unit tests.
+add_library(raster_view_logic STATIC viewer_state.cpp view_animation.cpp view_scenes.cpp scene_choice.cpp)
+target_include_directories(raster_view_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raster_view_logic PUBLIC raster_cpu raster_compare)

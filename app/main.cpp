@@ -8,6 +8,7 @@
 #include "errors.h"
 #include "compare_command.h"
 #include "render_command.h"
+#include "view_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"raster-oracle: a CPU reference and a Vulkan compute rasterizer that cross-check each other"};
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   ro::add_devices_command(app, exit_status);
   ro::add_render_command(app, exit_status);
   ro::add_compare_command(app, exit_status);
+  ro::add_view_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

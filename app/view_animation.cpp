@@ -1,0 +1,28 @@
+#include "view_animation.h"
+
+#include <cmath>
+
+namespace ro {
+
+void AnimationClock::advance(double dt_s, const ViewerState& s) {
+  if (!(dt_s > 0.0)) return;  // a clock step backwards (or NaN) changes nothing
+  if (s.rotating) spin_s += dt_s;
+  if (s.light_rotating) light_s += dt_s;
+}
+
+LoadedScene animated_scene(const LoadedScene& base, const ViewerState& s, const AnimationClock& c, int width, int height) {
+  LoadedScene out = base;
+  out.scene.width = width, out.scene.height = height;
+  for (LoadedObject& o : out.objects) {
+    // fmod keeps the angle small, so float precision does not decay over a long session.
+    o.desc.angle_deg = float(std::fmod(double(o.desc.angle_deg) + c.spin_s * double(o.desc.rotation_speed_deg_s), 360.0));
+    if (o.id == 0) o.desc.rotation_axis = axis_vector(s.axis);
+  }
+  const double theta = std::fmod(c.light_s * double(LIGHT_SPEED_DEG_S), 360.0) * (M_PI / 180.0);
+  const glm::vec3 p = base.scene.light.position;
+  const float cs = float(std::cos(theta)), sn = float(std::sin(theta));
+  out.scene.light.position = {p.x * cs + p.z * sn, p.y, -p.x * sn + p.z * cs};
+  return out;
+}
+
+}  // namespace ro

@@ -1,0 +1,180 @@
+// `raster view`: an animated window onto either backend (docs/view.md). The loop: handle keys,
+// advance the clock by wall time, render the frame at the window's size, present it, then the
+// title, --print-state lines and saves.
+#include "view_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "backends.h"
+#include "errors.h"
+#include "gpu_context.h"
+#include "image_io.h"
+#include "presenter.h"
+#include "scene_choice.h"
+#include "view_animation.h"
+#include "view_frame.h"
+#include "view_scenes.h"
+#include "view_window.h"
+
+namespace ro {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ViewOptions {
+  std::string backend = "cpu";
+  std::string mode = "texture-smooth";
+  ViewSources sources;
+  std::string size = "1600x900";
+  int device = -1;
+  std::string save_dir = ".";
+  bool print_state = false, print_timing = false;
+  long frames = 0;             // 0: until Esc
+  double exit_after_s = 0.0;   // 0: until Esc
+};
+
+const char* const NO_WINDOW_HINT = "; `raster render` writes the same frames to PNG files without a window";
+
+// raster-view-001.png, -002, ... : the first name not taken in `dir`.
+std::string next_save_path(const std::string& dir) {
+  for (int i = 1;; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "raster-view-%03d.png", i);
+    const auto p = std::filesystem::path(dir) / name;
+    if (!std::filesystem::exists(p)) return p.string();
+  }
+}
+
+// Seconds and frames per --print-timing line, and their sums.
+struct Timing {
+  Clock::time_point start = Clock::now();
+  long frames = 0;
+  double render_ms = 0.0;
+  void add(double ms) { ++frames, render_ms += ms; }
+  void maybe_print(const ViewerState& s) {
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (seconds < 1.0) return;
+    std::printf("timing mode=%s backend=%s diff=%d frames=%ld render_ms=%.2f frame_ms=%.2f\n",
+                std::string(mode_name(s.mode)).c_str(), s.backend.c_str(), int(s.diff), frames,
+                frames ? render_ms / frames : 0.0, frames ? 1000.0 * seconds / frames : 0.0);
+    std::fflush(stdout);
+    *this = Timing{};
+  }
+};
+
+int run_view(const ViewOptions& o) {
+  ViewerState state;
+  const std::optional<Mode> mode = parse_mode(o.mode);
+  if (!mode) input_error("--mode", "unknown mode '" + o.mode + "'");
+  state.mode = *mode;
+  state.backend = o.backend;
+  int width = 0, height = 0;
+  parse_size("--size", o.size, width, height);
+  if (!std::filesystem::is_directory(o.save_dir)) input_error("--save-dir", "'" + o.save_dir + "' is not a folder");
+  ViewScenes scenes(o.sources);
+  scenes.get(state.mode, state.model);  // bad files are reported before a window opens
+
+  std::unique_ptr<ViewWindow> window;
+  std::unique_ptr<gpu::Presenter> presenter;
+  try {
+    window = std::make_unique<ViewWindow>(width, height, "raster view");
+    presenter = std::make_unique<gpu::Presenter>(window->vulkan_extensions(), window->surface_factory(), o.device,
+                                                 gpu::validation_requested());
+  } catch (const NoDisplay& e) {
+    std::cerr << "raster view: " << e.what() << " (is DISPLAY set?)" << NO_WINDOW_HINT << "\n";
+    return 2;
+  } catch (const DeviceError& e) {
+    std::cerr << "raster view: no Vulkan device can show the window: " << e.what() << NO_WINDOW_HINT << "\n";
+    return 2;
+  }
+  Backends backends(o.device);
+  AnimationClock clock;
+  Timing timing;
+  bool print_pending = true, backend_failed = false;
+  int saves_pending = 0;
+  long frames = 0;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last = start, last_title = start;
+
+  while (!window->close_requested()) {
+    window->poll();
+    bool quit = false;
+    for (ViewKey key : window->take_keys()) {
+      const KeyEffect e = apply_key(state, key);
+      quit |= e.quit;
+      saves_pending += e.save;
+      print_pending |= e.changed || e.save;
+    }
+    if (quit) break;
+    int fb_w = 0, fb_h = 0;
+    window->framebuffer_size(fb_w, fb_h);
+    if (fb_w <= 0 || fb_h <= 0) {  // minimised: nothing to draw
+      window->wait(0.1);
+      last = Clock::now();
+      continue;
+    }
+    const Clock::time_point now = Clock::now();
+    clock.advance(std::chrono::duration<double>(now - last).count(), state);
+    last = now;
+    const LoadedScene scene = animated_scene(scenes.get(state.mode, state.model), state, clock, fb_w, fb_h);
+    ViewFrame frame;
+    try {
+      frame = draw_view_frame(backends, scene, state);
+    } catch (const DeviceError& e) {
+      if (state.backend == "cpu" && !state.diff) throw;
+      std::cerr << "raster view: the gpu backend failed: " << e.what() << "; showing the cpu backend\n";
+      state.backend = "cpu", state.diff = false, backend_failed = true, print_pending = true;
+      continue;
+    }
+    if (!presenter->present(frame.rgba.data(), frame.width, frame.height, fb_w, fb_h)) continue;
+    ++frames;
+    timing.add(frame.facts.ms);
+    if (print_pending || now - last_title > std::chrono::milliseconds(250)) {
+      window->set_title(window_title(state, frame.facts));
+      last_title = now;
+    }
+    for (; saves_pending > 0; --saves_pending) {
+      const std::string path = next_save_path(o.save_dir);
+      write_files_atomically({{path, encode_png(frame.width, frame.height, frame.rgba)}});
+      std::cout << "saved " << path << " " << frame.width << "x" << frame.height << std::endl;
+    }
+    if (print_pending && o.print_state) std::cout << state_line(state, frame.facts) << std::endl;
+    print_pending = false;
+    if (o.print_timing) timing.maybe_print(state);
+    if (o.frames > 0 && frames >= o.frames) break;
+    if (o.exit_after_s > 0 && std::chrono::duration<double>(Clock::now() - start).count() >= o.exit_after_s) break;
+  }
+  if (const std::size_t n = presenter->validation_messages()) {
+    std::cerr << "raster view: " << n << " Vulkan validation message(s) from the presenter\n";
+    return 2;
+  }
+  if (backend_failed) return 2;
+  return 0;
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app, int& exit_status) {
+  auto o = std::make_shared<ViewOptions>();
+  CLI::App* view = app.add_subcommand("view", "Show either backend animated in a window (keys: W R X Y Z L M B D S Esc)");
+  view->add_option("--backend", o->backend, "cpu or gpu (B switches)")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
+  view->add_option("--mode", o->mode, "first mode (W cycles): wireframe, depth, faceted, smooth, texture, "
+                                      "texture-faceted, texture-smooth, multi-object")->capture_default_str();
+  view->add_option("--scene", o->sources.scene, "scene file (JSON); default: the built-in default scene");
+  view->add_option("--mesh", o->sources.mesh, "OBJ for the model (default: ../shared/assets/meshes/ogre.obj if present, else the scene's)");
+  view->add_option("--texture", o->sources.texture, "texture (.tex or PNG) for the model");
+  view->add_option("--size", o->size, "initial window size WIDTHxHEIGHT (frames follow the window's size)")->capture_default_str();
+  view->add_option("--device", o->device, "Vulkan device index from `raster devices` (presentation and gpu backend)");
+  view->add_option("--save-dir", o->save_dir, "folder for S (raster-view-NNN.png)")->capture_default_str();
+  view->add_flag("--print-state", o->print_state, "print a state line after the first frame, each key and each save (for scripts and tests)");
+  view->add_flag("--print-timing", o->print_timing, "print mean render and frame times once a second");
+  view->add_option("--frames", o->frames, "exit (status 0) after this many presented frames");
+  view->add_option("--exit-after-seconds", o->exit_after_s, "exit (status 0) after this many seconds");
+  view->callback([o, &exit_status] { exit_status = run_view(*o); });
+}
+
+}  // namespace ro

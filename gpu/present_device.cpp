@@ -1,0 +1,185 @@
+#include "present_device.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace ro::gpu {
+namespace {
+
+constexpr const char* VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation";
+
+bool has_layer(const char* name) {
+  std::uint32_t n = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
+  std::vector<VkLayerProperties> layers(n);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+bool has_device_extension(VkPhysicalDevice d, const char* name) {
+  std::uint32_t n = 0;
+  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, nullptr) != VK_SUCCESS) return false;
+  std::vector<VkExtensionProperties> extensions(n);
+  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, extensions.data()) != VK_SUCCESS) return false;
+  for (const auto& e : extensions)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
+// The first queue family that can copy (graphics and compute queues can) and present, or
+// UINT32_MAX with `why` set.
+std::uint32_t present_family(VkPhysicalDevice d, VkSurfaceKHR surface, std::string& why) {
+  if (!has_device_extension(d, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) {
+    why = "no VK_KHR_swapchain";
+    return UINT32_MAX;
+  }
+  std::uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, families.data());
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!(families[i].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT))) continue;
+    VkBool32 supported = VK_FALSE;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(d, i, surface, &supported));
+    if (supported) return i;
+  }
+  why = "no queue family can present to this window";
+  return UINT32_MAX;
+}
+
+int device_from_env() {
+  const char* env = std::getenv("RASTER_DEVICE");
+  if (!env || !*env) return -1;
+  char* end = nullptr;
+  const long v = std::strtol(env, &end, 10);
+  if (*end != '\0' || v < 0 || v > 1000000) throw DeviceError(std::string("RASTER_DEVICE='") + env + "' is not a device index (see `raster devices`)");
+  return int(v);
+}
+
+}  // namespace
+
+VKAPI_ATTR VkBool32 VKAPI_CALL PresentDevice::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                         VkDebugUtilsMessageTypeFlagsEXT,
+                                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+  std::cerr << "vulkan validation " << level << " (presenter): " << (data && data->pMessage ? data->pMessage : "") << "\n";
+  static_cast<PresentDevice*>(self)->messages_.fetch_add(1);
+  return VK_FALSE;
+}
+
+PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions, const SurfaceFactory& create_surface,
+                             int device_index, bool validation) {
+  VkApplicationInfo app{};
+  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  app.pApplicationName = "raster-oracle view";
+  app.apiVersion = VK_API_VERSION_1_1;
+  std::vector<const char*> layers, extensions;
+  for (const std::string& e : instance_extensions) extensions.push_back(e.c_str());
+  if (validation) {
+    if (!has_layer(VALIDATION_LAYER))
+      throw DeviceError("RASTER_VALIDATION=1 but the Vulkan layer " + std::string(VALIDATION_LAYER) +
+                        " is not installed (Debian: vulkan-validationlayers)");
+    layers.push_back(VALIDATION_LAYER);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkInstanceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = std::uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = std::uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw DeviceError(std::string("no Vulkan driver could be loaded (vkCreateInstance: ") + vk_result_name(r) + ")");
+  if (r == VK_ERROR_EXTENSION_NOT_PRESENT)
+    throw DeviceError("the Vulkan driver lacks the window-surface extensions (VK_KHR_surface and the X11 one)");
+  VK_CHECK(r);
+  try {
+    if (validation) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+      if (!create) throw DeviceError("VK_EXT_debug_utils is not available for the validation messenger");
+      VkDebugUtilsMessengerCreateInfoEXT m{};
+      m.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+      m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+      m.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+      m.pfnUserCallback = &PresentDevice::on_message;
+      m.pUserData = this;
+      VK_CHECK(create(instance_, &m, nullptr, &messenger_));
+    }
+    VK_CHECK(create_surface(instance_, &surface_));
+    choose_device(device_index);
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue{};
+    queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+    queue.queueFamilyIndex = family_;
+    queue.queueCount = 1;
+    queue.pQueuePriorities = &priority;
+    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    VkDeviceCreateInfo d{};
+    d.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+    d.queueCreateInfoCount = 1;
+    d.pQueueCreateInfos = &queue;
+    d.enabledExtensionCount = 1;
+    d.ppEnabledExtensionNames = &swapchain;
+    VK_CHECK(vkCreateDevice(physical_, &d, nullptr, &device_));
+    vkGetDeviceQueue(device_, family_, 0, &queue_);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void PresentDevice::choose_device(int device_index) {
+  std::uint32_t n = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, nullptr));
+  std::vector<VkPhysicalDevice> devices(n);
+  if (n) VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, devices.data()));
+  devices.resize(n);
+  if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
+  if (device_index < 0) device_index = device_from_env();
+  std::string reasons;
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    if (device_index >= 0 && std::size_t(device_index) != i) continue;
+    std::string why;
+    const std::uint32_t family = present_family(devices[i], surface_, why);
+    if (family == UINT32_MAX) {
+      reasons += " device " + std::to_string(i) + ": " + why + ";";
+      continue;
+    }
+    physical_ = devices[i], family_ = family;
+    break;
+  }
+  if (device_index >= 0 && std::size_t(device_index) >= devices.size())
+    throw DeviceError("Vulkan device " + std::to_string(device_index) + " does not exist (" +
+                      std::to_string(devices.size()) + " found; see `raster devices`)");
+  if (!physical_) throw DeviceError("no Vulkan device can present to the window:" + reasons);
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(physical_, &p);
+  name_ = p.deviceName;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+}
+
+PresentDevice::~PresentDevice() { release(); }
+
+void PresentDevice::release() {
+  if (device_) vkDestroyDevice(device_, nullptr);
+  device_ = VK_NULL_HANDLE;
+  if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  surface_ = VK_NULL_HANDLE;
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+  instance_ = VK_NULL_HANDLE;
+}
+
+}  // namespace ro::gpu
