@@ -97,6 +97,7 @@ int run_view(const ViewOptions& o) {
   bool print_pending = true, backend_failed = false;
   int saves_pending = 0;
   long frames = 0;
+  int shown_w = 0, shown_h = 0;  // the window size of the last state line
   const Clock::time_point start = Clock::now();
   Clock::time_point last = start, last_title = start;
 
@@ -132,6 +133,7 @@ int run_view(const ViewOptions& o) {
     }
     if (!presenter->present(frame.rgba.data(), frame.width, frame.height, fb_w, fb_h)) continue;
     ++frames;
+    if (fb_w != shown_w || fb_h != shown_h) print_pending = true, shown_w = fb_w, shown_h = fb_h;  // resized
     timing.add(frame.facts.ms);
     if (print_pending || now - last_title > std::chrono::milliseconds(250)) {
       window->set_title(window_title(state, frame.facts));

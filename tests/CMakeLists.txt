@@ -25,3 +25,26 @@ foreach(name IN LISTS RASTER_TESTS)
   add_dependencies(${name} raster raster_make_assets)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
+add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)
+target_link_libraries(test_viewer_state PRIVATE raster_view_logic raster_gpu GTest::gtest_main)
+target_compile_definitions(test_viewer_state PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
+gtest_discover_tests(test_viewer_state DISCOVERY_TIMEOUT 60)
+# Without a display the viewer says so, suggests `raster render`, and exits with status 2.
+add_test(NAME view.no_display_exits_2
+  COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" view --size 64x36 >/dev/null 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_no_display.txt)
+# The window test (tests/view/test_view.sh) needs xvfb-run, xdotool and ImageMagick
+# (scripts/packages.txt); missing, it fails and says what to install rather than skipping.
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(IMAGEMAGICK_IMPORT import)
+if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
+  add_test(NAME view.window
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view.sh
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_window)
+else()
+  add_test(NAME view.window COMMAND sh -c "echo 'view.window needs xvfb-run, xdotool and ImageMagick: run ./scripts/setup'; exit 1")
+endif()
+set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view)
