@@ -85,7 +85,7 @@ int run_view(const ViewOptions& o) {
     presenter = std::make_unique<gpu::Presenter>(window->vulkan_extensions(), window->surface_factory(), o.device,
                                                  gpu::validation_requested());
   } catch (const NoDisplay& e) {
-    std::cerr << "raster view: " << e.what() << " (is DISPLAY set?)" << NO_WINDOW_HINT << "\n";
+    std::cerr << "raster view: " << e.what() << NO_WINDOW_HINT << "\n";
     return 2;
   } catch (const DeviceError& e) {
     std::cerr << "raster view: no Vulkan device can show the window: " << e.what() << NO_WINDOW_HINT << "\n";

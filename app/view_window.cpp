@@ -15,7 +15,7 @@ std::string glfw_error() {
 }  // namespace
 
 ViewWindow::ViewWindow(int width, int height, const std::string& title) {
-  if (!glfwInit()) throw NoDisplay("cannot open a window: " + glfw_error());
+  if (!glfwInit()) throw NoDisplay("cannot open a window: " + glfw_error() + " (is DISPLAY set?)");
   if (!glfwVulkanSupported()) {
     glfwTerminate();
     throw NoDisplay("the window system offers no Vulkan surface (GLFW found no Vulkan loader or no surface extensions)");
@@ -41,7 +41,7 @@ ViewWindow::~ViewWindow() {
 std::vector<std::string> ViewWindow::vulkan_extensions() const {
   std::uint32_t n = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&n);
-  if (!names) throw NoDisplay("the window system offers no Vulkan surface extensions: " + glfw_error());
+  if (!names) throw NoDisplay("no Vulkan driver offers the window-surface extensions (no driver installed? Debian: mesa-vulkan-drivers)");
   return std::vector<std::string>(names, names + n);
 }
 

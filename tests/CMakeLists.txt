@@ -44,6 +44,10 @@ if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
   add_test(NAME view.window
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view.sh
             $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_window)
+  # A display but no Vulkan driver: a clear message and status 2, not a crash.
+  add_test(NAME view.no_driver_exits_2
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" view --size 64x36 --frames 3 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_no_driver.txt)
 else()
   add_test(NAME view.window COMMAND sh -c "echo 'view.window needs xvfb-run, xdotool and ImageMagick: run ./scripts/setup'; exit 1")
 endif()
