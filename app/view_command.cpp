@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -53,14 +54,15 @@ std::string next_save_path(const std::string& dir) {
 struct Timing {
   Clock::time_point start = Clock::now();
   long frames = 0;
-  double render_ms = 0.0;
-  void add(double ms) { ++frames, render_ms += ms; }
+  double render_ms = 0.0, present_ms = 0.0;
+  void add(double render, double present) { ++frames, render_ms += render, present_ms += present; }
   void maybe_print(const ViewerState& s) {
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (seconds < 1.0) return;
-    std::printf("timing mode=%s backend=%s diff=%d frames=%ld render_ms=%.2f frame_ms=%.2f\n",
-                std::string(mode_name(s.mode)).c_str(), s.backend.c_str(), int(s.diff), frames,
-                frames ? render_ms / frames : 0.0, frames ? 1000.0 * seconds / frames : 0.0);
+    const double n = frames ? double(frames) : 1.0;
+    std::printf("timing mode=%s backend=%s diff=%d frames=%ld render_ms=%.2f present_ms=%.2f frame_ms=%.2f\n",
+                std::string(mode_name(s.mode)).c_str(), s.backend.c_str(), int(s.diff), frames, render_ms / n,
+                present_ms / n, 1000.0 * seconds / n);
     std::fflush(stdout);
     *this = Timing{};
   }
@@ -96,6 +98,7 @@ int run_view(const ViewOptions& o) {
   Timing timing;
   bool print_pending = true, backend_failed = false;
   int saves_pending = 0;
+  std::deque<ViewKey> keys;  // pressed, not yet applied
   long frames = 0;
   int shown_w = 0, shown_h = 0;  // the window size of the last state line
   const Clock::time_point start = Clock::now();
@@ -103,12 +106,19 @@ int run_view(const ViewOptions& o) {
 
   while (!window->close_requested()) {
     window->poll();
+    for (ViewKey key : window->take_keys()) keys.push_back(key);
+    // One change a frame: every key's state is drawn (and gets its --print-state line) before
+    // the next key applies, however fast they arrive.
     bool quit = false;
-    for (ViewKey key : window->take_keys()) {
-      const KeyEffect e = apply_key(state, key);
-      quit |= e.quit;
+    while (!keys.empty() && !quit) {
+      const KeyEffect e = apply_key(state, keys.front());
+      keys.pop_front();
+      quit = e.quit;
       saves_pending += e.save;
-      print_pending |= e.changed || e.save;
+      if (e.changed || e.save) {
+        print_pending = true;
+        break;
+      }
     }
     if (quit) break;
     int fb_w = 0, fb_h = 0;
@@ -131,10 +141,12 @@ int run_view(const ViewOptions& o) {
       state.backend = "cpu", state.diff = false, backend_failed = true, print_pending = true;
       continue;
     }
+    const Clock::time_point present_start = Clock::now();
     if (!presenter->present(frame.rgba.data(), frame.width, frame.height, fb_w, fb_h)) continue;
+    const double present_ms = std::chrono::duration<double, std::milli>(Clock::now() - present_start).count();
     ++frames;
     if (fb_w != shown_w || fb_h != shown_h) print_pending = true, shown_w = fb_w, shown_h = fb_h;  // resized
-    timing.add(frame.facts.ms);
+    timing.add(frame.facts.ms, present_ms);
     if (print_pending || now - last_title > std::chrono::milliseconds(250)) {
       window->set_title(window_title(state, frame.facts));
       last_title = now;

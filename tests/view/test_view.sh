@@ -63,6 +63,16 @@ shot still1.png; sleep 0.3; shot still2.png
 [[ "$(differ still1.png still2.png)" == 0 ]] || fail "R did not stop the animation (two still frames differ)"
 ok "R stops the rotation: two frames 0.3 s apart are identical"
 
+# The saved frame (encode_png, as `raster render` writes) against the screen: 0 pixels differ
+# only if the presenter flips the rows and orders the channels right.
+key s; expect_state $((++states)) 'rotating=0'
+saved="$(grep '^saved ' out.txt | sed -n 1p | cut -d' ' -f2)"
+[[ -f "$saved" ]] || fail "S: no saved file reported or it does not exist"
+[[ "$(identify -format '%wx%h' "$saved")" == 640x360 ]] || fail "S: $saved is not 640x360"
+n="$(differ still1.png "$saved")"
+[[ "$n" == 0 ]] || fail "the screen differs from the saved frame in $n pixels (flip or channel order wrong)"
+ok "S: wrote $saved (640x360), identical to the screenshot (rows and channels presented right)"
+
 key w; expect_state $((++states)) 'mode=smooth'
 title_has "| smooth | cpu |"
 shot smooth.png
@@ -96,14 +106,12 @@ awk -v b="$body" 'BEGIN { exit !(b < 0.05) }' || fail "the heatmap is not dark (
 awk -v l="$legend" 'BEGIN { exit !(l > 0.5) }' || fail "no bright legend strip at the bottom (max grey $legend)"
 ok "D: heatmap shown, 'diff: 0 px' in the title, body mean grey $body, legend max grey $legend"
 
-key s
-for ((i = 0; i < 100; ++i)); do grep -q '^saved ' out.txt && break; sleep 0.1; done
-saved="$(grep '^saved ' out.txt | head -1 | cut -d' ' -f2)"
-[[ -f "$saved" ]] || fail "S: no saved file reported or it does not exist"
+key s; expect_state $((++states)) 'diff=1'
+saved="$(grep '^saved ' out.txt | sed -n 2p | cut -d' ' -f2)"
+[[ -f "$saved" ]] || fail "S in the diff view: no second saved file reported or it does not exist"
 size="$(identify -format '%wx%h' "$saved")"
 [[ "$size" == 640x384 ]] || fail "S: saved $saved is $size, expected the 640x384 heatmap"
-expect_state $((++states)) 'diff=1'
-ok "S: wrote $saved ($size)"
+ok "S in the diff view: wrote $saved ($size, the heatmap with its legend)"
 
 key d; expect_state $((++states)) 'diff=0'
 key b; expect_state $((++states)) 'backend=cpu'
