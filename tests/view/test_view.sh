@@ -48,7 +48,9 @@ differ() { compare -metric AE "$1" "$2" null: 2>&1 | sed 's/ .*//'; }
 key() { xdotool key --window "$win" "$1" || fail "xdotool key $1"; }
 states=1
 
-RASTER_VALIDATION=1 timeout 60 "$raster" view --size 640x360 --mode faceted --backend cpu --print-state \
+# Synchronization validation too: it checks the presenter's barriers and semaphores (hazards).
+RASTER_VALIDATION=1 VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT \
+  timeout 60 "$raster" view --size 640x360 --mode faceted --backend cpu --print-state \
   --save-dir "$work" >out.txt 2>err.txt &
 pid=$!
 win="$(timeout 20 xdotool search --sync --name ' culled \| ' | head -1)"
@@ -73,10 +75,25 @@ n="$(differ still1.png "$saved")"
 [[ "$n" == 0 ]] || fail "the screen differs from the saved frame in $n pixels (flip or channel order wrong)"
 ok "S: wrote $saved (640x360), identical to the screenshot (rows and channels presented right)"
 
+key l; expect_state $((++states)) 'rotating=0 .* light=1'
+shot light1.png; sleep 0.3; shot light2.png
+n="$(differ light1.png light2.png)"; ((n > 0)) || fail "L: the model is lit the same 0.3 s later"
+key l; expect_state $((++states)) 'light=0'
+ok "L: the light turns about the still model ($n pixels changed in 0.3 s), L again stops it"
+
+# Axis keys act only while rotating: X now is ignored (no state line), so R's line still says y.
+key x; key r; expect_state $((++states)) 'rotating=1 axis=0,1,0 '
+key x; expect_state $((++states)) 'axis=1,1,0 '
+key z; expect_state $((++states)) 'axis=1,1,1 '
+key y; expect_state $((++states)) 'axis=0,1,0 '
+key r; expect_state $((++states)) 'rotating=0 axis=0,1,0 '
+ok "X, Z, Y set the axis (1,1,0), (1,1,1), (0,1,0) while rotating and are ignored while still"
+
+shot faceted.png
 key w; expect_state $((++states)) 'mode=smooth'
 title_has "| smooth | cpu |"
 shot smooth.png
-n="$(differ still1.png smooth.png)"; ((n > 0)) || fail "W did not change the image"
+n="$(differ faceted.png smooth.png)"; ((n > 0)) || fail "W did not change the image"
 ok "W: faceted -> smooth in the title and state, $n pixels changed"
 
 key m; expect_state $((++states)) 'model=cube'
