@@ -52,3 +52,9 @@ else()
   add_test(NAME view.window COMMAND sh -c "echo 'view.window needs xvfb-run, xdotool and ImageMagick: run ./scripts/setup'; exit 1")
 endif()
 set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view)
+if(RASTER_SANITIZE)
+  # The validation layer's synchronization validation (Khronos layer 1.3.239) leaks about 12 KB
+  # when the machine is loaded (LeakSanitizer, indirect leaks only, inside the unloaded layer);
+  # the release build's run keeps it on, the ASan run checks everything else.
+  set_tests_properties(view.window PROPERTIES ENVIRONMENT "RASTER_VIEW_SYNC_VALIDATION=0")
+endif()

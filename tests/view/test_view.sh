@@ -46,10 +46,36 @@ shot() { timeout 10 import -window "$win" "$1" || fail "import -window $win $1";
 # Pixels that differ between two screenshots (ImageMagick prints the AE count on stderr).
 differ() { compare -metric AE "$1" "$2" null: 2>&1 | sed 's/ .*//'; }
 key() { xdotool key --window "$win" "$1" || fail "xdotool key $1"; }
+# Screenshots 0.3 s apart until two in a row are identical (at most ~5 s); $1 is the last.
+shot_stable() {
+  local i
+  shot "$1"
+  for ((i = 0; i < 16; ++i)); do
+    sleep 0.3; shot "$1.next.png"
+    [[ "$(differ "$1" "$1.next.png")" == 0 ]] && return 0
+    mv "$1.next.png" "$1"
+  done
+  return 1
+}
+# Screenshots into $2 until one differs from $1 (at most ~5 s: a loaded X server may still show
+# the frame before); sets `changed` to the number of differing pixels, 0 if none did.
+shot_changed() {
+  local i
+  for ((i = 0; i < 16; ++i)); do
+    shot "$2"; changed="$(differ "$1" "$2")"
+    ((changed > 0)) && return 0
+    sleep 0.3
+  done
+}
 states=1
+changed=0
 
 # Synchronization validation too: it checks the presenter's barriers and semaphores (hazards).
-RASTER_VALIDATION=1 VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT \
+# RASTER_VIEW_SYNC_VALIDATION=0 turns it off (the asan build does: see tests/CMakeLists.txt).
+layer_enables=""
+[[ "${RASTER_VIEW_SYNC_VALIDATION:-1}" == 1 ]] && layer_enables=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
+echo "synchronization validation: ${layer_enables:-off}"
+RASTER_VALIDATION=1 VK_LAYER_ENABLES="$layer_enables" \
   timeout 60 "$raster" view --size 640x360 --mode faceted --backend cpu --print-state \
   --save-dir "$work" >out.txt 2>err.txt &
 pid=$!
@@ -61,8 +87,7 @@ model="$(xdotool getwindowname "$win" | sed 's/ |.*//')"
 ok "window $win is up: $(xdotool getwindowname "$win")"
 
 key r; expect_state $((++states)) 'rotating=0'
-shot still1.png; sleep 0.3; shot still2.png
-[[ "$(differ still1.png still2.png)" == 0 ]] || fail "R did not stop the animation (two still frames differ)"
+shot_stable still1.png || fail "R did not stop the animation (no two frames 0.3 s apart were identical in 5 s)"
 ok "R stops the rotation: two frames 0.3 s apart are identical"
 
 # The saved frame (encode_png, as `raster render` writes) against the screen: 0 pixels differ
@@ -76,10 +101,10 @@ n="$(differ still1.png "$saved")"
 ok "S: wrote $saved (640x360), identical to the screenshot (rows and channels presented right)"
 
 key l; expect_state $((++states)) 'rotating=0 .* light=1'
-shot light1.png; sleep 0.3; shot light2.png
-n="$(differ light1.png light2.png)"; ((n > 0)) || fail "L: the model is lit the same 0.3 s later"
+shot light1.png; sleep 0.3; shot_changed light1.png light2.png
+((changed > 0)) || fail "L: the still model's lighting did not change in 5 s"
 key l; expect_state $((++states)) 'light=0'
-ok "L: the light turns about the still model ($n pixels changed in 0.3 s), L again stops it"
+ok "L: the light turns about the still model ($changed pixels changed), L again stops it"
 
 # Axis keys act only while rotating: X now is ignored (no state line), so R's line still says y.
 key x; key r; expect_state $((++states)) 'rotating=1 axis=0,1,0 '
@@ -89,32 +114,31 @@ key y; expect_state $((++states)) 'axis=0,1,0 '
 key r; expect_state $((++states)) 'rotating=0 axis=0,1,0 '
 ok "X, Z, Y set the axis (1,1,0), (1,1,1), (0,1,0) while rotating and are ignored while still"
 
-shot faceted.png
+shot_stable faceted.png || fail "the frame is not still (rotation and light are off)"
 key w; expect_state $((++states)) 'mode=smooth'
 title_has "| smooth | cpu |"
-shot smooth.png
-n="$(differ faceted.png smooth.png)"; ((n > 0)) || fail "W did not change the image"
-ok "W: faceted -> smooth in the title and state, $n pixels changed"
+shot_changed faceted.png smooth.png; ((changed > 0)) || fail "W did not change the image"
+shot_stable smooth.png || fail "the smooth frame is not still"
+ok "W: faceted -> smooth in the title and state, $changed pixels changed"
 
 key m; expect_state $((++states)) 'model=cube'
 title_has "cube | "
-shot cube.png
-n="$(differ smooth.png cube.png)"; ((n > 0)) || fail "M did not change the image"
+shot_changed smooth.png cube.png; ((changed > 0)) || fail "M did not change the image"
 key m; expect_state $((++states)) "model=$model "
 title_has "$model | "
-ok "M: $model -> cube -> $model in the title, $n pixels changed"
+ok "M: $model -> cube -> $model in the title, $changed pixels changed"
 
 key b; expect_state $((++states)) 'backend=gpu'
 title_has "| smooth | gpu |"
-shot gpu.png
+shot_stable gpu.png || fail "the gpu frame is not still"
 n="$(differ smooth.png gpu.png)"
 [[ "$n" == 0 ]] || fail "the gpu frame differs from the cpu frame in $n pixels (lavapipe agrees bit for bit)"
 ok "B: cpu -> gpu in the title; the gpu frame on screen equals the cpu frame (0 pixels differ)"
 
 key d; expect_state $((++states)) 'diff=1 .* diff_px=0'
 title_has "| diff: 0 px"
-shot diff.png
-n="$(differ gpu.png diff.png)"; ((n > 0)) || fail "D did not change the image"
+shot_changed gpu.png diff.png; ((changed > 0)) || fail "D did not change the image"
+shot_stable diff.png || fail "the heatmap is not still"
 # CPU and GPU agree, so the heatmap is magma's darkest colour everywhere, with its legend strip
 # (bright at the scale's top end) at the bottom: letterboxed, 640x384 shown in 640x360.
 body="$(convert diff.png -crop 640x300+0+0 +repage -colorspace Gray -format '%[fx:mean]' info:)"
