@@ -4,11 +4,13 @@
 #include "view_command.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <deque>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "backends.h"
 #include "errors.h"
