@@ -51,7 +51,11 @@ if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
 else()
   add_test(NAME view.window COMMAND sh -c "echo 'view.window needs xvfb-run, xdotool and ImageMagick: run ./scripts/setup'; exit 1")
 endif()
-set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view)
+# xvfb-run -a picks a free display number racily: the two Xvfb tests never run at once.
+set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view RESOURCE_LOCK xvfb)
+if(TEST view.no_driver_exits_2)
+  set_tests_properties(view.no_driver_exits_2 PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb)
+endif()
 if(RASTER_SANITIZE)
   # The validation layer's synchronization validation (Khronos layer 1.3.239) leaks about 12 KB
   # when the machine is loaded (LeakSanitizer, indirect leaks only, inside the unloaded layer);
