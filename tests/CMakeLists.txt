@@ -34,3 +34,40 @@ add_test(NAME compare.ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
+
+# raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
+add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)
+target_link_libraries(test_viewer_state PRIVATE raster_view_logic raster_gpu GTest::gtest_main)
+target_compile_definitions(test_viewer_state PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
+gtest_discover_tests(test_viewer_state DISCOVERY_TIMEOUT 60)
+# Without a display the viewer says so, suggests `raster render`, and exits with status 2.
+add_test(NAME view.no_display_exits_2
+  COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" view --size 64x36 >/dev/null 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_no_display.txt)
+# The window test (tests/view/test_view.sh) needs xvfb-run, xdotool and ImageMagick
+# (scripts/packages.txt); missing, it fails and says what to install rather than skipping.
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(IMAGEMAGICK_IMPORT import)
+if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
+  add_test(NAME view.window
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view.sh
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_window)
+  # A display but no Vulkan driver: a clear message and status 2, not a crash.
+  add_test(NAME view.no_driver_exits_2
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" view --size 64x36 --frames 3 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_no_driver.txt)
+else()
+  add_test(NAME view.window COMMAND sh -c "echo 'view.window needs xvfb-run, xdotool and ImageMagick: run ./scripts/setup'; exit 1")
+endif()
+# xvfb-run -a picks a free display number racily: the two Xvfb tests never run at once.
+set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view RESOURCE_LOCK xvfb)
+if(TEST view.no_driver_exits_2)
+  set_tests_properties(view.no_driver_exits_2 PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb)
+endif()
+if(RASTER_SANITIZE)
+  # The validation layer's synchronization validation (Khronos layer 1.3.239) leaks about 12 KB
+  # when the machine is loaded (LeakSanitizer, indirect leaks only, inside the unloaded layer);
+  # the release build's run keeps it on, the ASan run checks everything else.
+  set_tests_properties(view.window PROPERTIES ENVIRONMENT "RASTER_VIEW_SYNC_VALIDATION=0")
+endif()
