@@ -133,32 +133,10 @@ std::vector<DeviceInfo> list_devices() {
   return out;
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL GpuContext::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                      VkDebugUtilsMessageTypeFlagsEXT,
-                                                      const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
-  auto* c = static_cast<GpuContext*>(self);
-  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-  std::cerr << "vulkan validation " << level << ": " << (data && data->pMessage ? data->pMessage : "") << "\n";
-  if (c->messages_.fetch_add(1) == 0) c->first_message_ = data && data->pMessage ? data->pMessage : "";
-  return VK_FALSE;
-}
-
 GpuContext::GpuContext(int device_index, bool validation) {
   instance_ = create_instance(validation);
   try {
-    if (validation) {
-      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      if (!create) throw DeviceError("VK_EXT_debug_utils is not available for the validation messenger");
-      VkDebugUtilsMessengerCreateInfoEXT info{};
-      info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-      info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-      info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                         VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-      info.pfnUserCallback = &GpuContext::on_message;
-      info.pUserData = this;
-      VK_CHECK(create(instance_, &info, nullptr, &messenger_));
-    }
+    if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "");
     const auto devices = physical_devices(instance_);
     if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
     if (device_index < 0) device_index = device_from_env();
@@ -213,12 +191,7 @@ GpuContext::~GpuContext() { release(); }
 void GpuContext::release() {
   if (device_) vkDestroyDevice(device_, nullptr);
   device_ = VK_NULL_HANDLE;
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
+  messenger_.reset();  // before its instance
   if (instance_) vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
 }

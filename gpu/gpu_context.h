@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "validation_messenger.h"
 #include "vk_check.h"
 
 namespace ro::gpu {
@@ -45,19 +48,15 @@ class GpuContext {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
   std::uint32_t timestamp_valid_bits() const { return timestamp_bits_; }
-  bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+  bool validation() const { return messenger_ != nullptr; }
   // Validation warnings and errors received so far, and the first one's text.
-  std::size_t validation_messages() const { return messages_.load(); }
-  const std::string& first_validation_message() const { return first_message_; }
+  std::size_t validation_messages() const { return messenger_ ? messenger_->messages() : 0; }
+  std::string first_validation_message() const { return messenger_ ? messenger_->first_message() : ""; }
 
  private:
   void release();
-  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                   VkDebugUtilsMessageTypeFlagsEXT types,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* self);
   VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::unique_ptr<ValidationMessenger> messenger_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
@@ -65,8 +64,6 @@ class GpuContext {
   std::uint32_t timestamp_bits_ = 0;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
-  std::atomic<std::size_t> messages_{0};
-  std::string first_message_;
 };
 
 }  // namespace ro::gpu

@@ -61,15 +61,6 @@ int device_from_env() {
 
 }  // namespace
 
-VKAPI_ATTR VkBool32 VKAPI_CALL PresentDevice::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                         VkDebugUtilsMessageTypeFlagsEXT,
-                                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
-  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-  std::cerr << "vulkan validation " << level << " (presenter): " << (data && data->pMessage ? data->pMessage : "") << "\n";
-  static_cast<PresentDevice*>(self)->messages_.fetch_add(1);
-  return VK_FALSE;
-}
-
 PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions, const SurfaceFactory& create_surface,
                              int device_index, bool validation) {
   VkApplicationInfo app{};
@@ -99,19 +90,7 @@ PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions
     throw DeviceError("the Vulkan driver lacks the window-surface extensions (VK_KHR_surface and the X11 one)");
   VK_CHECK(r);
   try {
-    if (validation) {
-      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      if (!create) throw DeviceError("VK_EXT_debug_utils is not available for the validation messenger");
-      VkDebugUtilsMessengerCreateInfoEXT m{};
-      m.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-      m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-      m.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-      m.pfnUserCallback = &PresentDevice::on_message;
-      m.pUserData = this;
-      VK_CHECK(create(instance_, &m, nullptr, &messenger_));
-    }
+    if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "presenter");
     VK_CHECK(create_surface(instance_, &surface_));
     choose_device(device_index);
     const float priority = 1.0f;
@@ -172,12 +151,7 @@ void PresentDevice::release() {
   device_ = VK_NULL_HANDLE;
   if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
   surface_ = VK_NULL_HANDLE;
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
+  messenger_.reset();  // before its instance
   if (instance_) vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
 }

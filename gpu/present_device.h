@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "validation_messenger.h"
 #include "vk_check.h"
 
 namespace ro::gpu {
@@ -38,17 +41,13 @@ class PresentDevice {
   std::uint32_t queue_family() const { return family_; }
   const std::string& name() const { return name_; }
   const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
-  std::size_t validation_messages() const { return messages_.load(); }
+  std::size_t validation_messages() const { return messenger_ ? messenger_->messages() : 0; }
 
  private:
   void release();
   void choose_device(int device_index);
-  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                   VkDebugUtilsMessageTypeFlagsEXT types,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* self);
   VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::unique_ptr<ValidationMessenger> messenger_;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
@@ -56,7 +55,6 @@ class PresentDevice {
   std::uint32_t family_ = 0;
   std::string name_;
   VkPhysicalDeviceMemoryProperties memory_{};
-  std::atomic<std::size_t> messages_{0};
 };
 
 }  // namespace ro::gpu
