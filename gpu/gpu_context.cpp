@@ -4,46 +4,12 @@
 #include <cstring>
 #include <iostream>
 
+#include "instance.h"
+
 namespace ro::gpu {
 namespace {
 
-constexpr const char* VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation";
 constexpr std::uint32_t REQUIRED_API = VK_API_VERSION_1_2;
-
-VkInstance create_instance(bool validation) {
-  VkApplicationInfo app{};
-  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
-  app.pApplicationName = "raster-oracle";
-  app.apiVersion = REQUIRED_API;
-  std::vector<const char*> layers, extensions;
-  if (validation) {
-    std::uint32_t n = 0;
-    VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
-    std::vector<VkLayerProperties> available(n);
-    VK_CHECK(vkEnumerateInstanceLayerProperties(&n, available.data()));
-    bool found = false;
-    for (const auto& l : available) found |= std::strcmp(l.layerName, VALIDATION_LAYER) == 0;
-    if (!found)
-      throw DeviceError("RASTER_VALIDATION=1 but the Vulkan layer " + std::string(VALIDATION_LAYER) +
-                        " is not installed (Debian: vulkan-validationlayers)");
-    layers.push_back(VALIDATION_LAYER);
-    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  }
-  VkInstanceCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
-  info.pApplicationInfo = &app;
-  info.enabledLayerCount = std::uint32_t(layers.size());
-  info.ppEnabledLayerNames = layers.data();
-  info.enabledExtensionCount = std::uint32_t(extensions.size());
-  info.ppEnabledExtensionNames = extensions.data();
-  VkInstance instance = VK_NULL_HANDLE;
-  const VkResult r = vkCreateInstance(&info, nullptr, &instance);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
-    throw DeviceError(std::string("no Vulkan driver could be loaded (vkCreateInstance: ") + vk_result_name(r) +
-                      "); install one, e.g. Mesa's lavapipe (mesa-vulkan-drivers)");
-  VK_CHECK(r);
-  return instance;
-}
 
 std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
   std::uint32_t n = 0;
@@ -94,14 +60,6 @@ const char* type_name(VkPhysicalDeviceType t) {
   }
 }
 
-int device_from_env() {
-  const char* env = std::getenv("RASTER_DEVICE");
-  if (!env || !*env) return -1;
-  char* end = nullptr;
-  const long v = std::strtol(env, &end, 10);
-  if (*end != '\0' || v < 0 || v > 1000000) throw DeviceError(std::string("RASTER_DEVICE='") + env + "' is not a device index (see `raster devices`)");
-  return int(v);
-}
 
 }  // namespace
 
@@ -116,7 +74,7 @@ bool validation_requested() {
 }
 
 std::vector<DeviceInfo> list_devices() {
-  VkInstance instance = create_instance(false);
+  VkInstance instance = create_instance("raster-oracle", REQUIRED_API, {}, false);
   std::vector<DeviceInfo> out;
   try {
     const auto devices = physical_devices(instance);
@@ -134,7 +92,7 @@ std::vector<DeviceInfo> list_devices() {
 }
 
 GpuContext::GpuContext(int device_index, bool validation) {
-  instance_ = create_instance(validation);
+  instance_ = create_instance("raster-oracle", REQUIRED_API, {}, validation);
   try {
     if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "");
     const auto devices = physical_devices(instance_);

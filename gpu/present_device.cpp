@@ -4,20 +4,10 @@
 #include <cstring>
 #include <iostream>
 
+#include "instance.h"
+
 namespace ro::gpu {
 namespace {
-
-constexpr const char* VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation";
-
-bool has_layer(const char* name) {
-  std::uint32_t n = 0;
-  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
-  std::vector<VkLayerProperties> layers(n);
-  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
-  for (const auto& l : layers)
-    if (std::strcmp(l.layerName, name) == 0) return true;
-  return false;
-}
 
 bool has_device_extension(VkPhysicalDevice d, const char* name) {
   std::uint32_t n = 0;
@@ -50,45 +40,13 @@ std::uint32_t present_family(VkPhysicalDevice d, VkSurfaceKHR surface, std::stri
   return UINT32_MAX;
 }
 
-int device_from_env() {
-  const char* env = std::getenv("RASTER_DEVICE");
-  if (!env || !*env) return -1;
-  char* end = nullptr;
-  const long v = std::strtol(env, &end, 10);
-  if (*end != '\0' || v < 0 || v > 1000000) throw DeviceError(std::string("RASTER_DEVICE='") + env + "' is not a device index (see `raster devices`)");
-  return int(v);
-}
-
 }  // namespace
 
 PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions, const SurfaceFactory& create_surface,
                              int device_index, bool validation) {
-  VkApplicationInfo app{};
-  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
-  app.pApplicationName = "raster-oracle view";
-  app.apiVersion = VK_API_VERSION_1_1;
-  std::vector<const char*> layers, extensions;
+  std::vector<const char*> extensions;
   for (const std::string& e : instance_extensions) extensions.push_back(e.c_str());
-  if (validation) {
-    if (!has_layer(VALIDATION_LAYER))
-      throw DeviceError("RASTER_VALIDATION=1 but the Vulkan layer " + std::string(VALIDATION_LAYER) +
-                        " is not installed (Debian: vulkan-validationlayers)");
-    layers.push_back(VALIDATION_LAYER);
-    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  }
-  VkInstanceCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
-  info.pApplicationInfo = &app;
-  info.enabledLayerCount = std::uint32_t(layers.size());
-  info.ppEnabledLayerNames = layers.data();
-  info.enabledExtensionCount = std::uint32_t(extensions.size());
-  info.ppEnabledExtensionNames = extensions.data();
-  const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
-    throw DeviceError(std::string("no Vulkan driver could be loaded (vkCreateInstance: ") + vk_result_name(r) + ")");
-  if (r == VK_ERROR_EXTENSION_NOT_PRESENT)
-    throw DeviceError("the Vulkan driver lacks the window-surface extensions (VK_KHR_surface and the X11 one)");
-  VK_CHECK(r);
+  instance_ = create_instance("raster-oracle view", VK_API_VERSION_1_1, extensions, validation);
   try {
     if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "presenter");
     VK_CHECK(create_surface(instance_, &surface_));

@@ -1,0 +1,69 @@
+#include "instance.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "vk_check.h"
+
+namespace ro::gpu {
+namespace {
+
+bool has_layer(const char* name) {
+  std::uint32_t n = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
+  std::vector<VkLayerProperties> layers(n);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+VkInstance create_instance(const char* application, std::uint32_t api_version,
+                           std::vector<const char*> extensions, bool validation) {
+  VkApplicationInfo app{};
+  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  app.pApplicationName = application;
+  app.apiVersion = api_version;
+  std::vector<const char*> layers;
+  if (validation) {
+    if (!has_layer(VALIDATION_LAYER))
+      throw DeviceError("RASTER_VALIDATION=1 but the Vulkan layer " + std::string(VALIDATION_LAYER) +
+                        " is not installed (Debian: vulkan-validationlayers)");
+    layers.push_back(VALIDATION_LAYER);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkInstanceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = std::uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = std::uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult r = vkCreateInstance(&info, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw DeviceError(std::string("no Vulkan driver could be loaded (vkCreateInstance: ") + vk_result_name(r) +
+                      "); install one, e.g. Mesa's lavapipe (mesa-vulkan-drivers)");
+  if (r == VK_ERROR_EXTENSION_NOT_PRESENT) {
+    std::string names;
+    for (const char* e : extensions) names += std::string(names.empty() ? "" : ", ") + e;
+    throw DeviceError("the Vulkan driver lacks an instance extension this needs (" + names + ")");
+  }
+  VK_CHECK(r);
+  return instance;
+}
+
+int device_from_env() {
+  const char* env = std::getenv("RASTER_DEVICE");
+  if (!env || !*env) return -1;
+  char* end = nullptr;
+  const long v = std::strtol(env, &end, 10);
+  if (*end != '\0' || v < 0 || v > 1000000)
+    throw DeviceError(std::string("RASTER_DEVICE='") + env + "' is not a device index (see `raster devices`)");
+  return int(v);
+}
+
+}  // namespace ro::gpu
