@@ -28,7 +28,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Where the project's own assets and the shared test assets live (overridable at run time by
 # RASTER_ASSETS and RASTER_SHARED_ASSETS).
 set(RASTER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
-set(RASTER_SHARED_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets")
+include(cmake/shared_assets.cmake)
 
 add_subdirectory(scene)
 add_subdirectory(cpu)

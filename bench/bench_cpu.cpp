@@ -12,8 +12,7 @@ namespace {
 
 const ro::LoadedScene& ogre_scene() {
   static const ro::LoadedScene scene = [] {
-    const char* env = std::getenv("RASTER_SHARED_ASSETS");
-    const std::string dir = env ? env : RASTER_SHARED_ASSET_DIR;
+    const std::string dir = ro::shared_asset_dir();
     ro::Scene s;  // seed defaults: 1600x900
     ro::ObjectDesc o;
     o.mesh = dir + "/meshes/ogre.obj";

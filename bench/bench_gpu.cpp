@@ -16,11 +16,6 @@
 
 namespace {
 
-std::string shared_asset_dir() {
-  if (const char* env = std::getenv("RASTER_SHARED_ASSETS")) return env;
-  return RASTER_SHARED_ASSET_DIR;
-}
-
 ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture) {
   ro::Scene s = ro::default_scene();  // 1600x900, the seed camera and light
   s.objects[0].mesh = mesh;
@@ -31,7 +26,7 @@ ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture) {
 // 40k triangles of a few pixels each: the small-triangle path.
 const ro::LoadedScene& ogre() {
   static const ro::LoadedScene scene =
-      load_mesh(shared_asset_dir() + "/meshes/ogre.obj", shared_asset_dir() + "/textures/ogre.png");
+      load_mesh(ro::shared_asset_dir() + "/meshes/ogre.obj", ro::shared_asset_dir() + "/textures/ogre.png");
   return scene;
 }
 

@@ -7,4 +7,3 @@ add_library(raster_compare STATIC
   report_html.cpp)
 target_include_directories(raster_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_compare PUBLIC raster_cpu PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(raster_compare PRIVATE RASTER_SHARED_ASSET_DIR="${RASTER_SHARED_ASSET_DIR}")

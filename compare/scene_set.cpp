@@ -64,11 +64,6 @@ std::vector<float> read_angles(const std::string& file, const json& j, const std
 
 }  // namespace
 
-std::string shared_asset_dir() {
-  if (const char* env = std::getenv("RASTER_SHARED_ASSETS")) return env;
-  return fs::path(RASTER_SHARED_ASSET_DIR).lexically_normal().string();
-}
-
 Thresholds default_thresholds() {
   Thresholds t;
   t.per_class[int(DiffClass::coverage)].pixels = 0;

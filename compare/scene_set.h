@@ -38,7 +38,4 @@ DiffClass parse_class(const std::string& where, const std::string& name);
 // assets folders, other relative paths are relative to the file.
 SceneSet load_scene_set(const std::string& path);
 
-// The project's shared-assets folder (RASTER_SHARED_ASSETS, else ../shared/assets of the source).
-std::string shared_asset_dir();
-
 }  // namespace ro

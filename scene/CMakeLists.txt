@@ -6,4 +6,5 @@ add_library(raster_scene STATIC
   image_io.cpp)
 target_include_directories(raster_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(raster_scene PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PkgConfig::STB)
-target_compile_definitions(raster_scene PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
+target_compile_definitions(raster_scene PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}"
+                                                 RASTER_SHARED_ASSET_DIR="${RASTER_SHARED_ASSET_DIR}")

@@ -62,6 +62,9 @@ struct LoadedScene {
 
 // The project's own assets folder (RASTER_ASSETS, else the one in the source tree).
 std::string asset_dir();
+// The shared test assets, ../shared/assets (RASTER_SHARED_ASSETS, else the folder CMake found:
+// cmake/shared_assets.cmake).
+std::string shared_asset_dir();
 // The default scene: the seed defaults with the project's procedural model and texture.
 Scene default_scene();
 // The bundled two-object scene for the multi-object mode.

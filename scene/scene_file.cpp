@@ -107,6 +107,11 @@ std::string asset_dir() {
   return RASTER_ASSET_DIR;
 }
 
+std::string shared_asset_dir() {
+  if (const char* env = std::getenv("RASTER_SHARED_ASSETS")) return env;
+  return RASTER_SHARED_ASSET_DIR;
+}
+
 Scene default_scene() {
   Scene s;
   ObjectDesc o;

@@ -20,8 +20,7 @@ foreach(name IN LISTS RASTER_TESTS)
   target_compile_definitions(${name} PRIVATE
     RASTER_BINARY="$<TARGET_FILE:raster>"
     RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"
-    RASTER_ASSET_DIR="${RASTER_ASSET_DIR}"
-    RASTER_SHARED_ASSET_DIR="${RASTER_SHARED_ASSET_DIR}")
+    RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
   add_dependencies(${name} raster raster_make_assets)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -16,11 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// RASTER_SHARED_ASSETS overrides the folder at run time, as the top-level CMakeLists says.
-fs::path shared_dir() {
-  if (const char* env = std::getenv("RASTER_SHARED_ASSETS")) return env;
-  return RASTER_SHARED_ASSET_DIR;
-}
+fs::path shared_dir() { return ro::shared_asset_dir(); }
 
 std::string where_we_looked() {
   return fs::absolute(shared_dir()).lexically_normal().string() +

@@ -25,7 +25,7 @@ inline Scene one_object_scene(const std::string& mesh, const std::string& textur
 
 inline std::string asset(const std::string& relative) { return std::string(RASTER_ASSET_DIR) + "/" + relative; }
 inline std::string shared_asset(const std::string& relative) {
-  return std::string(RASTER_SHARED_ASSET_DIR) + "/" + relative;
+  return ro::shared_asset_dir() + "/" + relative;
 }
 
 struct CommandResult {

@@ -8,11 +8,6 @@
 
 namespace ro::test {
 
-std::string shared_asset_dir() {
-  if (const char* env = std::getenv("RASTER_SHARED_ASSETS")) return env;
-  return RASTER_SHARED_ASSET_DIR;
-}
-
 GpuRenderer& gpu_renderer() {
   static std::unique_ptr<GpuRenderer> renderer = [] {
     GpuOptions options;

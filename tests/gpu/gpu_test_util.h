@@ -7,9 +7,6 @@
 
 namespace ro::test {
 
-// The shared test meshes (../shared/assets beside the checkout; RASTER_SHARED_ASSETS overrides).
-std::string shared_asset_dir();
-
 // A process-wide renderer with validation on (created on first use; throws without a device).
 GpuRenderer& gpu_renderer();
 
