@@ -1,67 +1,18 @@
-// Scene files (JSON). Strict: an unknown key or a wrong type is an error naming the file and the
-// key's path, since a misspelt key silently falling back to a default is the worse failure.
-#include <nlohmann/json.hpp>
-
+// Scene files (JSON), read strictly (json_reader.h).
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <set>
 
 #include "../shaders/raster_shared.h"
 #include "errors.h"
+#include "json_reader.h"
 #include "scene.h"
 
 namespace ro {
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
-struct Reader {
-  std::string file;
-
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    input_error(file, key + ": " + problem);
-  }
-
-  void only_keys(const json& j, const std::string& where, std::set<std::string> allowed) const {
-    if (!j.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
-    for (const auto& [key, value] : j.items())
-      if (!allowed.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
-  }
-
-  float number(const json& j, const std::string& key) const {
-    if (!j.is_number()) fail(key, "expected a number");
-    double v = j.get<double>();
-    if (!std::isfinite(float(v))) fail(key, "not a finite float");
-    return float(v);
-  }
-
-  int integer(const json& j, const std::string& key) const {
-    if (!j.is_number_integer()) fail(key, "expected an integer");
-    // From 2^63 up nlohmann stores the value unsigned, and get<long long> would wrap it negative.
-    if (j.is_number_unsigned() && j.get<unsigned long long>() > 1000000000ULL) fail(key, "out of range");
-    long long v = j.get<long long>();
-    if (v < -1000000000LL || v > 1000000000LL) fail(key, "out of range");
-    return int(v);
-  }
-
-  glm::vec3 vec3(const json& j, const std::string& key) const {
-    if (!j.is_array() || j.size() != 3) fail(key, "expected an array of 3 numbers");
-    return {number(j[0], key + "[0]"), number(j[1], key + "[1]"), number(j[2], key + "[2]")};
-  }
-
-  std::string path(const json& j, const std::string& key) const {
-    if (!j.is_string()) fail(key, "expected a string (a file path)");
-    fs::path p = j.get<std::string>();
-    if (p.is_relative()) p = fs::path(file).parent_path() / p;  // relative to the scene file
-    return p.lexically_normal().string();
-  }
-};
-
-void read_camera(const Reader& r, const json& j, Camera& c) {
+void read_camera(const JsonReader& r, const json& j, Camera& c) {
   r.only_keys(j, "camera", {"eye", "target", "up", "left", "right", "bottom", "top", "near", "far"});
   if (j.contains("eye")) c.eye = r.vec3(j["eye"], "camera.eye");
   if (j.contains("target")) c.target = r.vec3(j["target"], "camera.target");
@@ -78,7 +29,7 @@ void read_camera(const Reader& r, const json& j, Camera& c) {
   if (!(c.far > c.near)) r.fail("camera", "far must be greater than near");
 }
 
-ObjectDesc read_object(const Reader& r, const json& j, const std::string& key) {
+ObjectDesc read_object(const JsonReader& r, const json& j, const std::string& key) {
   r.only_keys(j, key, {"mesh", "texture", "diffuse", "scale", "translation", "rotation_axis",
                        "angle_deg", "rotation_speed_deg_s", "draw_order"});
   ObjectDesc o;
@@ -131,15 +82,8 @@ void check_size(const std::string& where, long long width, long long height) {
 }
 
 Scene load_scene_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) input_error(path, "cannot open scene file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    input_error(path, std::string("invalid JSON: ") + e.what());
-  }
-  Reader r{path};
+  const json j = read_json_file(path, "scene file");
+  JsonReader r{path};
   r.only_keys(j, "", {"window", "camera", "light", "background", "objects"});
   Scene s;
   s.path = path;
