@@ -118,12 +118,6 @@ GpuContext::GpuContext(int device_index, bool validation) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     queue_family_ = compute_family(physical_, &timestamp_bits_);
 
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue{};
-    queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queue.queueFamilyIndex = queue_family_;
-    queue.queueCount = 1;
-    queue.pQueuePriorities = &priority;
     VkPhysicalDeviceVulkan12Features f12{};
     f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
     f12.shaderBufferInt64Atomics = VK_TRUE;
@@ -131,12 +125,7 @@ GpuContext::GpuContext(int device_index, bool validation) {
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
     features.pNext = &f12;
     features.features.shaderInt64 = VK_TRUE;
-    VkDeviceCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
-    info.pNext = &features;
-    info.queueCreateInfoCount = 1;
-    info.pQueueCreateInfos = &queue;
-    VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+    device_ = create_device(physical_, queue_family_, {}, &features);
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
   } catch (...) {
     release();

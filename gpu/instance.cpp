@@ -56,6 +56,26 @@ VkInstance create_instance(const char* application, std::uint32_t api_version,
   return instance;
 }
 
+VkDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
+                       const std::vector<const char*>& extensions, const void* features) {
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue{};
+  queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+  queue.queueFamilyIndex = queue_family;
+  queue.queueCount = 1;
+  queue.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+  info.pNext = features;
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue;
+  info.enabledExtensionCount = std::uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkDevice device = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device));
+  return device;
+}
+
 int device_from_env() {
   const char* env = std::getenv("RASTER_DEVICE");
   if (!env || !*env) return -1;

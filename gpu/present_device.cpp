@@ -51,20 +51,7 @@ PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions
     if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "presenter");
     VK_CHECK(create_surface(instance_, &surface_));
     choose_device(device_index);
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue{};
-    queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queue.queueFamilyIndex = family_;
-    queue.queueCount = 1;
-    queue.pQueuePriorities = &priority;
-    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-    VkDeviceCreateInfo d{};
-    d.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
-    d.queueCreateInfoCount = 1;
-    d.pQueueCreateInfos = &queue;
-    d.enabledExtensionCount = 1;
-    d.ppEnabledExtensionNames = &swapchain;
-    VK_CHECK(vkCreateDevice(physical_, &d, nullptr, &device_));
+    device_ = create_device(physical_, family_, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, nullptr);
     vkGetDeviceQueue(device_, family_, 0, &queue_);
   } catch (...) {
     release();
