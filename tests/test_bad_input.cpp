@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -61,7 +60,7 @@ std::string render_scene(const fs::path& scene, const fs::path& out) {
 
 // The checks every bad input shares: status exactly 2, an error message containing each of
 // `needles` (the file or option, and a word of the problem), and no output file left behind.
-void expect_input_error(const CommandResult& r, const fs::path& out, std::initializer_list<std::string> needles) {
+void expect_input_error(const CommandResult& r, const fs::path& out, const std::vector<std::string>& needles) {
   EXPECT_EQ(r.status, 2) << "expected exit status 2 (input error); output:\n" << r.output;
   EXPECT_NE(r.output.find("error"), std::string::npos) << "no error message; output:\n" << r.output;
   for (const std::string& n : needles)
@@ -70,6 +69,27 @@ void expect_input_error(const CommandResult& r, const fs::path& out, std::initia
   EXPECT_FALSE(fs::exists(out.string() + ".tmp")) << out << ".tmp was left behind";
   for (const fs::directory_entry& e : fs::directory_iterator(out.parent_path()))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " was left behind";
+}
+
+// One OBJ case: `contents` written as `file_name` in a fresh folder `case_name`, rendered, and
+// rejected as expect_input_error says, naming the file at `location` (":LINE", or "") and `problem`.
+void expect_obj_rejected(const std::string& case_name, const std::string& file_name, const std::string& contents,
+                         const std::string& location, const std::string& problem) {
+  const fs::path dir = temp_dir(case_name);
+  const fs::path mesh = dir / file_name, out = dir / "x.png";
+  write_file(mesh, contents);
+  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + location, problem});
+}
+
+// One texture case: `bytes` written as `file_name` in a fresh folder `case_name`, given to the
+// cube by --texture, and rejected, naming the texture and `problem`.
+void expect_texture_rejected(const std::string& case_name, const std::string& file_name, const std::string& bytes,
+                             const std::string& problem) {
+  const fs::path dir = temp_dir(case_name);
+  const fs::path texture = dir / file_name, out = dir / "x.png";
+  write_file(texture, bytes);
+  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(texture))), out,
+                     {texture.string(), problem});
 }
 
 }  // namespace
@@ -85,26 +105,17 @@ TEST(BadInput, MissingObj) {
 
 // tinyobjloader reads an unparsable number as 0, so `v 1 x 3` would silently become (1,0,3).
 TEST(BadInput, ObjNonNumericCoordinate) {
-  const fs::path dir = temp_dir("obj_non_numeric");
-  const fs::path mesh = dir / "letters.obj", out = dir / "x.png";
-  write_file(mesh, "v 1 x 3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":1", "malformed"});
+  expect_obj_rejected("obj_non_numeric", "letters.obj", "v 1 x 3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":1", "malformed");
 }
 
 // A two-corner face is a line, not a triangle; fan triangulation would make zero triangles of it.
 TEST(BadInput, ObjFaceWithTwoVertices) {
-  const fs::path dir = temp_dir("obj_two_vertex_face");
-  const fs::path mesh = dir / "two.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "fewer than 3"});
+  expect_obj_rejected("obj_two_vertex_face", "two.obj", TRIANGLE_VERTICES + std::string("f 1 2\n"), ":4", "fewer than 3");
 }
 
 // Vertices but no faces parse cleanly; the renderer would draw an empty image without a word.
 TEST(BadInput, ObjWithNoFaces) {
-  const fs::path dir = temp_dir("obj_no_faces");
-  const fs::path mesh = dir / "points.obj", out = dir / "x.png";
-  write_file(mesh, TRIANGLE_VERTICES);
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "no faces"});
+  expect_obj_rejected("obj_no_faces", "points.obj", TRIANGLE_VERTICES, "", "no faces");
 }
 
 // Binary bytes (NULs, high bytes, stray newlines) must not crash the line checker or the parser.
@@ -123,137 +134,89 @@ TEST(BadInput, ObjBinaryGarbage) {
 
 // tinyobjloader does not range-check indices: index 99 of 3 would read past the array.
 TEST(BadInput, ObjFaceIndexTooLarge) {
-  const fs::path dir = temp_dir("obj_index_too_large");
-  const fs::path mesh = dir / "big_index.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2 99\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "out of range"});
+  expect_obj_rejected("obj_index_too_large", "big_index.obj", TRIANGLE_VERTICES + std::string("f 1 2 99\n"),
+                      ":4", "out of range");
 }
 
 // A relative index -9 with 3 vertices resolves to -6: before the start, a negative array index.
 TEST(BadInput, ObjNegativeFaceIndexBeforeStart) {
-  const fs::path dir = temp_dir("obj_negative_index");
-  const fs::path mesh = dir / "negative_index.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f -1 -2 -9\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "out of range"});
+  expect_obj_rejected("obj_negative_index", "negative_index.obj", TRIANGLE_VERTICES + std::string("f -1 -2 -9\n"),
+                      ":4", "out of range");
 }
 
 // A relative texture-coordinate index one before the start (-2 with 1 vt) resolves to -1, which
 // is exactly how tinyobjloader stores "no texture coordinate": it would silently drop the UVs.
 TEST(BadInput, ObjNegativeTexcoordIndexBeforeStart) {
-  const fs::path dir = temp_dir("obj_negative_vt_index");
-  const fs::path mesh = dir / "negative_vt.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "vt 0 0\nf 1/1 2/-2 3/1\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":5", "out of range"});
+  expect_obj_rejected("obj_negative_vt_index", "negative_vt.obj", TRIANGLE_VERTICES + std::string("vt 0 0\nf 1/1 2/-2 3/1\n"),
+                      ":5", "out of range");
 }
 
 // tinyobjloader reads an index with atoi, so "3.7" would silently become vertex 3.
 TEST(BadInput, ObjFractionalFaceIndex) {
-  const fs::path dir = temp_dir("obj_fractional_index");
-  const fs::path mesh = dir / "fractional.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 1 2 3.7\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "malformed"});
+  expect_obj_rejected("obj_fractional_index", "fractional.obj", TRIANGLE_VERTICES + std::string("f 1 2 3.7\n"),
+                      ":4", "malformed");
 }
 
 // Index 0 is not an OBJ index (they start at 1); the message should say so, not "cannot parse".
 TEST(BadInput, ObjZeroFaceIndex) {
-  const fs::path dir = temp_dir("obj_zero_index");
-  const fs::path mesh = dir / "zero_index.obj", out = dir / "x.png";
-  write_file(mesh, std::string(TRIANGLE_VERTICES) + "f 0 1 2\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":4", "start at 1"});
+  expect_obj_rejected("obj_zero_index", "zero_index.obj", TRIANGLE_VERTICES + std::string("f 0 1 2\n"), ":4", "start at 1");
 }
 
 // strtod accepts "nan" but tinyobjloader's own parser does not (it reads 0): the check must
 // catch the NaN itself, not rely on the value tinyobjloader stores.
 TEST(BadInput, ObjNanPosition) {
-  const fs::path dir = temp_dir("obj_nan");
-  const fs::path mesh = dir / "nan.obj", out = dir / "x.png";
-  write_file(mesh, "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string() + ":2", "NaN"});
+  expect_obj_rejected("obj_nan", "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", ":2", "NaN");
 }
 
 // Same as NaN for the literal "inf"; a NaN or Inf vertex would poison the bounding box.
 TEST(BadInput, ObjInfPosition) {
-  const fs::path dir = temp_dir("obj_inf");
-  const fs::path mesh = dir / "inf.obj", out = dir / "x.png";
-  write_file(mesh, "v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "infinite"});
+  expect_obj_rejected("obj_inf", "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n", "", "infinite");
 }
 
 // 1e39 is finite as a double but overflows float32: the check must be on the stored float.
 TEST(BadInput, ObjPositionOverflowsFloat) {
-  const fs::path dir = temp_dir("obj_float_overflow");
-  const fs::path mesh = dir / "huge.obj", out = dir / "x.png";
-  write_file(mesh, "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
-  expect_input_error(run_raster(render_mesh(mesh, out)), out, {mesh.string(), "infinite"});
+  expect_obj_rejected("obj_float_overflow", "huge.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n", "", "infinite");
 }
 
 // ---- .tex -----------------------------------------------------------------------------------
 
 // The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
 TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
-  const fs::path dir = temp_dir("tex_short");
-  const fs::path tex = dir / "short.tex", out = dir / "x.png";
-  write_file(tex, tex_bytes(4, 4, 3, 10));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
-                     {tex.string(), "holds"});
+  expect_texture_rejected("tex_short", "short.tex", tex_bytes(4, 4, 3, 10), "holds");
 }
 
 // 65536*65536 = 2^32 wraps to 0 in int32, which would pass a "file holds enough" check.
 TEST(BadInput, TexSizeOverflowsInt32) {
-  const fs::path dir = temp_dir("tex_overflow");
-  const fs::path tex = dir / "overflow.tex", out = dir / "x.png";
-  write_file(tex, tex_bytes(65536, 65536, 3, 48));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
-                     {tex.string(), "overflow"});
+  expect_texture_rejected("tex_overflow", "overflow.tex", tex_bytes(65536, 65536, 3, 48), "overflow");
 }
 
 // A header shorter than 12 bytes: reading the three int32 would read past the end.
 TEST(BadInput, TexTruncatedHeader) {
-  const fs::path dir = temp_dir("tex_truncated_header");
-  const fs::path tex = dir / "truncated.tex", out = dir / "x.png";
-  write_file(tex, tex_bytes(4, 4, 3, 0).substr(0, 7));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
-                     {tex.string(), "truncated"});
+  expect_texture_rejected("tex_truncated_header", "truncated.tex", tex_bytes(4, 4, 3, 0).substr(0, 7), "truncated");
 }
 
 // Width 0 makes 0 texels, which "fits" in any file; sampling it would divide or index by zero.
 TEST(BadInput, TexZeroWidth) {
-  const fs::path dir = temp_dir("tex_zero_width");
-  const fs::path tex = dir / "zero.tex", out = dir / "x.png";
-  write_file(tex, tex_bytes(0, 4, 3, 48));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
-                     {tex.string(), "positive"});
+  expect_texture_rejected("tex_zero_width", "zero.tex", tex_bytes(0, 4, 3, 48), "positive");
 }
 
 // A negative width times a negative height is positive: the sign must be checked per side.
 TEST(BadInput, TexNegativeWidthAndHeight) {
-  const fs::path dir = temp_dir("tex_negative");
-  const fs::path tex = dir / "negative.tex", out = dir / "x.png";
-  write_file(tex, tex_bytes(-4, -4, 3, 48));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(tex))), out,
-                     {tex.string(), "positive"});
+  expect_texture_rejected("tex_negative", "negative.tex", tex_bytes(-4, -4, 3, 48), "positive");
 }
 
 // ---- PNG ------------------------------------------------------------------------------------
 
 // The extension says PNG, the bytes do not: stb_image must fail and the failure be reported.
 TEST(BadInput, PngGarbage) {
-  const fs::path dir = temp_dir("png_garbage");
-  const fs::path png = dir / "garbage.png", out = dir / "x.png";
-  write_file(png, std::string(256, char(0x5a)));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(png))), out,
-                     {png.string(), "cannot read image"});
+  expect_texture_rejected("png_garbage", "garbage.png", std::string(256, char(0x5a)), "cannot read image");
 }
 
 // A real PNG cut in the middle has a valid signature and IHDR, so only the decoder sees the end.
 TEST(BadInput, PngTruncated) {
-  const fs::path dir = temp_dir("png_truncated");
-  const fs::path png = dir / "cut.png", out = dir / "x.png";
   const std::string whole = read_file(asset("textures/checker.png"));
   ASSERT_GT(whole.size(), 100u) << "could not read " << asset("textures/checker.png");
-  write_file(png, whole.substr(0, whole.size() / 2));
-  expect_input_error(run_raster(render_mesh(good_mesh(), out, " --texture " + shell_quoted(png))), out,
-                     {png.string(), "cannot read image"});
+  expect_texture_rejected("png_truncated", "cut.png", whole.substr(0, whole.size() / 2), "cannot read image");
 }
 
 // ---- options --------------------------------------------------------------------------------
@@ -303,56 +266,50 @@ namespace {
 std::string scene_json(const std::string& object_extra = "", const std::string& top_extra = "") {
   return "{" + top_extra + "\"objects\": [{\"mesh\": \"" + good_mesh() + "\"" + object_extra + "}]}";
 }
+
+// One scene case: `contents` written as scene.json in a fresh folder `case_name`, rendered, and
+// rejected, naming the scene file and each of `needles` (the key's path, the problem).
+void expect_scene_rejected(const std::string& case_name, const std::string& contents, std::vector<std::string> needles) {
+  const fs::path dir = temp_dir(case_name);
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, contents);
+  needles.insert(needles.begin(), scene.string());
+  expect_input_error(run_raster(render_scene(scene, out)), out, needles);
+}
 }  // namespace
 
 // A misspelt top-level key would otherwise silently keep the default it meant to override.
 TEST(BadInput, SceneUnknownTopLevelKey) {
-  const fs::path dir = temp_dir("scene_unknown_top");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, scene_json("", "\"backgrund\": [1, 0, 0], "));
-  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "backgrund", "unknown key"});
+  expect_scene_rejected("scene_unknown_top", scene_json("", "\"backgrund\": [1, 0, 0], "), {"backgrund", "unknown key"});
 }
 
 // Nested keys need their full path in the message, or the user cannot find which object.
 TEST(BadInput, SceneUnknownNestedKey) {
-  const fs::path dir = temp_dir("scene_unknown_nested");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, scene_json(", \"scal\": 2"));
-  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "objects[0].scal", "unknown key"});
+  expect_scene_rejected("scene_unknown_nested", scene_json(", \"scal\": 2"), {"objects[0].scal", "unknown key"});
 }
 
 // nlohmann::json's get<int>() on a string throws type_error: it must be a message, not a crash.
 TEST(BadInput, SceneWidthAsString) {
-  const fs::path dir = temp_dir("scene_width_string");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, scene_json("", "\"window\": {\"width\": \"640\", \"height\": 360}, "));
-  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "window.width", "integer"});
+  expect_scene_rejected("scene_width_string", scene_json("", "\"window\": {\"width\": \"640\", \"height\": 360}, "),
+                        {"window.width", "integer"});
 }
 
 // Two numbers for a vec3: indexing j[2] of a 2-element const array is undefined behaviour.
 TEST(BadInput, SceneTranslationWithTwoNumbers) {
-  const fs::path dir = temp_dir("scene_translation2");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, scene_json(", \"translation\": [1, 2]"));
-  expect_input_error(run_raster(render_scene(scene, out)), out,
-                     {scene.string(), "objects[0].translation", "3 numbers"});
+  expect_scene_rejected("scene_translation2", scene_json(", \"translation\": [1, 2]"),
+                        {"objects[0].translation", "3 numbers"});
 }
 
 // 2^64-1 is stored unsigned by the JSON parser; read as a signed integer it wraps to -1, which
 // is a valid draw order, so the scene would render with a silently changed order.
 TEST(BadInput, SceneDrawOrderBeyondInt64) {
-  const fs::path dir = temp_dir("scene_draw_order_huge");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, scene_json(", \"draw_order\": 18446744073709551615"));
-  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "objects[0].draw_order", "out of range"});
+  expect_scene_rejected("scene_draw_order_huge", scene_json(", \"draw_order\": 18446744073709551615"),
+                        {"objects[0].draw_order", "out of range"});
 }
 
 // A trailing comma is valid in many JSON-ish formats but not JSON; the parser throws.
 TEST(BadInput, SceneInvalidJson) {
-  const fs::path dir = temp_dir("scene_invalid_json");
-  const fs::path scene = dir / "scene.json", out = dir / "x.png";
-  write_file(scene, "{\"objects\": [{\"mesh\": \"" + good_mesh() + "\",}]");
-  expect_input_error(run_raster(render_scene(scene, out)), out, {scene.string(), "invalid JSON"});
+  expect_scene_rejected("scene_invalid_json", "{\"objects\": [{\"mesh\": \"" + good_mesh() + "\",}]", {"invalid JSON"});
 }
 
 // Scale 0 parses fine and only fails when the model matrix is inverted for lighting.
