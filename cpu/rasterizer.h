@@ -15,9 +15,8 @@ void rasterize(const TriangleSetup& t, Fragment&& fragment) {
   for (int i = 0; i < 3; ++i) {
     const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
     row[i] = edge_function(a, b, first);
-    // dE/dx = -(b.y - a.y), dE/dy = b.x - a.x, times one pixel in fixed units.
-    step_x[i] = -(b.y - a.y) * SUBPIXEL_ONE;
-    step_y[i] = (b.x - a.x) * SUBPIXEL_ONE;
+    step_x[i] = edge_step_x(a, b);
+    step_y[i] = edge_step_y(a, b);
   }
   for (int y = t.min_y; y <= t.max_y; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];

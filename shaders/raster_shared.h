@@ -16,6 +16,7 @@
 #define RO_FN inline
 #define RO_CONST inline constexpr
 #define PRECISE
+#define RO_INOUT(T) T&
 namespace ro {
 using glm::ivec2;
 using glm::mat4;
@@ -28,6 +29,7 @@ using std::int64_t;
 using glm::clamp;
 using glm::max;
 using glm::min;
+using std::abs;
 using std::floor;
 using std::sqrt;
 // roundEven: std::nearbyint rounds to nearest, ties to even, in the default rounding mode.
@@ -36,6 +38,7 @@ RO_FN float round_even(float x) { return std::nearbyint(x); }
 #define RO_FN
 #define RO_CONST const
 #define PRECISE precise
+#define RO_INOUT(T) inout T
 float round_even(float x) { return roundEven(x); }
 #endif
 
@@ -53,6 +56,11 @@ RO_CONST int64_t SUBPIXEL_HALF = int64_t(1) << (SUBPIXEL_BITS - 1);
 RO_CONST int64_t GUARD_BAND_FIXED = int64_t(1) << 29;
 RO_CONST float GUARD_BAND_PIXELS = 2097152.0;  // GUARD_BAND_FIXED / 2^SUBPIXEL_BITS
 RO_CONST int MAX_FRAMEBUFFER_SIDE = 16384;
+
+// Within the guard band (false for NaN): window x and y no further than GUARD_BAND_PIXELS.
+RO_FN bool inside_guard_band(vec3 w) {
+  return abs(w.x) <= GUARD_BAND_PIXELS && abs(w.y) <= GUARD_BAND_PIXELS;
+}
 
 // Id buffer value for "no triangle".
 RO_CONST uint ID_NONE = 0xffffffffu;
@@ -130,6 +138,21 @@ RO_FN int64_t edge_function(i64vec2 a, i64vec2 b, i64vec2 p) {
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
+// Incremental stepping: how edge_function(a, b, p) changes when p moves one pixel right or up
+// (dE/dx = -(b.y - a.y), dE/dy = b.x - a.x, times one pixel in fixed units).
+RO_FN int64_t edge_step_x(i64vec2 a, i64vec2 b) { return -(b.y - a.y) * SUBPIXEL_ONE; }
+RO_FN int64_t edge_step_y(i64vec2 a, i64vec2 b) { return (b.x - a.x) * SUBPIXEL_ONE; }
+
+// Pixel bounding box of snapped coordinates a, b, c along one axis, clamped to [0, size-1].
+// Pixel i's centre is (i + 1/2) * ONE, so the pixels from (min X) >> S to (max X) >> S hold
+// every centre the triangle can cover (arithmetic shifts: floor for negative X too).
+RO_FN int box_first(int64_t a, int64_t b, int64_t c) {
+  return int(max(min(min(a, b), c) >> SUBPIXEL_BITS, int64_t(0)));
+}
+RO_FN int box_last(int64_t a, int64_t b, int64_t c, int size) {
+  return int(min(max(max(a, b), c) >> SUBPIXEL_BITS, int64_t(size) - int64_t(1)));
+}
+
 // Top-left rule for counter-clockwise triangles in the y-up window frame, as seen on screen:
 // a left edge runs downwards (b.y < a.y); a top edge is horizontal and runs right-to-left.
 RO_FN bool is_top_left(i64vec2 a, i64vec2 b) {
@@ -177,6 +200,47 @@ RO_FN uint pack_rgb(vec3 c) {
          (uint(255) << 24);
 }
 
+// Integer-only Bresenham line for the wireframe, as a walk: line_begin, then `steps` times
+// read (x, y) and line_advance. The line is always walked from the end with the smaller major
+// coordinate, so a line and its reverse give the same pixels (a shared triangle edge is drawn
+// identically by both triangles).
+struct LineWalk {
+  int x, y;        // the current pixel
+  int steps;       // pixels on the line, both ends included
+  bool x_major;
+  int major, minor, minor_step;
+  // err / (2*major) is how far the ideal line passes beyond the midpoint between the two
+  // candidate pixels of the next step; the minor coordinate steps when it is positive.
+  int err;
+};
+
+RO_FN LineWalk line_begin(int x0, int y0, int x1, int y1) {
+  LineWalk l;
+  l.x_major = abs(x1 - x0) >= abs(y1 - y0);
+  if (l.x_major ? x0 > x1 : y0 > y1) {
+    const int sx = x0, sy = y0;
+    x0 = x1, y0 = y1, x1 = sx, y1 = sy;
+  }
+  l.major = l.x_major ? x1 - x0 : y1 - y0;  // >= 0
+  l.minor = abs(l.x_major ? y1 - y0 : x1 - x0);
+  l.minor_step = (l.x_major ? y1 >= y0 : x1 >= x0) ? 1 : -1;
+  l.err = 2 * l.minor - l.major;
+  l.x = x0;
+  l.y = y0;
+  l.steps = l.major + 1;
+  return l;
+}
+
+RO_FN void line_advance(RO_INOUT(LineWalk) l) {
+  if (l.err > 0) {
+    if (l.x_major) l.y += l.minor_step;
+    else l.x += l.minor_step;
+    l.err -= 2 * l.major;
+  }
+  l.err += 2 * l.minor;
+  if (l.x_major) l.x += 1;
+  else l.y += 1;
+}
 
 // Gouraud: Lambert at one vertex, position p and normal n in the model frame. The lighting frame
 // is the model frame (identity matrices) or the world frame (DESIGN.md, pipeline).

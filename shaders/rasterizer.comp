@@ -34,9 +34,8 @@ void main() {
   for (int k = 0; k < 3; ++k) {
     const i64vec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
     row[k] = edge_function(a, b, first);
-    // dE/dx = -(b.y - a.y), dE/dy = b.x - a.x, times one pixel in fixed units.
-    step_x[k] = -(b.y - a.y) * SUBPIXEL_ONE;
-    step_y[k] = (b.x - a.x) * SUBPIXEL_ONE;
+    step_x[k] = edge_step_x(a, b);
+    step_y[k] = edge_step_y(a, b);
   }
   for (int y = y0; y <= y1; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];

@@ -4,10 +4,6 @@
 // count each cull on the device, and prepare edge biases, the bounding box and the faceted colour.
 #include "common.glsl"
 
-bool inside_guard_band(vec3 w) {
-  return abs(w.x) <= GUARD_BAND_PIXELS && abs(w.y) <= GUARD_BAND_PIXELS;  // false for NaN
-}
-
 void main() {
   const uint t = linear_id();
   if (t >= params.triangle_count) return;
@@ -43,16 +39,10 @@ void main() {
     triangles[t].z[i] = w[i].z;
   }
   triangles[t].area2 = area2;
-  // Pixel i's centre is (i + 1/2) * ONE, so the box from (min X) >> S to (max X) >> S holds
-  // every centre the triangle can cover (arithmetic shifts: floor for negative X too).
-  const int64_t lo_x = min(min(v[0].x, v[1].x), v[2].x) >> SUBPIXEL_BITS;
-  const int64_t hi_x = max(max(v[0].x, v[1].x), v[2].x) >> SUBPIXEL_BITS;
-  const int64_t lo_y = min(min(v[0].y, v[1].y), v[2].y) >> SUBPIXEL_BITS;
-  const int64_t hi_y = max(max(v[0].y, v[1].y), v[2].y) >> SUBPIXEL_BITS;
-  triangles[t].min_x = int(max(lo_x, int64_t(0)));
-  triangles[t].min_y = int(max(lo_y, int64_t(0)));
-  triangles[t].max_x = int(min(hi_x, int64_t(params.width) - 1));
-  triangles[t].max_y = int(min(hi_y, int64_t(params.height) - 1));
+  triangles[t].min_x = box_first(v[0].x, v[1].x, v[2].x);
+  triangles[t].min_y = box_first(v[0].y, v[1].y, v[2].y);
+  triangles[t].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
+  triangles[t].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
   if (params.mode == 2u || params.mode == 5u) {  // faceted, texture-faceted
     vec3 p[3];
     for (int i = 0; i < 3; ++i) {

@@ -13,27 +13,13 @@ void plot(int x, int y, uint t) {
   atomicMax(wire_last[p], t);
 }
 
-// cpu/wireframe.h's bresenham, statement for statement: walked from the end with the smaller
-// major coordinate, so a shared edge gives the same pixels from both triangles.
+// cpu/wireframe.h's bresenham: raster_shared.h's LineWalk, from the end with the smaller major
+// coordinate, so a shared edge gives the same pixels from both triangles.
 void bresenham(int x0, int y0, int x1, int y1, uint t) {
-  const bool x_major = abs(x1 - x0) >= abs(y1 - y0);
-  if (x_major ? x0 > x1 : y0 > y1) {
-    const int sx = x0, sy = y0;
-    x0 = x1, y0 = y1, x1 = sx, y1 = sy;
-  }
-  const int major = x_major ? x1 - x0 : y1 - y0;  // >= 0
-  const int minor = abs(x_major ? y1 - y0 : x1 - x0);
-  const int minor_step = (x_major ? y1 >= y0 : x1 >= x0) ? 1 : -1;
-  int err = 2 * minor - major;
-  int x = x0, y = y0;
-  for (int k = 0; k <= major; ++k) {
-    plot(x, y, t);
-    if (err > 0) {
-      if (x_major) y += minor_step; else x += minor_step;
-      err -= 2 * major;
-    }
-    err += 2 * minor;
-    if (x_major) x += 1; else y += 1;
+  LineWalk l = line_begin(x0, y0, x1, y1);
+  for (int k = 0; k < l.steps; ++k) {
+    plot(l.x, l.y, t);
+    line_advance(l);
   }
 }
 
