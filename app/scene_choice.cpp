@@ -2,19 +2,10 @@
 
 #include <iostream>
 #include <memory>
-#include <regex>
 
 #include "errors.h"
 
 namespace ro {
-
-void parse_size(const std::string& where, const std::string& text, int& width, int& height) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})x(\d{1,9}))")))
-    input_error(where, "expected WIDTHxHEIGHT such as 1600x900, got '" + text + "'");
-  check_size(where, std::stoll(m[1]), std::stoll(m[2]));
-  width = std::stoi(m[1]), height = std::stoi(m[2]);
-}
 
 Scene choose_scene(Mode mode, const SceneChoice& c) {
   Scene s = !c.scene.empty()              ? load_scene_file(c.scene)

@@ -23,7 +23,4 @@ Scene choose_scene(Mode mode, const SceneChoice& choice);
 // --mesh with UVs but no texture anywhere gets the default checker.
 LoadedScene load_chosen_scene(const Scene& scene, const SceneChoice& choice);
 
-// Parses WIDTHxHEIGHT; `where` names the option or file in errors.
-void parse_size(const std::string& where, const std::string& text, int& width, int& height);
-
 }  // namespace ro

@@ -49,6 +49,14 @@ std::vector<float> read_angles(const JsonReader& r, const json& j, const std::st
   return angles;
 }
 
+// A WIDTHxHEIGHT string, checked now so a bad size fails before any case is rendered.
+std::string read_size(const JsonReader& r, const json& j, const std::string& key) {
+  const std::string size = r.string(j, key, "\"WIDTHxHEIGHT\"");
+  int width = 0, height = 0;
+  parse_size(r.file + ": " + key, size, width, height);
+  return size;
+}
+
 }  // namespace
 
 Thresholds default_thresholds() {
@@ -91,7 +99,7 @@ SceneSet load_scene_set(const std::string& path) {
   set.thresholds = default_thresholds();
   const std::vector<Mode> modes = j.contains("modes") ? read_modes(r, j["modes"], "modes") : read_modes(r, json::array({"all"}), "modes");
   const std::vector<float> angles = j.contains("angles") ? read_angles(r, j["angles"], "angles") : std::vector<float>{0.0f};
-  const std::string size = j.contains("size") ? r.string(j["size"], "size", "\"WIDTHxHEIGHT\"") : "";
+  const std::string size = j.contains("size") ? read_size(r, j["size"], "size") : "";
   if (j.contains("thresholds")) {
     const json& t = j["thresholds"];
     if (!t.is_object()) r.fail("thresholds", "expected an object of class: limit");
@@ -119,7 +127,7 @@ SceneSet load_scene_set(const std::string& path) {
     if (s.contains("scene")) e.scene = resolve(r, s["scene"], where + ".scene");
     if (s.contains("mesh")) e.mesh = resolve(r, s["mesh"], where + ".mesh");
     if (s.contains("texture")) e.texture = resolve(r, s["texture"], where + ".texture");
-    e.size = s.contains("size") ? r.string(s["size"], where + ".size", "\"WIDTHxHEIGHT\"") : size;
+    e.size = s.contains("size") ? read_size(r, s["size"], where + ".size") : size;
     e.modes = s.contains("modes") ? read_modes(r, s["modes"], where + ".modes") : modes;
     e.angles = s.contains("angles") ? read_angles(r, s["angles"], where + ".angles") : angles;
     set.scenes.push_back(e);

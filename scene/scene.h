@@ -78,5 +78,7 @@ LoadedScene load_scene(const Scene& scene);
 
 // Checks a framebuffer size against the limits (1..MAX_FRAMEBUFFER_SIDE a side).
 void check_size(const std::string& where, long long width, long long height);
+// Parses WIDTHxHEIGHT and checks it; `where` names the option or file in errors.
+void parse_size(const std::string& where, const std::string& text, int& width, int& height);
 
 }  // namespace ro

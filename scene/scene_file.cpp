@@ -1,6 +1,7 @@
 // Scene files (JSON), read strictly (json_reader.h).
 #include <algorithm>
 #include <cstdlib>
+#include <regex>
 
 #include "../shaders/raster_shared.h"
 #include "errors.h"
@@ -79,6 +80,14 @@ void check_size(const std::string& where, long long width, long long height) {
     input_error(where, "size " + std::to_string(width) + "x" + std::to_string(height) +
                            " is outside 1x1 .. " + std::to_string(MAX_FRAMEBUFFER_SIDE) + "x" +
                            std::to_string(MAX_FRAMEBUFFER_SIDE));
+}
+
+void parse_size(const std::string& where, const std::string& text, int& width, int& height) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})x(\d{1,9}))")))
+    input_error(where, "expected WIDTHxHEIGHT such as 1600x900, got '" + text + "'");
+  check_size(where, std::stoll(m[1]), std::stoll(m[2]));
+  width = std::stoi(m[1]), height = std::stoi(m[2]);
 }
 
 Scene load_scene_file(const std::string& path) {

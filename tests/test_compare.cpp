@@ -205,6 +205,10 @@ TEST(CompareCommand, BrokenInputsExitTwo) {
     std::ofstream(dir / "cut.pfm", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   }
   std::ofstream(dir / "junk.png") << "not a png";
+  // A scene set whose second scene has a malformed size: rejected when the set is read, before
+  // the first scene's case is rendered and written.
+  std::ofstream(dir / "bad_size.json") << R"({"modes": ["depth"], "size": "64x36", "scenes": [)"
+                                       << R"({"name": "fine"}, {"name": "typo", "size": "64x"}]})";
   const std::string a = (dir / "a.png").string();
   const struct { std::string args, expect; } cases[] = {
       {"compare " + a + " " + (dir / "small.png").string(), "differs from"},
@@ -215,6 +219,7 @@ TEST(CompareCommand, BrokenInputsExitTwo) {
       {"compare " + a, "two images"},
       {"compare " + a + " " + a + " --threshold shade=1", "unknown class"},
       {"compare --set " + (dir / "missing.json").string(), "missing.json"},
+      {"compare --backends cpu,cpu --set " + (dir / "bad_size.json").string(), "bad_size.json: scenes[1].size"},
       {"compare --backends cpu,warp --set " + test::asset("scenes/sets/default.json"), "warp"},
   };
   for (const auto& c : cases) {
