@@ -177,8 +177,7 @@ int run_compare(const CompareOptions& o) {
   const std::string json = report_json(run), html = index_html(run);
   write_files_atomically({{(out / "report.json").string(), {json.begin(), json.end()}},
                           {(out / "index.html").string(), {html.begin(), html.end()}}});
-  size_t failed = 0;
-  for (const CaseReport& c : run.cases) failed += !c.passed();
+  const size_t failed = run.failed();
   std::printf("%zu cases, %zu over the thresholds (%s against %s); report: %s\n", run.cases.size(), failed,
               run.test_backend.c_str(), run.reference_backend.c_str(),
               fs::absolute(out / "index.html").lexically_normal().c_str());

@@ -16,13 +16,11 @@ std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<Object
   std::vector<float> values(fb.id.size() * 3, -1.0f);
   for (size_t i = 0; i < fb.id.size(); ++i) {
     const std::uint32_t g = fb.id[i];
-    if (g == ID_NONE) continue;
-    for (const ObjectRange& o : objects)
-      if (g >= o.first && g - o.first < o.count) {
-        values[3 * i] = float(o.object_id);
-        values[3 * i + 1] = float(g - o.first);
-        values[3 * i + 2] = fb.texel[i] == ID_NONE ? -1.0f : float(fb.texel[i]);
-      }
+    if (const ObjectRange* o = object_of(objects, g)) {
+      values[3 * i] = float(o->object_id);
+      values[3 * i + 1] = float(g - o->first);
+      values[3 * i + 2] = fb.texel[i] == ID_NONE ? -1.0f : float(fb.texel[i]);
+    }
   }
   return encode_pfm(fb.width, fb.height, 3, values);
 }

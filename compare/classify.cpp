@@ -13,14 +13,14 @@ int channel(std::uint32_t rgba, int c) { return int((rgba >> (8 * c)) & 0xffu); 
 // The decisions are taken in the order of their cause: coverage and visibility are integer
 // decisions of the rasterizer (any winner difference is one, even where the colours happen to
 // agree); only with the same winner can a colour difference be a texel or shading one.
-DiffClass classify(const FrameData& a, const FrameData& b, size_t i, bool winners, int magnitude) {
+DiffClass classify(const FrameData& a, const FrameData& b, size_t i, bool winners, bool texels, int magnitude) {
   if (winners) {
     const bool covered_a = a.winner[i] >= 0, covered_b = b.winner[i] >= 0;
     if (covered_a != covered_b) return DiffClass::coverage;
     if (a.winner[i] != b.winner[i]) return DiffClass::visibility;
   }
   if (magnitude == 0) return DiffClass::same;
-  if (!a.texel.empty() && !b.texel.empty() && a.texel[i] != b.texel[i]) return DiffClass::texel;
+  if (texels && a.texel[i] != b.texel[i]) return DiffClass::texel;
   return magnitude == 1 ? DiffClass::shading_1lsb : DiffClass::shading_more;
 }
 
@@ -59,7 +59,10 @@ PairDiff compare_frames(const FrameData& a, const FrameData& b) {
   PairDiff d;
   d.width = a.width, d.height = a.height;
   const size_t n = size_t(a.width) * size_t(a.height);
+  // Which optional buffers both frames have, whole (checked once, not per pixel).
   d.has_winners = a.winner.size() == n && b.winner.size() == n;
+  const bool has_depth = a.depth.size() == n && b.depth.size() == n;
+  const bool has_texels = a.texel.size() == n && b.texel.size() == n;
   d.classes.assign(n, DiffClass::same);
   d.magnitude.assign(n, 0);
   std::array<Accumulator, DIFF_CLASS_COUNT> per_class;
@@ -73,11 +76,11 @@ PairDiff compare_frames(const FrameData& a, const FrameData& b) {
         delta[c] = std::abs(channel(a.colour[i], c) - channel(b.colour[i], c));
         magnitude = std::max(magnitude, delta[c]);
       }
-      if (a.depth.size() == n && b.depth.size() == n && a.depth[i] != b.depth[i]) {
+      if (has_depth && a.depth[i] != b.depth[i]) {
         ++d.depth_differing;
         d.depth_max_abs = std::max(d.depth_max_abs, std::fabs(double(a.depth[i]) - double(b.depth[i])));
       }
-      const DiffClass cls = classify(a, b, i, d.has_winners, magnitude);
+      const DiffClass cls = classify(a, b, i, d.has_winners, has_texels, magnitude);
       d.classes[i] = cls;
       d.magnitude[i] = std::uint8_t(magnitude);
       per_class[int(cls)].add(x, y, delta);
@@ -85,9 +88,9 @@ PairDiff compare_frames(const FrameData& a, const FrameData& b) {
       all.add(x, y, delta);
       if (examples[int(cls)]++ < EXAMPLES_PER_CLASS) {
         DiffExample e{x, y, cls, {a.colour[i], b.colour[i]}, {1.0f, 1.0f}, {-1, -1}, {-1, -1}};
-        if (!a.depth.empty() && !b.depth.empty()) e.depth[0] = a.depth[i], e.depth[1] = b.depth[i];
+        if (has_depth) e.depth[0] = a.depth[i], e.depth[1] = b.depth[i];
         if (d.has_winners) e.winner[0] = a.winner[i], e.winner[1] = b.winner[i];
-        if (!a.texel.empty() && !b.texel.empty()) e.texel[0] = a.texel[i], e.texel[1] = b.texel[i];
+        if (has_texels) e.texel[0] = a.texel[i], e.texel[1] = b.texel[i];
         d.examples.push_back(e);
       }
     }

@@ -15,9 +15,7 @@ FrameData frame_from_render(const RenderResult& r) {
   for (size_t i = 0; i < fb.id.size(); ++i) {
     if (fb.texel[i] != ID_NONE) f.texel[i] = fb.texel[i];
     const std::uint32_t g = fb.id[i];
-    if (g == ID_NONE) continue;
-    for (const ObjectRange& o : r.objects)
-      if (g >= o.first && g - o.first < o.count) f.winner[i] = std::int64_t(o.object_id) << 32 | (g - o.first);
+    if (const ObjectRange* o = object_of(r.objects, g)) f.winner[i] = std::int64_t(o->object_id) << 32 | (g - o->first);
   }
   return f;
 }

@@ -48,6 +48,12 @@ struct RunReport {
   std::string scene_set;  // file, or "" for the built-in default set
   Thresholds thresholds;
   std::vector<CaseReport> cases;
+
+  size_t failed() const {
+    size_t n = 0;
+    for (const CaseReport& c : cases) n += !c.passed();
+    return n;
+  }
 };
 
 }  // namespace ro

@@ -235,8 +235,7 @@ std::string failure_index(const RunReport& r) {
 }  // namespace
 
 std::string index_html(const RunReport& report) {
-  size_t failed = 0;
-  for (const CaseReport& c : report.cases) failed += !c.passed();
+  const size_t failed = report.failed();
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raster compare: " +
                   escape(report.reference_backend) + " vs " + escape(report.test_backend) + "</title>\n<style>" +
                   CSS + "</style>\n</head>\n<body>\n";

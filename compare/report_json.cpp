@@ -72,12 +72,9 @@ json case_json(const CaseReport& c) {
 std::string report_json(const RunReport& r) {
   json thresholds = json::object();
   for (int k = 1; k < DIFF_CLASS_COUNT; ++k) thresholds[DIFF_CLASS_NAMES[k]] = threshold_json(r.thresholds.per_class[k]);
-  size_t failed = 0;
+  const size_t failed = r.failed();
   json cases = json::array();
-  for (const CaseReport& c : r.cases) {
-    failed += !c.passed();
-    cases.push_back(case_json(c));
-  }
+  for (const CaseReport& c : r.cases) cases.push_back(case_json(c));
   const json j = {{"schema", REPORT_SCHEMA},
                   {"version", REPORT_SCHEMA_VERSION},
                   {"reference_backend", r.reference_backend},

@@ -17,6 +17,13 @@ struct ObjectRange {
   std::uint32_t count;
 };
 
+// The object whose range holds global triangle index g; null for ID_NONE.
+inline const ObjectRange* object_of(const std::vector<ObjectRange>& objects, std::uint32_t g) {
+  for (const ObjectRange& o : objects)
+    if (g >= o.first && g - o.first < o.count) return &o;
+  return nullptr;
+}
+
 struct RenderStats {
   std::string model;        // mesh names, joined by '+'
   std::string mode;

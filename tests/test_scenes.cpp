@@ -110,9 +110,8 @@ TEST(MultiObject, SameImageForEitherDrawOrder) {
   EXPECT_EQ(ra.framebuffer.depth, rb.framebuffer.depth);
   // Global indices differ with the order; map both back to (object, triangle).
   auto owner = [](const RenderResult& r, std::uint32_t g) {
-    for (const ObjectRange& o : r.objects)
-      if (g != ID_NONE && g >= o.first && g - o.first < o.count) return std::make_pair(o.object_id, int(g - o.first));
-    return std::make_pair(-1, -1);
+    const ObjectRange* o = object_of(r.objects, g);
+    return o ? std::make_pair(o->object_id, int(g - o->first)) : std::make_pair(-1, -1);
   };
   size_t per_object[2] = {0, 0};
   for (size_t i = 0; i < ra.framebuffer.id.size(); ++i) {
@@ -152,9 +151,8 @@ TEST(MultiObject, PositionsComeFromTheSceneFile) {
     size_t n = 0;
     for (int y = 0; y < r.framebuffer.height; ++y)
       for (int x = 0; x < r.framebuffer.width; ++x) {
-        const std::uint32_t g = r.framebuffer.id[r.framebuffer.index(x, y)];
-        for (const ObjectRange& o : r.objects)
-          if (o.object_id == 1 && g != ID_NONE && g >= o.first && g - o.first < o.count) sum += x, ++n;
+        const ObjectRange* o = object_of(r.objects, r.framebuffer.id[r.framebuffer.index(x, y)]);
+        if (o && o->object_id == 1) sum += x, ++n;
       }
     return n ? sum / double(n) : -1.0;
   };
