@@ -42,8 +42,14 @@ ro::GpuRenderer& gpu() {
   return renderer;
 }
 
+// Buffers reused frame after frame, as in bench_cpu (the gpu rows also include allocating the
+// returned framebuffer and the read-back copy).
 void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {
-  for (auto _ : state) benchmark::DoNotOptimize(ro::render_cpu(*scene, mode, 30.0f));
+  ro::RenderResult r;
+  for (auto _ : state) {
+    ro::render_cpu(*scene, mode, 30.0f, r);
+    benchmark::DoNotOptimize(r.framebuffer.colour.data());
+  }
 }
 
 void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "gpu_context.h"
@@ -338,29 +339,97 @@ class Pipelines {
 
 namespace {
 
-// The scene flattened into the device's input arrays: objects in draw order, vertices and
-// triangles concatenated (global triangle index = position in this order, as on the CPU).
-struct FrameInputs {
-  std::vector<GpuObject> objects;
-  std::vector<float> positions, normals, uvs;
-  std::vector<std::uint32_t> indices, texels;
-};
-
 void copy4(float out[4], glm::vec3 v) { out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = 0.0f; }
 
-FrameInputs flatten(const LoadedScene& loaded, float angle_deg, RenderResult& r) {
-  const Scene& scene = loaded.scene;
-  const FrameTransforms frame = frame_transforms(scene);
-  FrameInputs in;
+// Where an object's vertices, triangles and texels sit in the concatenated device arrays.
+struct Placement {
+  std::uint32_t first_vertex, vertex_count, first_triangle, triangle_count;
+  std::uint32_t texel_offset = 0, texture_width = 0, texture_height = 0;  // width 0: no texture
+};
+
+}  // namespace
+
+// The scene's meshes and textures in the device's input layout: vertices and triangles
+// concatenated in draw order (global triangle index = position in this order, as on the CPU),
+// each texture packed once. It depends only on the meshes and textures, so it is built and
+// uploaded when they change, not every frame; `meshes` and `textures` keep them alive, so
+// comparing pointers is safe.
+struct SceneGeometry {
+  std::vector<std::shared_ptr<const Mesh>> meshes;
+  std::vector<std::shared_ptr<const Texture>> textures;  // null where the object draws untextured
+  std::vector<Placement> placements;
+  std::vector<float> positions, normals, uvs;
+  std::vector<std::uint32_t> indices, texels;
+
+  bool holds(const LoadedScene& loaded) const {
+    if (loaded.objects.size() != meshes.size()) return false;
+    for (std::size_t i = 0; i < meshes.size(); ++i)
+      if (loaded.objects[i].mesh != meshes[i] || drawn_texture(loaded.objects[i]) != textures[i]) return false;
+    return true;
+  }
+  static std::shared_ptr<const Texture> drawn_texture(const LoadedObject& object) {
+    return object.mesh->has_uvs ? object.texture : nullptr;  // as cpu/renderer.cpp
+  }
+};
+
+namespace {
+
+SceneGeometry flatten_geometry(const LoadedScene& loaded) {
+  SceneGeometry g;
   std::map<const Texture*, std::uint32_t> texel_offsets;
   std::uint32_t first_vertex = 0, first_triangle = 0;
   for (const LoadedObject& object : loaded.objects) {
     const Mesh& mesh = *object.mesh;
+    if (std::uint64_t(first_vertex) + mesh.positions.size() > UINT32_MAX / 3 ||
+        std::uint64_t(first_triangle) + mesh.triangles.size() > UINT32_MAX / 3)
+      throw DeviceError("scene too large for the gpu backend");
+    Placement p{first_vertex, std::uint32_t(mesh.positions.size()), first_triangle, std::uint32_t(mesh.triangles.size())};
+    const std::shared_ptr<const Texture> texture = SceneGeometry::drawn_texture(object);
+    if (texture) {
+      auto [it, fresh] = texel_offsets.emplace(texture.get(), std::uint32_t(g.texels.size()));
+      if (fresh) {
+        const std::size_t n = std::size_t(texture->width) * std::size_t(texture->height);
+        if (g.texels.size() + n > UINT32_MAX) throw DeviceError("textures too large for the gpu backend");
+        g.texels.reserve(g.texels.size() + n);
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::uint8_t* c = &texture->rgb[3 * k];
+          g.texels.push_back(std::uint32_t(c[0]) | std::uint32_t(c[1]) << 8 | std::uint32_t(c[2]) << 16);
+        }
+      }
+      p.texel_offset = it->second;
+      p.texture_width = std::uint32_t(texture->width);
+      p.texture_height = std::uint32_t(texture->height);
+    }
+    g.meshes.push_back(object.mesh);
+    g.textures.push_back(texture);
+    g.placements.push_back(p);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      for (int k = 0; k < 3; ++k) g.positions.push_back(mesh.positions[i][k]);
+      for (int k = 0; k < 3; ++k) g.normals.push_back(mesh.normals[i][k]);
+      for (int k = 0; k < 2; ++k) g.uvs.push_back(mesh.uvs[i][k]);
+    }
+    for (const glm::uvec3& tri : mesh.triangles)
+      for (int k = 0; k < 3; ++k) g.indices.push_back(first_vertex + tri[k]);
+    first_vertex += p.vertex_count;
+    first_triangle += p.triangle_count;
+  }
+  return g;
+}
+
+// The per-frame part: each object's transforms and light at this angle, and the frame's counts.
+std::vector<GpuObject> frame_objects(const LoadedScene& loaded, const SceneGeometry& g, float angle_deg, RenderResult& r) {
+  const Scene& scene = loaded.scene;
+  const FrameTransforms frame = frame_transforms(scene);
+  std::vector<GpuObject> objects;
+  for (std::size_t i = 0; i < loaded.objects.size(); ++i) {
+    const LoadedObject& object = loaded.objects[i];
+    const Mesh& mesh = *object.mesh;
+    const Placement& p = g.placements[i];
     RenderStats& s = r.stats;
     s.model += (s.model.empty() ? "" : "+") + mesh.name;
     s.vertices += mesh.file_positions;
     s.triangles += mesh.triangles.size();
-    r.objects.push_back({object.id, first_triangle, std::uint32_t(mesh.triangles.size())});
+    r.objects.push_back({object.id, p.first_triangle, p.triangle_count});
 
     const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
     GpuObject o{};
@@ -370,41 +439,17 @@ FrameInputs flatten(const LoadedScene& loaded, float angle_deg, RenderResult& r)
     copy4(o.light_position, t.light_position);
     copy4(o.diffuse, object.desc.diffuse);
     copy4(o.intensity, scene.light.intensity);
-    o.first_vertex = first_vertex;
-    o.vertex_count = std::uint32_t(mesh.positions.size());
-    o.first_triangle = first_triangle;
-    o.triangle_count = std::uint32_t(mesh.triangles.size());
+    o.first_vertex = p.first_vertex;
+    o.vertex_count = p.vertex_count;
+    o.first_triangle = p.first_triangle;
+    o.triangle_count = p.triangle_count;
     o.wire_colour = pack_rgb(object.desc.diffuse);
-    const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;  // as cpu/renderer.cpp
-    if (texture) {
-      auto [it, fresh] = texel_offsets.emplace(texture, std::uint32_t(in.texels.size()));
-      if (fresh) {
-        const std::size_t n = std::size_t(texture->width) * std::size_t(texture->height);
-        if (in.texels.size() + n > UINT32_MAX) throw DeviceError("textures too large for the gpu backend");
-        for (std::size_t k = 0; k < n; ++k) {
-          const std::uint8_t* c = &texture->rgb[3 * k];
-          in.texels.push_back(std::uint32_t(c[0]) | std::uint32_t(c[1]) << 8 | std::uint32_t(c[2]) << 16);
-        }
-      }
-      o.texel_offset = it->second;
-      o.texture_width = std::uint32_t(texture->width);
-      o.texture_height = std::uint32_t(texture->height);
-    }
-    in.objects.push_back(o);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      for (int k = 0; k < 3; ++k) in.positions.push_back(mesh.positions[i][k]);
-      for (int k = 0; k < 3; ++k) in.normals.push_back(mesh.normals[i][k]);
-      for (int k = 0; k < 2; ++k) in.uvs.push_back(mesh.uvs[i][k]);
-    }
-    for (const glm::uvec3& tri : mesh.triangles)
-      for (int k = 0; k < 3; ++k) in.indices.push_back(first_vertex + tri[k]);
-    if (std::uint64_t(first_vertex) + mesh.positions.size() > UINT32_MAX / 3 ||
-        std::uint64_t(first_triangle) + mesh.triangles.size() > UINT32_MAX / 3)
-      throw DeviceError("scene too large for the gpu backend");
-    first_vertex += std::uint32_t(mesh.positions.size());
-    first_triangle += std::uint32_t(mesh.triangles.size());
+    o.texel_offset = p.texel_offset;
+    o.texture_width = p.texture_width;
+    o.texture_height = p.texture_height;
+    objects.push_back(o);
   }
-  return in;
+  return objects;
 }
 
 }  // namespace
@@ -435,27 +480,33 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   s.mode = std::string(mode_name(mode));
   s.backend = "gpu";
   const auto start = std::chrono::steady_clock::now();
-  const FrameInputs in = flatten(loaded, angle_deg, r);
+  Buffers& b = *buffers_;
+  if (!geometry_ || !geometry_->holds(loaded)) {
+    geometry_.reset();  // kept only once every upload succeeded
+    auto fresh = std::make_unique<SceneGeometry>(flatten_geometry(loaded));
+    b.upload(BINDING_POSITIONS, fresh->positions, "positions");
+    b.upload(BINDING_NORMALS, fresh->normals, "normals");
+    b.upload(BINDING_UVS, fresh->uvs, "uvs");
+    b.upload(BINDING_INDICES, fresh->indices, "indices");
+    b.upload(BINDING_TEXELS, fresh->texels, "texels");
+    geometry_ = std::move(fresh);
+  }
+  const SceneGeometry& g = *geometry_;
+  const std::vector<GpuObject> objects = frame_objects(loaded, g, angle_deg, r);
+  b.upload(BINDING_OBJECTS, objects, "objects");
   const bool wireframe = mode == Mode::wireframe;
 
   GpuParams params{};
   params.width = std::uint32_t(scene.width);
   params.height = std::uint32_t(scene.height);
   params.mode = std::uint32_t(mode);
-  params.object_count = std::uint32_t(in.objects.size());
-  params.vertex_count = std::uint32_t(in.positions.size() / 3);
-  params.triangle_count = std::uint32_t(in.indices.size() / 3);
+  params.object_count = std::uint32_t(objects.size());
+  params.vertex_count = std::uint32_t(g.positions.size() / 3);
+  params.triangle_count = std::uint32_t(g.indices.size() / 3);
   params.tiles_x = (params.width + TILE_SIZE - 1) / TILE_SIZE;
   params.background = pack_rgb(scene.background);
   const std::uint64_t pixels = std::uint64_t(params.width) * params.height;
 
-  Buffers& b = *buffers_;
-  b.upload(BINDING_OBJECTS, in.objects, "objects");
-  b.upload(BINDING_POSITIONS, in.positions, "positions");
-  b.upload(BINDING_NORMALS, in.normals, "normals");
-  b.upload(BINDING_UVS, in.uvs, "uvs");
-  b.upload(BINDING_INDICES, in.indices, "indices");
-  b.upload(BINDING_TEXELS, in.texels, "texels");
   b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
   b.ensure(BINDING_SETUP, std::uint64_t(params.triangle_count) * sizeof(GpuTriangle), "triangle setup");
   b.ensure(BINDING_COUNTERS, COUNTER_COUNT * sizeof(std::uint64_t), "counters");

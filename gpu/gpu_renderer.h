@@ -22,6 +22,7 @@ namespace gpu {
 class GpuContext;
 class Pipelines;
 struct Buffers;
+struct SceneGeometry;
 }  // namespace gpu
 
 // A device, its pipelines and buffers, reused frame after frame (buffers grow as needed).
@@ -44,6 +45,7 @@ class GpuRenderer {
   std::unique_ptr<gpu::GpuContext> context_;
   std::unique_ptr<gpu::Pipelines> pipelines_;
   std::unique_ptr<gpu::Buffers> buffers_;
+  std::unique_ptr<gpu::SceneGeometry> geometry_;  // the last scene's meshes and textures, uploaded
   std::uint32_t work_capacity_;
   unsigned regrows_ = 0;
 };
