@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "backends.h"
@@ -135,15 +134,11 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
   size_t count = 0;
   for (const SceneSetEntry& e : set.scenes) count += e.modes.size() * e.angles.size();
-  std::map<std::string, std::shared_ptr<const LoadedScene>> loaded;  // meshes loaded once per scene
+  SceneCache scenes;
   for (const SceneSetEntry& e : set.scenes) {
     const SceneChoice choice{e.scene, e.mesh, e.texture, e.size};
     for (Mode mode : e.modes) {
-      const Scene scene = choose_scene(mode, choice);
-      const std::string key = e.name + (mode == Mode::multi_object && e.scene.empty() ? "#multi" : "");
-      if (!loaded.count(key)) loaded[key] = std::make_shared<LoadedScene>(load_chosen_scene(scene, choice));
-      LoadedScene frame_scene = *loaded[key];
-      frame_scene.scene = scene;
+      const LoadedScene& frame_scene = scenes.get(mode, choice);
       for (float angle : e.angles) {
         const RenderResult ra = backends.render(run.reference_backend, frame_scene, mode, angle);
         const RenderResult rb = backends.render(run.test_backend, frame_scene, mode, angle);

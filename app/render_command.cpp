@@ -29,9 +29,9 @@ struct RenderOptions {
 using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
 
 // Renders one mode and adds its files to `files`; returns the summary line.
-std::string render_one(Backends& backends, Mode mode, const RenderOptions& o, const std::string& png_path,
-                       bool single, OutputFiles& files) {
-  const LoadedScene loaded = load_chosen_scene(choose_scene(mode, o.scene), o.scene);
+std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const RenderOptions& o,
+                       const std::string& png_path, bool single, OutputFiles& files) {
+  const LoadedScene& loaded = scenes.get(mode, o.scene);
   RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
   if (r.stats.rejected_guard_band)
     std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
@@ -49,6 +49,7 @@ std::string render_one(Backends& backends, Mode mode, const RenderOptions& o, co
 int run_render(const RenderOptions& o) {
   if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
   Backends backends(o.device);  // one device for every mode of the run
+  SceneCache scenes;
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
       input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out and --stats-json need one --mode");
@@ -58,7 +59,7 @@ int run_render(const RenderOptions& o) {
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = static_cast<Mode>(m);
       const auto png = std::filesystem::path(o.out_dir) / (std::string(mode_name(mode)) + ".png");
-      lines.push_back(render_one(backends, mode, o, png.string(), false, files));
+      lines.push_back(render_one(backends, scenes, mode, o, png.string(), false, files));
     }
     std::filesystem::create_directories(o.out_dir);
     write_files_atomically(files);
@@ -73,7 +74,7 @@ int run_render(const RenderOptions& o) {
     input_error("--mode", "unknown mode '" + o.mode + "' (one of:" + names + ", or all)");
   }
   OutputFiles files;
-  const std::string line = render_one(backends, *mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
+  const std::string line = render_one(backends, scenes, *mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
   write_files_atomically(files);
   std::cout << line << "\n";
   return 0;

@@ -31,4 +31,11 @@ LoadedScene load_chosen_scene(const Scene& s, const SceneChoice& c) {
   return loaded;
 }
 
+const LoadedScene& SceneCache::get(Mode mode, const SceneChoice& c) {
+  const Key key{c.scene, c.mesh, c.texture, c.size, mode == Mode::multi_object && c.scene.empty()};
+  auto it = cache_.find(key);
+  if (it == cache_.end()) it = cache_.emplace(key, load_chosen_scene(choose_scene(mode, c), c)).first;
+  return it->second;
+}
+
 }  // namespace ro

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "scene_set.h"
+#include "scene.h"
 
 namespace ro {
 
