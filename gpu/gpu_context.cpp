@@ -11,15 +11,6 @@ namespace {
 
 constexpr std::uint32_t REQUIRED_API = VK_API_VERSION_1_2;
 
-std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
-  std::uint32_t n = 0;
-  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
-  std::vector<VkPhysicalDevice> devices(n);
-  if (n) VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
-  devices.resize(n);
-  return devices;
-}
-
 // The first queue family with compute, or UINT32_MAX.
 std::uint32_t compute_family(VkPhysicalDevice d, std::uint32_t* timestamp_bits) {
   std::uint32_t n = 0;
@@ -95,25 +86,7 @@ GpuContext::GpuContext(int device_index, bool validation) {
   instance_ = create_instance("raster-oracle", REQUIRED_API, {}, validation);
   try {
     if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "");
-    const auto devices = physical_devices(instance_);
-    if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
-    if (device_index < 0) device_index = device_from_env();
-    if (device_index >= 0) {
-      if (std::size_t(device_index) >= devices.size())
-        throw DeviceError("Vulkan device " + std::to_string(device_index) + " does not exist (" +
-                          std::to_string(devices.size()) + " found; see `raster devices`)");
-      const std::string why = unsuitable_reason(devices[device_index]);
-      if (!why.empty()) throw DeviceError("Vulkan device " + std::to_string(device_index) + " cannot run the gpu backend: " + why);
-      physical_ = devices[device_index];
-    } else {
-      std::string reasons;
-      for (std::size_t i = 0; i < devices.size() && !physical_; ++i) {
-        const std::string why = unsuitable_reason(devices[i]);
-        if (why.empty()) physical_ = devices[i];
-        else reasons += " device " + std::to_string(i) + ": " + why + ";";
-      }
-      if (!physical_) throw DeviceError("no Vulkan device can run the gpu backend:" + reasons);
-    }
+    physical_ = choose_physical_device(instance_, device_index, "run the gpu backend", unsuitable_reason);
     vkGetPhysicalDeviceProperties(physical_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     queue_family_ = compute_family(physical_, &timestamp_bits_);

@@ -12,6 +12,7 @@
 
 #include "gpu_context.h"
 #include "gpu_layout.h"
+#include "mapped_buffer.h"
 #include "transforms.h"
 
 namespace ro {
@@ -46,30 +47,14 @@ std::vector<std::uint32_t> read_spirv(const std::string& name) {
 
 }  // namespace
 
-// A host-visible, coherent storage buffer, persistently mapped. On lavapipe (and integrated
-// GPUs) all memory is host-visible; a discrete GPU would rather use device-local memory and
-// staging copies (not done here).
-struct Buffer {
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  void* mapped = nullptr;
-  VkDeviceSize size = 0;
-};
-
 struct Buffers {
-  const GpuContext* context = nullptr;
-  std::array<Buffer, BINDING_COUNT> b;
+  explicit Buffers(const GpuContext& c) : context(&c) {}
+  const GpuContext* context;
+  std::array<MappedBuffer, BINDING_COUNT> b;
   bool changed = true;  // a buffer was (re)created: rewrite the descriptor set
 
   ~Buffers() {
-    for (Buffer& x : b) release(x);
-  }
-  void release(Buffer& x) {
-    VkDevice d = context->device();
-    if (x.mapped) vkUnmapMemory(d, x.memory);
-    if (x.buffer) vkDestroyBuffer(d, x.buffer, nullptr);
-    if (x.memory) vkFreeMemory(d, x.memory, nullptr);
-    x = Buffer{};
+    for (MappedBuffer& x : b) destroy_mapped_buffer(context->device(), x);
   }
   // Makes binding `i` hold at least `bytes`; a new buffer does not keep the old contents.
   void ensure(std::uint32_t i, VkDeviceSize bytes, const char* what) {
@@ -80,36 +65,10 @@ struct Buffers {
       throw DeviceError(std::string("the ") + what + " buffer needs " + std::to_string(bytes) +
                         " bytes, more than this device's maxStorageBufferRange (" +
                         std::to_string(limits.maxStorageBufferRange) + "); use a smaller size or mesh");
-    release(b[i]);
-    VkDevice d = context->device();
-    VkBufferCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
-    info.size = bytes;
-    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(d, &info, nullptr, &b[i].buffer));
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(d, b[i].buffer, &req);
-    const VkPhysicalDeviceMemoryProperties& mem = context->memory_properties();
-    const VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    std::uint32_t type = UINT32_MAX;
-    for (int pass = 0; pass < 2 && type == UINT32_MAX; ++pass) {
-      const VkMemoryPropertyFlags want = pass == 0 ? need | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT : need;
-      for (std::uint32_t t = 0; t < mem.memoryTypeCount; ++t)
-        if ((req.memoryTypeBits & (1u << t)) && (mem.memoryTypes[t].propertyFlags & want) == want) {
-          type = t;
-          break;
-        }
-    }
-    if (type == UINT32_MAX) throw DeviceError("no host-visible coherent memory type for the device buffers");
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    VK_CHECK(vkAllocateMemory(d, &alloc, nullptr, &b[i].memory));
-    VK_CHECK(vkBindBufferMemory(d, b[i].buffer, b[i].memory, 0));
-    VK_CHECK(vkMapMemory(d, b[i].memory, 0, VK_WHOLE_SIZE, 0, &b[i].mapped));
-    b[i].size = bytes;
+    destroy_mapped_buffer(context->device(), b[i]);
+    const VkBufferUsageFlags usage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    b[i] = create_mapped_buffer(context->device(), context->memory_properties(), bytes, usage, true, what);
     changed = true;
   }
   template <class T>
@@ -259,10 +218,13 @@ class Pipelines {
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
   void dispatch(Stage s, const GpuParams& params, std::uint64_t n) { dispatch(pipelines[s], params, n); }
-  void dispatch(VkPipeline pipeline, const GpuParams& params, std::uint64_t n) {
+  void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
+  }
+  void dispatch(VkPipeline pipeline, const GpuParams& params, std::uint64_t n) {
+    bind(pipeline, params);
     if (n == 0) return;
     const std::uint64_t groups = (n + LOCAL_SIZE - 1) / LOCAL_SIZE;
     const std::uint64_t rows = (groups + DISPATCH_ROW_GROUPS - 1) / DISPATCH_ROW_GROUPS;
@@ -272,9 +234,7 @@ class Pipelines {
   }
   // One invocation per pixel: rows of ceil(width / LOCAL_SIZE) workgroups, one row per pixel row.
   void dispatch_pixels(VkPipeline pipeline, const GpuParams& params) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
+    bind(pipeline, params);
     vkCmdDispatch(cmd, (params.width + LOCAL_SIZE - 1) / LOCAL_SIZE, params.height, 1);  // height <= 16384
   }
   // Stage times in ms from the timestamps, or empty when the queue has none.
@@ -460,15 +420,17 @@ using namespace gpu;
 GpuRenderer::GpuRenderer(const GpuOptions& options)
     : context_(std::make_unique<GpuContext>(options.device, options.validation.value_or(validation_requested()))),
       pipelines_(std::make_unique<Pipelines>(*context_)),
-      buffers_(std::make_unique<Buffers>()),
-      work_capacity_(std::max<std::uint32_t>(options.initial_work_items, 1)) {
-  buffers_->context = context_.get();
-}
+      buffers_(std::make_unique<Buffers>(*context_)),
+      work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))) {}
 
 GpuRenderer::~GpuRenderer() {
   if (context_) vkDeviceWaitIdle(context_->device());
   buffers_.reset();
   pipelines_.reset();
+}
+
+std::uint64_t GpuRenderer::max_work_items() const {
+  return context_->properties().limits.maxStorageBufferRange / 8;  // 8 bytes a work item
 }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
@@ -517,8 +479,7 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
   Pipelines& p = *pipelines_;
-  const std::uint64_t max_items = context_->properties().limits.maxStorageBufferRange / 8;
-  work_capacity_ = std::uint32_t(std::min<std::uint64_t>(work_capacity_, max_items));
+  const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
   // work buffer while the binning counter says the buffer was too small.

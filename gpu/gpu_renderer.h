@@ -42,6 +42,8 @@ class GpuRenderer {
   std::uint32_t work_capacity() const { return work_capacity_; }
 
  private:
+  std::uint64_t max_work_items() const;  // what the device's storage buffer range holds
+
   std::unique_ptr<gpu::GpuContext> context_;
   std::unique_ptr<gpu::Pipelines> pipelines_;
   std::unique_ptr<gpu::Buffers> buffers_;

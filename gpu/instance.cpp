@@ -86,4 +86,35 @@ int device_from_env() {
   return int(v);
 }
 
+std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
+  std::uint32_t n = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+  std::vector<VkPhysicalDevice> devices(n);
+  if (n) VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+  devices.resize(n);
+  return devices;
+}
+
+VkPhysicalDevice choose_physical_device(VkInstance instance, int device_index, const std::string& purpose,
+                                        const std::function<std::string(VkPhysicalDevice)>& unsuitable) {
+  const std::vector<VkPhysicalDevice> devices = physical_devices(instance);
+  if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
+  if (device_index < 0) device_index = device_from_env();
+  if (device_index >= 0) {
+    if (std::size_t(device_index) >= devices.size())
+      throw DeviceError("Vulkan device " + std::to_string(device_index) + " does not exist (" +
+                        std::to_string(devices.size()) + " found; see `raster devices`)");
+    const std::string why = unsuitable(devices[device_index]);
+    if (!why.empty()) throw DeviceError("Vulkan device " + std::to_string(device_index) + " cannot " + purpose + ": " + why);
+    return devices[device_index];
+  }
+  std::string reasons;
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    const std::string why = unsuitable(devices[i]);
+    if (why.empty()) return devices[i];
+    reasons += " device " + std::to_string(i) + ": " + why + ";";
+  }
+  throw DeviceError("no Vulkan device can " + purpose + ":" + reasons);
+}
+
 }  // namespace ro::gpu

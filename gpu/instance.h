@@ -5,6 +5,8 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace ro::gpu {
@@ -22,5 +24,13 @@ VkDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
 
 // RASTER_DEVICE as a device index, -1 when unset. Throws DeviceError when it is not a number.
 int device_from_env();
+
+std::vector<VkPhysicalDevice> physical_devices(VkInstance instance);
+
+// Device `device_index` (< 0: RASTER_DEVICE if set, else the first device for which
+// `unsuitable` returns ""). `purpose` ends the errors' "cannot ..." ("run the gpu backend").
+// Throws DeviceError, naming each device's reason.
+VkPhysicalDevice choose_physical_device(VkInstance instance, int device_index, const std::string& purpose,
+                                        const std::function<std::string(VkPhysicalDevice)>& unsuitable);
 
 }  // namespace ro::gpu

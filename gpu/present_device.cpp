@@ -60,29 +60,14 @@ PresentDevice::PresentDevice(const std::vector<std::string>& instance_extensions
 }
 
 void PresentDevice::choose_device(int device_index) {
-  std::uint32_t n = 0;
-  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, nullptr));
-  std::vector<VkPhysicalDevice> devices(n);
-  if (n) VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, devices.data()));
-  devices.resize(n);
-  if (devices.empty()) throw DeviceError("no Vulkan physical device found (is a driver such as lavapipe installed?)");
-  if (device_index < 0) device_index = device_from_env();
-  std::string reasons;
-  for (std::size_t i = 0; i < devices.size(); ++i) {
-    if (device_index >= 0 && std::size_t(device_index) != i) continue;
+  // The family found for the chosen device: the last one asked, as the search stops there.
+  std::uint32_t family = UINT32_MAX;
+  physical_ = choose_physical_device(instance_, device_index, "present to the window", [&](VkPhysicalDevice d) {
     std::string why;
-    const std::uint32_t family = present_family(devices[i], surface_, why);
-    if (family == UINT32_MAX) {
-      reasons += " device " + std::to_string(i) + ": " + why + ";";
-      continue;
-    }
-    physical_ = devices[i], family_ = family;
-    break;
-  }
-  if (device_index >= 0 && std::size_t(device_index) >= devices.size())
-    throw DeviceError("Vulkan device " + std::to_string(device_index) + " does not exist (" +
-                      std::to_string(devices.size()) + " found; see `raster devices`)");
-  if (!physical_) throw DeviceError("no Vulkan device can present to the window:" + reasons);
+    family = present_family(d, surface_, why);
+    return why;
+  });
+  family_ = family;
   VkPhysicalDeviceProperties p;
   vkGetPhysicalDeviceProperties(physical_, &p);
   name_ = p.deviceName;

@@ -7,13 +7,6 @@
 namespace ro::gpu {
 namespace {
 
-std::uint32_t host_visible_type(const VkPhysicalDeviceMemoryProperties& memory, std::uint32_t allowed) {
-  const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i)
-    if ((allowed & (1u << i)) && (memory.memoryTypes[i].propertyFlags & want) == want) return i;
-  throw DeviceError("no host-visible, coherent memory for the presenter's staging buffer");
-}
-
 VkImageMemoryBarrier image_barrier(VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src,
                                    VkAccessFlags dst) {
   VkImageMemoryBarrier b{};
@@ -69,7 +62,7 @@ void Presenter::release() {
   VkDevice d = device_->device();
   vkDeviceWaitIdle(d);  // nothing may still use what is destroyed below
   for (Frame& f : frames_) {
-    release_staging(f);
+    destroy_mapped_buffer(d, f.staging);
     if (f.done) vkDestroyFence(d, f.done, nullptr);
     if (f.acquired) vkDestroySemaphore(d, f.acquired, nullptr);
     f = Frame{};
@@ -80,35 +73,12 @@ void Presenter::release() {
   device_.reset();
 }
 
-void Presenter::release_staging(Frame& f) {
-  VkDevice d = device_->device();
-  if (f.mapped) vkUnmapMemory(d, f.memory);
-  if (f.staging) vkDestroyBuffer(d, f.staging, nullptr);
-  if (f.memory) vkFreeMemory(d, f.memory, nullptr);
-  f.mapped = nullptr, f.staging = VK_NULL_HANDLE, f.memory = VK_NULL_HANDLE, f.size = 0;
-}
-
 // Called only after the frame's fence has signalled, so its old buffer is no longer read.
 void Presenter::ensure_staging(Frame& f, VkDeviceSize bytes) {
-  if (f.size >= bytes) return;
-  release_staging(f);
-  VkDevice d = device_->device();
-  VkBufferCreateInfo b{};
-  b.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
-  b.size = bytes;
-  b.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-  b.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(d, &b, nullptr, &f.staging));
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(d, f.staging, &req);
-  VkMemoryAllocateInfo a{};
-  a.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  a.allocationSize = req.size;
-  a.memoryTypeIndex = host_visible_type(device_->memory_properties(), req.memoryTypeBits);
-  VK_CHECK(vkAllocateMemory(d, &a, nullptr, &f.memory));
-  VK_CHECK(vkBindBufferMemory(d, f.staging, f.memory, 0));
-  VK_CHECK(vkMapMemory(d, f.memory, 0, VK_WHOLE_SIZE, 0, &f.mapped));
-  f.size = bytes;
+  if (f.staging.size >= bytes) return;
+  destroy_mapped_buffer(device_->device(), f.staging);
+  f.staging = create_mapped_buffer(device_->device(), device_->memory_properties(), bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                   false, "presenter's staging");
 }
 
 void Presenter::recreate(VkExtent2D wanted) {
@@ -143,7 +113,7 @@ void Presenter::record_copy(const Frame& f, VkImage image) {
   region.bufferImageHeight = 0;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {swapchain_.extent.width, swapchain_.extent.height, 1};
-  vkCmdCopyBufferToImage(f.commands, f.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  vkCmdCopyBufferToImage(f.commands, f.staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   // Presentation needs no access mask: the semaphore signalled after this submit makes the
   // write visible to the presentation engine.
   VkImageMemoryBarrier to_present = image_barrier(image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -176,7 +146,7 @@ bool Presenter::present(const std::uint32_t* rgba, int width, int height, int wi
 
   const VkExtent2D e = swapchain_.extent;
   ensure_staging(f, VkDeviceSize(e.width) * e.height * 4);
-  letterbox(rgba, width, height, static_cast<std::uint32_t*>(f.mapped), int(e.width), int(e.height), swapchain_.bgra);
+  letterbox(rgba, width, height, static_cast<std::uint32_t*>(f.staging.mapped), int(e.width), int(e.height), swapchain_.bgra);
   VK_CHECK(vkResetFences(d, 1, &f.done));
   VK_CHECK(vkResetCommandBuffer(f.commands, 0));
   record_copy(f, swapchain_.images[index]);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mapped_buffer.h"
 #include "present_device.h"
 #include "swapchain.h"
 
@@ -41,14 +42,10 @@ class Presenter {
     VkCommandBuffer commands = VK_NULL_HANDLE;
     VkSemaphore acquired = VK_NULL_HANDLE;
     VkFence done = VK_NULL_HANDLE;
-    VkBuffer staging = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    void* mapped = nullptr;
-    VkDeviceSize size = 0;
+    MappedBuffer staging;
   };
   void recreate(VkExtent2D wanted);
   void ensure_staging(Frame& f, VkDeviceSize bytes);
-  void release_staging(Frame& f);
   void record_copy(const Frame& f, VkImage image);
   void release();
 

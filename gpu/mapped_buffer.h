@@ -1,0 +1,25 @@
+// A buffer in host-visible, coherent memory, persistently mapped: the compute backend's storage
+// buffers and the presenter's staging buffers. On lavapipe (and integrated GPUs) all memory is
+// host-visible; a discrete GPU would rather use device-local memory and staging copies (not
+// done here).
+#pragma once
+#include <vulkan/vulkan.h>
+
+namespace ro::gpu {
+
+struct MappedBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr;
+  VkDeviceSize size = 0;
+};
+
+// With `prefer_device_local`, a memory type that is also device-local is taken when there is
+// one. Throws DeviceError (`what` names the buffer) and leaves nothing allocated.
+MappedBuffer create_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryProperties& memory, VkDeviceSize bytes,
+                                  VkBufferUsageFlags usage, bool prefer_device_local, const char* what);
+
+// Unmaps and frees `b` (if it holds anything) and empties it.
+void destroy_mapped_buffer(VkDevice device, MappedBuffer& b);
+
+}  // namespace ro::gpu
