@@ -15,6 +15,8 @@ class Backends {
 
   // "cpu" or "gpu". Throws DeviceError when the backend cannot run here.
   RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
+  // The same into `out`, reusing its buffers (for animation).
+  void render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable

@@ -56,6 +56,7 @@ std::string next_save_path(const std::string& dir) {
 struct Timing {
   Clock::time_point start = Clock::now();
   long frames = 0;
+  ViewFrame frame;  // its buffers are reused from frame to frame
   double render_ms = 0.0, present_ms = 0.0;
   void add(double render, double present) { ++frames, render_ms += render, present_ms += present; }
   void maybe_print(const ViewerState& s) {
@@ -102,6 +103,7 @@ int run_view(const ViewOptions& o) {
   int saves_pending = 0;
   std::deque<ViewKey> keys;  // pressed, not yet applied
   long frames = 0;
+  ViewFrame frame;  // its buffers are reused from frame to frame
   int shown_w = 0, shown_h = 0;  // the window size of the last state line
   const Clock::time_point start = Clock::now();
   Clock::time_point last = start, last_title = start;
@@ -134,9 +136,8 @@ int run_view(const ViewOptions& o) {
     clock.advance(std::chrono::duration<double>(now - last).count(), state);
     last = now;
     const LoadedScene scene = animated_scene(scenes.get(state.mode, state.model), state, clock, fb_w, fb_h);
-    ViewFrame frame;
     try {
-      frame = draw_view_frame(backends, scene, state);
+      draw_view_frame(backends, scene, state, frame);
     } catch (const DeviceError& e) {
       if (state.backend == "cpu" && !state.diff) throw;
       std::cerr << "raster view: the gpu backend failed: " << e.what() << "; showing the cpu backend\n";
@@ -144,7 +145,7 @@ int run_view(const ViewOptions& o) {
       continue;
     }
     const Clock::time_point present_start = Clock::now();
-    if (!presenter->present(frame.rgba.data(), frame.width, frame.height, fb_w, fb_h)) continue;
+    if (!presenter->present(frame.rgba->data(), frame.width, frame.height, fb_w, fb_h)) continue;
     const double present_ms = std::chrono::duration<double, std::milli>(Clock::now() - present_start).count();
     ++frames;
     if (fb_w != shown_w || fb_h != shown_h) print_pending = true, shown_w = fb_w, shown_h = fb_h;  // resized
@@ -155,7 +156,7 @@ int run_view(const ViewOptions& o) {
     }
     for (; saves_pending > 0; --saves_pending) {
       const std::string path = next_save_path(o.save_dir);
-      write_files_atomically({{path, encode_png(frame.width, frame.height, frame.rgba)}});
+      write_files_atomically({{path, encode_png(frame.width, frame.height, *frame.rgba)}});
       std::cout << "saved " << path << " " << frame.width << "x" << frame.height << std::endl;
     }
     if (print_pending && o.print_state) std::cout << state_line(state, frame.facts) << std::endl;

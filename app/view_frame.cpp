@@ -17,25 +17,25 @@ FrameFacts facts_of(const RenderResult& r) {
 
 }  // namespace
 
-ViewFrame draw_view_frame(Backends& backends, const LoadedScene& scene, const ViewerState& s) {
-  ViewFrame out;
+void draw_view_frame(Backends& backends, const LoadedScene& scene, const ViewerState& s, ViewFrame& out) {
+  out.rgba = nullptr;
   if (!s.diff) {
-    RenderResult r = backends.render(s.backend, scene, s.mode, 0.0f);  // angles are in the scene
+    RenderResult& r = s.backend == "gpu" ? out.gpu : out.cpu;
+    backends.render(s.backend, scene, s.mode, 0.0f, r);  // angles are in the scene
     out.facts = facts_of(r);
     out.width = r.framebuffer.width, out.height = r.framebuffer.height;
-    out.rgba = std::move(r.framebuffer.colour);
-    return out;
+    out.rgba = &r.framebuffer.colour;
+    return;
   }
-  const RenderResult cpu = backends.render("cpu", scene, s.mode, 0.0f);
-  const RenderResult gpu = backends.render("gpu", scene, s.mode, 0.0f);
-  const PairDiff diff = compare_frames(frame_from_render(cpu), frame_from_render(gpu));
+  backends.render("cpu", scene, s.mode, 0.0f, out.cpu);
+  backends.render("gpu", scene, s.mode, 0.0f, out.gpu);
+  const PairDiff diff = compare_frames(frame_from_render(out.cpu), frame_from_render(out.gpu));
   // The heatmap is taller than the frame (its legend strip); the presenter letterboxes it.
-  Image heatmap = heatmap_image(diff);
-  out.facts = facts_of(s.backend == "gpu" ? gpu : cpu);
+  out.heatmap = heatmap_image(diff);
+  out.facts = facts_of(s.backend == "gpu" ? out.gpu : out.cpu);
   out.facts.diff_pixels = diff.differing();
-  out.width = heatmap.width, out.height = heatmap.height;
-  out.rgba = std::move(heatmap.rgba);
-  return out;
+  out.width = out.heatmap.width, out.height = out.heatmap.height;
+  out.rgba = &out.heatmap.rgba;
 }
 
 }  // namespace ro

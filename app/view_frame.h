@@ -6,17 +6,21 @@
 #include <vector>
 
 #include "backends.h"
+#include "images.h"
 #include "viewer_state.h"
 
 namespace ro {
 
+// Kept from frame to frame, so each frame reuses the last one's buffers.
 struct ViewFrame {
   int width = 0, height = 0;
-  std::vector<std::uint32_t> rgba;  // RGBA8, R in the low byte, rows bottom first
+  const std::vector<std::uint32_t>* rgba = nullptr;  // RGBA8, R in the low byte, rows bottom first
   FrameFacts facts;
+  RenderResult cpu, gpu;  // the backends' last renders; `rgba` points into one, or into
+  Image heatmap;          // the heatmap in the diff view
 };
 
 // `scene` is already animated and sized. Throws DeviceError when the gpu backend fails.
-ViewFrame draw_view_frame(Backends& backends, const LoadedScene& scene, const ViewerState& state);
+void draw_view_frame(Backends& backends, const LoadedScene& scene, const ViewerState& state, ViewFrame& frame);
 
 }  // namespace ro

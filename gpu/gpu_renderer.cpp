@@ -436,8 +436,17 @@ std::uint64_t GpuRenderer::max_work_items() const {
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
 
 RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg) {
+  RenderResult r;
+  render(loaded, mode, angle_deg, r);
+  return r;
+}
+
+void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
   const Scene& scene = loaded.scene;
-  RenderResult r{Framebuffer(scene.width, scene.height), {}, {}};
+  r.stats = RenderStats{};
+  r.objects.clear();
+  if (r.framebuffer.width != scene.width || r.framebuffer.height != scene.height)
+    r.framebuffer.resize(scene.width, scene.height);  // every pixel is overwritten below
   RenderStats& s = r.stats;
   s.mode = std::string(mode_name(mode));
   s.backend = "gpu";
@@ -546,7 +555,6 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
   if (context_->validation_messages() > 0)
     throw DeviceError(std::to_string(context_->validation_messages()) + " Vulkan validation message(s); the first: " +
                       context_->first_validation_message());
-  return r;
 }
 
 RenderResult render_gpu(const LoadedScene& scene, Mode mode, float angle_deg, const GpuOptions& options) {

@@ -35,6 +35,8 @@ class GpuRenderer {
   GpuRenderer& operator=(const GpuRenderer&) = delete;
 
   RenderResult render(const LoadedScene& scene, Mode mode, float angle_deg);
+  // The same into `out`, reusing its buffers when the size is unchanged (for animation).
+  void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
 
   std::string device_name() const;
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
