@@ -57,10 +57,6 @@ std::vector<std::string> threshold_failures(const PairDiff& d, const Thresholds&
   return failures;
 }
 
-std::vector<std::uint8_t> png_of(int width, int height, const std::vector<std::uint32_t>& rgba) {
-  return encode_png(width, height, rgba);
-}
-
 // Writes the case's four images under out/cases/<folder>/ and fills in their relative paths.
 void write_case_images(const fs::path& out, const std::string& folder, const FrameData& reference,
                        const FrameData& test, CaseReport& c) {
@@ -71,10 +67,10 @@ void write_case_images(const fs::path& out, const std::string& folder, const Fra
   c.test_png = "cases/" + folder + "/test.png";
   c.heatmap_png = "cases/" + folder + "/heatmap.png";
   c.mask_png = "cases/" + folder + "/mask.png";
-  write_files_atomically({{(out / c.reference_png).string(), png_of(reference.width, reference.height, reference.colour)},
-                          {(out / c.test_png).string(), png_of(test.width, test.height, test.colour)},
-                          {(out / c.heatmap_png).string(), png_of(heat.width, heat.height, heat.rgba)},
-                          {(out / c.mask_png).string(), png_of(mask.width, mask.height, mask.rgba)}});
+  write_files_atomically({{(out / c.reference_png).string(), encode_png(reference.width, reference.height, reference.colour)},
+                          {(out / c.test_png).string(), encode_png(test.width, test.height, test.colour)},
+                          {(out / c.heatmap_png).string(), encode_png(heat.width, heat.height, heat.rgba)},
+                          {(out / c.mask_png).string(), encode_png(mask.width, mask.height, mask.rgba)}});
 }
 
 void print_case_line(size_t index, size_t count, const CaseReport& c) {

@@ -76,9 +76,12 @@ Thresholds strict_thresholds() {
 }
 
 DiffClass parse_class(const std::string& where, const std::string& name) {
-  for (int c = 1; c < DIFF_CLASS_COUNT; ++c)
+  std::string names;
+  for (int c = 1; c < DIFF_CLASS_COUNT; ++c) {
     if (name == DIFF_CLASS_NAMES[c]) return DiffClass(c);
-  input_error(where, "unknown class '" + name + "' (coverage, visibility, shading_1lsb, shading_more, texel)");
+    names += (c > 1 ? ", " : "") + std::string(DIFF_CLASS_NAMES[c]);
+  }
+  input_error(where, "unknown class '" + name + "' (" + names + ")");
 }
 
 Threshold parse_threshold(const std::string& where, const std::string& text) {
