@@ -7,6 +7,7 @@
 #include "errors.h"
 #include "json_reader.h"
 #include "scene.h"
+#include "transforms.h"
 
 namespace ro {
 namespace {
@@ -28,6 +29,8 @@ void read_camera(const JsonReader& r, const json& j, Camera& c) {
   if (!(c.top > c.bottom)) r.fail("camera", "top must be greater than bottom");
   if (c.left && !(*c.right > *c.left)) r.fail("camera", "right must be greater than left");
   if (!(c.far > c.near)) r.fail("camera", "far must be greater than near");
+  if (const std::string problem = camera_problem(c.eye, c.target, c.up); !problem.empty())
+    r.fail(problem.substr(0, problem.find(':')), problem.substr(problem.find(':') + 2));
 }
 
 ObjectDesc read_object(const JsonReader& r, const json& j, const std::string& key) {

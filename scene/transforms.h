@@ -2,6 +2,7 @@
 // backends receive the same composed matrices), and the choice of lighting frame.
 #pragma once
 #include <glm/glm.hpp>
+#include <string>
 
 #include "scene.h"
 
@@ -25,7 +26,19 @@ struct ObjectTransforms {
   glm::vec3 light_position{0.0f};  // in the lighting frame
 };
 
+// Why lookAt(eye, target, up) has no frame, as "camera.KEY: problem", or "" when it has one:
+// eye equal to target (no view direction), up zero or parallel to the view direction (no
+// horizontal axis). Parallel means sin(angle) < 1e-6, a test that does not depend on the units.
+std::string camera_problem(glm::vec3 eye, glm::vec3 target, glm::vec3 up);
+
+// Throws InputError (naming the scene file and the camera key) for a degenerate camera.
 FrameTransforms frame_transforms(const Scene& scene);
+
+// Why a model matrix's linear part is singular, or "" when it is invertible. The test is
+// relative to the matrix's own scale, so a mesh in millimetres (scale 1e-7) or light years
+// passes: a column of length 0 or not finite, columns nearly dependent (|det| below 1e-6 of
+// the product of the column lengths), or an inverse that overflows float32.
+std::string singular_matrix_problem(const glm::mat3& linear);
 
 // The object's model matrix T * R(axis, angle_deg + extra_angle_deg) * S. Throws InputError
 // (naming the mesh) when it is not invertible.

@@ -11,12 +11,15 @@
 #include <vector>
 
 #include "test_support.h"
+#include "transforms.h"
 
 namespace fs = std::filesystem;
 using ro::test::asset;
 using ro::test::CommandResult;
 using ro::test::run_raster;
 using ro::test::temp_dir;
+using ro::test::one_object_scene;
+using namespace ro;
 
 namespace {
 
@@ -317,7 +320,66 @@ TEST(BadInput, SceneScaleZeroIsNotInvertible) {
   const fs::path dir = temp_dir("scene_scale0");
   const fs::path scene = dir / "scene.json", out = dir / "x.png";
   write_file(scene, scene_json(", \"scale\": 0"));
-  expect_input_error(run_raster(render_scene(scene, out)), out, {"cube.obj", "not invertible"});
+  expect_input_error(run_raster(render_scene(scene, out)), out, {"cube.obj", "not invertible", "scale component"});
+}
+
+// eye == target gives lookAt a zero view direction: a NaN matrix that used to draw nothing and
+// blame the guard band. It is an input error naming the key.
+TEST(BadInput, SceneEyeEqualsTarget) {
+  expect_scene_rejected("scene_eye_target", scene_json("", "\"camera\": {\"eye\": [1, 2, 3], \"target\": [1, 2, 3]}, "),
+                        {"camera.eye", "equals camera.target"});
+}
+
+// up along the view direction leaves lookAt no horizontal axis (cross product zero): NaN again.
+// Tricky: up opposite to the view direction, and up nearly (1e-8 rad) parallel, fail the same way.
+TEST(BadInput, SceneUpParallelToViewDirection) {
+  for (const char* up : {"[0, 0, -3]", "[0, 0, 5]", "[0.00000001, 0, 1]"})
+    expect_scene_rejected("scene_up_parallel", scene_json("", std::string("\"camera\": {\"up\": ") + up + "}, "),
+                          {"camera.up", "parallel to the view direction"});
+  expect_scene_rejected("scene_up_zero", scene_json("", "\"camera\": {\"up\": [0, 0, 0]}, "), {"camera.up", "zero"});
+}
+
+// Positive control for the camera checks: a tilted up (not perpendicular to the view
+// direction) and an eye far from the target are valid.
+TEST(BadInput, PositiveControlTiltedUpRenders) {
+  const fs::path dir = temp_dir("control_tilted_up");
+  const fs::path scene = dir / "scene.json", out = dir / "x.png";
+  write_file(scene, scene_json("", "\"camera\": {\"eye\": [0, 0, 100000], \"up\": [0, 1, 1], \"near\": 99990, \"far\": 100010}, "));
+  const CommandResult r = run_raster(render_scene(scene, out) + " --size 64x36");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out)) << r.output;
+}
+
+// A mesh in millimetres: scale 1e-7 has |det| = 1e-21, which the old absolute test (1e-12)
+// refused. The test is relative to the matrix's own scale now, so it renders, and with a
+// camera of the same scale it covers as many pixels as scale 1 with a camera of scale 1.
+TEST(BadInput, TinyAndHugeUniformScalesRender) {
+  auto covered = [](float scale) {
+    Scene s = one_object_scene(asset("meshes/cube.obj"), "", 64, 36);
+    s.objects[0].scale = glm::vec3(scale);
+    s.objects[0].angle_deg = 30.0f;
+    s.camera.bottom = -1.5f * scale, s.camera.top = 1.5f * scale;
+    s.camera.eye.z = 10.0f * scale, s.camera.near = 8.0f * scale, s.camera.far = 12.0f * scale;
+    const RenderResult r = render_cpu(load_scene(s), Mode::faceted, 0.0f);
+    size_t n = 0;
+    for (std::uint32_t id : r.framebuffer.id) n += id != ID_NONE;
+    return n;
+  };
+  const size_t reference = covered(1.0f);
+  EXPECT_GT(reference, 100u);
+  EXPECT_EQ(covered(1e-7f), reference);
+  EXPECT_EQ(covered(1e-6f), reference);
+  EXPECT_EQ(covered(1e6f), reference);
+}
+
+// A matrix singular relative to its own scale is still refused: one scale component 0, or a
+// component so small (1e-39, subnormal) that the inverse overflows float32.
+TEST(BadInput, SingularMatricesAreRefused) {
+  EXPECT_NE(singular_matrix_problem(glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0, 0), glm::vec3(0, 0, 1))), "");
+  EXPECT_NE(singular_matrix_problem(glm::mat3(glm::vec3(1, 0, 0), glm::vec3(1, 1e-7f, 0), glm::vec3(0, 0, 1))), "");
+  EXPECT_NE(singular_matrix_problem(glm::mat3(1e-39f)), "");
+  EXPECT_EQ(singular_matrix_problem(glm::mat3(1e-7f)), "");
+  EXPECT_EQ(singular_matrix_problem(glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 1e-3f, 0), glm::vec3(0, 0, 1e3f))), "");
 }
 
 // ---- positive controls ----------------------------------------------------------------------
