@@ -33,8 +33,9 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
                        const std::string& png_path, bool single, OutputFiles& files) {
   const LoadedScene& loaded = scenes.get(mode, o.scene);
   RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
-  if (r.stats.rejected_guard_band)
-    std::cerr << "warning: " << r.stats.rejected_guard_band << " triangles beyond the guard band were not drawn\n";
+  if (r.stats.rejected_non_finite)
+    std::cerr << "warning: " << r.stats.rejected_non_finite
+              << " triangles with a NaN or infinite window coordinate (an overflowing transform) were not drawn\n";
   const Framebuffer& fb = r.framebuffer;
   files.emplace_back(png_path, encode_png(fb.width, fb.height, fb.colour));
   if (single && !o.depth_out.empty()) files.emplace_back(o.depth_out, depth_pfm(fb));

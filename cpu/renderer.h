@@ -32,10 +32,24 @@ struct RenderStats {
   size_t triangles = 0;
   size_t culled_back_facing = 0;
   size_t culled_degenerate = 0;
-  size_t rejected_guard_band = 0;
+  size_t culled_outside = 0;       // wholly beyond the guard band after clipping
+  size_t clipped_guard_band = 0;   // crossed the guard band and were clipped to it
+  size_t rejected_non_finite = 0;  // a NaN or infinite window coordinate (an overflowing transform)
   double ms = 0.0;          // the frame, from clear to last fragment
   std::vector<std::pair<std::string, double>> stage_ms;  // gpu: device time per stage (timestamps)
-  size_t culled() const { return culled_back_facing + culled_degenerate; }
+  size_t culled() const { return culled_back_facing + culled_degenerate + culled_outside; }
+  // Every count two backends must agree on.
+  bool same_counts(const RenderStats& o) const {
+    return triangles == o.triangles && culled_back_facing == o.culled_back_facing &&
+           culled_degenerate == o.culled_degenerate && culled_outside == o.culled_outside &&
+           clipped_guard_band == o.clipped_guard_band && rejected_non_finite == o.rejected_non_finite;
+  }
+  // "back-facing/degenerate/outside/clipped/non-finite", for messages.
+  std::string counts() const {
+    return std::to_string(culled_back_facing) + "/" + std::to_string(culled_degenerate) + "/" +
+           std::to_string(culled_outside) + "/" + std::to_string(clipped_guard_band) + "/" +
+           std::to_string(rejected_non_finite);
+  }
 };
 
 struct RenderResult {

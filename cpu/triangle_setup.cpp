@@ -1,20 +1,50 @@
 #include "triangle_setup.h"
 
 namespace ro {
+namespace {
 
-Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& t) {
-  // outside: beyond the guard band the edge products could overflow int64
-  if (!inside_guard_band(w0) || !inside_guard_band(w1) || !inside_guard_band(w2)) return Cull::guard_band;
-  const glm::vec3 w[3] = {w0, w1, w2};
-  for (int i = 0; i < 3; ++i) t.v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
-  t.area2 = edge_function(t.v[0], t.v[1], t.v[2]);
-  if (t.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
-  if (t.area2 < 0) return Cull::back_facing;  // back-facing: clockwise on screen
+// Biases and bounding box of a triangle whose snapped vertices and positive area are set.
+void finish_setup(int width, int height, TriangleSetup& t) {
   for (int i = 0; i < 3; ++i) t.bias[i] = edge_bias(t.edge_start(i), t.edge_end(i));
   t.min_x = box_first(t.v[0].x, t.v[1].x, t.v[2].x);
   t.min_y = box_first(t.v[0].y, t.v[1].y, t.v[2].y);
   t.max_x = box_last(t.v[0].x, t.v[1].x, t.v[2].x, width);
   t.max_y = box_last(t.v[0].y, t.v[1].y, t.v[2].y, height);
+}
+
+}  // namespace
+
+Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& t) {
+  // non-finite: a window coordinate is NaN or infinite (an overflowing transform); nothing to draw
+  if (!finite_xy(w0) || !finite_xy(w1) || !finite_xy(w2)) return Cull::non_finite;
+  // clip: beyond the guard band the edge products could overflow int64
+  if (!inside_guard_band(w0) || !inside_guard_band(w1) || !inside_guard_band(w2)) return Cull::clip;
+  const glm::vec3 w[3] = {w0, w1, w2};
+  for (int i = 0; i < 3; ++i) t.v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
+  t.area2 = edge_function(t.v[0], t.v[1], t.v[2]);
+  if (t.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
+  if (t.area2 < 0) return Cull::back_facing;  // back-facing: clockwise on screen
+  finish_setup(width, height, t);
+  return Cull::kept;
+}
+
+Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out) {
+  const ClippedTriangle c = clip_to_guard_band(w0, w1, w2);
+  out.count = 0;
+  if (c.n == 0) return Cull::outside;         // outside: wholly beyond the guard band
+  if (c.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
+  if (c.area2 < 0) return Cull::back_facing;  // back-facing: clockwise on screen
+  for (int k = 0; k + 2 < c.n; ++k) {
+    TriangleSetup& t = out.part[out.count];
+    for (int corner = 0; corner < 3; ++corner) t.v[corner] = c.p[fan_vertex(k, corner)];
+    t.area2 = edge_function(t.v[0], t.v[1], t.v[2]);
+    // A fan triangle that snapping made empty or inverted is a sliver of under a subpixel: skipped.
+    if (t.area2 <= 0) continue;
+    finish_setup(width, height, t);
+    out.fan_index[out.count] = k;
+    for (int corner = 0; corner < 3; ++corner) out.source_weights[out.count][corner] = c.b[fan_vertex(k, corner)];
+    ++out.count;
+  }
   return Cull::kept;
 }
 

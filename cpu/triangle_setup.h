@@ -1,4 +1,5 @@
-// Triangle setup: snap to fixed point, cull, and prepare the edge functions and bounding box.
+// Triangle setup: snap to fixed point, cull, and prepare the edge functions and bounding box;
+// a triangle crossing the guard band is clipped to it first (raster_shared.h).
 #pragma once
 #include <glm/glm.hpp>
 
@@ -6,7 +7,8 @@
 
 namespace ro {
 
-enum class Cull { kept, guard_band, degenerate, back_facing };
+// `clip`: a vertex is beyond the guard band (finite): call setup_clipped.
+enum class Cull { kept, clip, non_finite, outside, degenerate, back_facing };
 
 struct TriangleSetup {
   i64vec2 v[3];         // snapped window positions, SUBPIXEL_BITS fraction bits
@@ -19,8 +21,24 @@ struct TriangleSetup {
   i64vec2 edge_end(int i) const { return v[(i + 2) % 3]; }
 };
 
-// Culls in a fixed order; `out` is complete only when the result is Cull::kept.
+// A triangle clipped to the guard band: the fan triangles of its snapped polygon with positive
+// area (in fan order), each with its index k in the fan and the source triangle's weights at its
+// three vertices.
+struct ClippedSetup {
+  int count = 0;
+  TriangleSetup part[CLIP_MAX_TRIANGLES];
+  int fan_index[CLIP_MAX_TRIANGLES];
+  glm::vec3 source_weights[CLIP_MAX_TRIANGLES][3];
+};
+
+// Culls in a fixed order (non-finite, beyond the guard band, degenerate, back-facing); `out` is
+// complete only when the result is Cull::kept. Returns Cull::clip for a finite triangle with a
+// vertex beyond the guard band.
 Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& out);
+
+// For Cull::clip: clips to the guard band; facing and degeneracy are decided on the snapped
+// polygon's area, Cull::outside when nothing is left.
+Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out);
 
 // Direct evaluation of edge i at pixel (x, y)'s centre (the tests compare it with stepping).
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y);

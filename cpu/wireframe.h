@@ -12,4 +12,13 @@ void bresenham(int x0, int y0, int x1, int y1, Plot&& plot) {
   for (int k = 0; k < l.steps; ++k, line_advance(l)) plot(l.x, l.y);
 }
 
+// The same line's pixels whose major coordinate lies on a width x height target (the others are
+// never plotted), without walking the rest (line_clip_major).
+template <class Plot>
+void bresenham_on_target(int x0, int y0, int x1, int y1, int width, int height, Plot&& plot) {
+  LineWalk l = line_begin(x0, y0, x1, y1);
+  line_clip_major(l, width, height);
+  for (int k = 0; k < l.steps; ++k, line_advance(l)) plot(l.x, l.y);
+}
+
 }  // namespace ro

@@ -8,6 +8,7 @@ namespace ro::gpu {
 
 static_assert(sizeof(GpuParams) == 48);
 static_assert(offsetof(GpuParams, work_count) == 28 && offsetof(GpuParams, background) == 36);
+static_assert(offsetof(GpuParams, clip_capacity) == 40);
 
 static_assert(sizeof(mat4) == 64 && alignof(GpuObject) <= 16);
 static_assert(offsetof(GpuObject, to_light_frame) == 64);
@@ -25,10 +26,16 @@ static_assert(sizeof(GpuVertex) == 32);
 
 static_assert(offsetof(GpuTriangle, y) == 24 && offsetof(GpuTriangle, area2) == 48);
 static_assert(offsetof(GpuTriangle, bias) == 56 && offsetof(GpuTriangle, min_x) == 68);
-static_assert(offsetof(GpuTriangle, flags) == 84 && offsetof(GpuTriangle, object) == 88);
+static_assert(offsetof(GpuTriangle, flags) == 84 && offsetof(GpuTriangle, clip_first) == 88);
 static_assert(offsetof(GpuTriangle, v) == 92 && offsetof(GpuTriangle, z) == 104);
 static_assert(offsetof(GpuTriangle, faceted) == 116);
 static_assert(sizeof(GpuTriangle) == 128);  // a multiple of 8, the std430 alignment of int64
+
+static_assert(offsetof(GpuClipPart, y) == 24 && offsetof(GpuClipPart, area2) == 48);
+static_assert(offsetof(GpuClipPart, bias) == 56 && offsetof(GpuClipPart, min_x) == 68);
+static_assert(offsetof(GpuClipPart, weights) == 84 && offsetof(GpuClipPart, triangle) == 120);
+static_assert(sizeof(GpuClipPart) == 128);
+static_assert(CLIP_MAX_TRIANGLES <= (1 << KEY_PART_BITS), "fan index fits the depth key");
 
 static_assert(LOCAL_SIZE == 64, "common.glsl's local_size_x");
 static_assert((1 << TILE_SHIFT) == TILE_SIZE);

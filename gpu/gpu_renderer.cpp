@@ -341,8 +341,8 @@ SceneGeometry flatten_geometry(const LoadedScene& loaded) {
   for (const LoadedObject& object : loaded.objects) {
     const Mesh& mesh = *object.mesh;
     if (std::uint64_t(first_vertex) + mesh.positions.size() > UINT32_MAX / 3 ||
-        std::uint64_t(first_triangle) + mesh.triangles.size() > UINT32_MAX / 3)
-      throw DeviceError("scene too large for the gpu backend");
+        std::uint64_t(first_triangle) + mesh.triangles.size() > MAX_GPU_TRIANGLES)
+      throw DeviceError("scene too large for the gpu backend (at most " + std::to_string(MAX_GPU_TRIANGLES) + " triangles)");
     Placement p{first_vertex, std::uint32_t(mesh.positions.size()), first_triangle, std::uint32_t(mesh.triangles.size())};
     const std::shared_ptr<const Texture> texture = SceneGeometry::drawn_texture(object);
     if (texture) {
@@ -421,7 +421,8 @@ GpuRenderer::GpuRenderer(const GpuOptions& options)
     : context_(std::make_unique<GpuContext>(options.device, options.validation.value_or(validation_requested()))),
       pipelines_(std::make_unique<Pipelines>(*context_)),
       buffers_(std::make_unique<Buffers>(*context_)),
-      work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))) {}
+      work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))),
+      clip_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_clip_parts, 1), max_clip_parts()))) {}
 
 GpuRenderer::~GpuRenderer() {
   if (context_) vkDeviceWaitIdle(context_->device());
@@ -431,6 +432,10 @@ GpuRenderer::~GpuRenderer() {
 
 std::uint64_t GpuRenderer::max_work_items() const {
   return context_->properties().limits.maxStorageBufferRange / 8;  // 8 bytes a work item
+}
+
+std::uint64_t GpuRenderer::max_clip_parts() const {
+  return context_->properties().limits.maxStorageBufferRange / sizeof(GpuClipPart);
 }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
@@ -491,13 +496,16 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
-  // work buffer while the binning counter says the buffer was too small.
+  // work or clip buffer while the binning or setup counter says the buffer was too small.
   regrows_ = 0;
   const std::uint64_t* counters = b.view<std::uint64_t>(BINDING_COUNTERS);
+  const std::uint64_t max_parts = max_clip_parts();
   for (;;) {
     b.ensure(BINDING_WORK, std::uint64_t(work_capacity_) * 8, "work items");
+    b.ensure(BINDING_CLIP_PARTS, std::uint64_t(clip_capacity_) * sizeof(GpuClipPart), "clipped triangles");
     if (b.changed) p.write_descriptors(b), b.changed = false;
     params.work_capacity = work_capacity_;
+    params.clip_capacity = clip_capacity_;
     p.begin();
     p.reset_timestamps();
     vkCmdFillBuffer(p.cmd, b.b[BINDING_COUNTERS].buffer, 0, VK_WHOLE_SIZE, 0);
@@ -520,6 +528,15 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
+    const std::uint64_t parts = counters[COUNTER_CLIP_PARTS];
+    if (parts > clip_capacity_) {  // binning skipped the clipped triangles: grow and re-run
+      if (parts > max_parts)
+        throw DeviceError("guard-band clipping needs " + std::to_string(parts) + " clipped triangles, more than the device's storage buffer range holds (" +
+                          std::to_string(max_parts) + ")");
+      clip_capacity_ = std::uint32_t(std::min<std::uint64_t>(std::max<std::uint64_t>(parts, 2ull * clip_capacity_), max_parts));
+      ++regrows_;
+      continue;
+    }
     const std::uint64_t wanted = counters[COUNTER_WORK_ITEMS];
     if (wanted <= work_capacity_) break;
     if (wanted > max_items)
@@ -530,7 +547,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   }
   s.culled_back_facing = counters[COUNTER_BACK_FACING];
   s.culled_degenerate = counters[COUNTER_DEGENERATE];
-  s.rejected_guard_band = counters[COUNTER_GUARD_BAND];
+  s.culled_outside = counters[COUNTER_OUTSIDE];
+  s.clipped_guard_band = counters[COUNTER_CLIPPED];
+  s.rejected_non_finite = counters[COUNTER_NON_FINITE];
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.

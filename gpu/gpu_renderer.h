@@ -16,6 +16,7 @@ struct GpuOptions {
   int device = -1;                       // physical device index; < 0: RASTER_DEVICE, else the first suitable
   std::optional<bool> validation;        // unset: RASTER_VALIDATION=1 in the environment
   std::uint32_t initial_work_items = 1u << 16;  // (triangle, tile) items; grown and re-run on overflow
+  std::uint32_t initial_clip_parts = 1u << 10;  // fan triangles of clipped triangles; grown likewise
 };
 
 namespace gpu {
@@ -42,15 +43,18 @@ class GpuRenderer {
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
   unsigned last_work_regrows() const { return regrows_; }
   std::uint32_t work_capacity() const { return work_capacity_; }
+  std::uint32_t clip_capacity() const { return clip_capacity_; }
 
  private:
   std::uint64_t max_work_items() const;  // what the device's storage buffer range holds
+  std::uint64_t max_clip_parts() const;
 
   std::unique_ptr<gpu::GpuContext> context_;
   std::unique_ptr<gpu::Pipelines> pipelines_;
   std::unique_ptr<gpu::Buffers> buffers_;
   std::unique_ptr<gpu::SceneGeometry> geometry_;  // the last scene's meshes and textures, uploaded
   std::uint32_t work_capacity_;
+  std::uint32_t clip_capacity_;
   unsigned regrows_ = 0;
 };
 

@@ -1,16 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Binning: one (triangle, tile) work item per TILE_SIZE^2 screen tile that a kept triangle's
-// pixel bounding box touches, appended to a bounded buffer. The counter counts every item
-// wanted, also those beyond the capacity; the host then grows the buffer and runs again.
+// pixel bounding box touches (each part's box, for a clipped triangle), appended to a bounded
+// buffer. The counter counts every item wanted, also those beyond the capacity; the host then
+// grows the buffer and runs again.
 #include "common.glsl"
 
-void main() {
-  const uint t = linear_id();
-  if (t >= params.triangle_count) return;
-  if ((triangles[t].flags & TRIANGLE_KEPT) == 0u) return;
-  const int min_x = triangles[t].min_x, max_x = triangles[t].max_x;
-  const int min_y = triangles[t].min_y, max_y = triangles[t].max_y;
+// `ref`: a triangle index, or WORK_CLIP_PART | a part index.
+void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
   if (min_x > max_x || min_y > max_y) return;  // outside: no pixel centre on screen
   const int tx0 = min_x >> TILE_SHIFT, tx1 = max_x >> TILE_SHIFT;
   const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
@@ -22,7 +19,22 @@ void main() {
   for (uint k = 0u; k < room; ++k) {
     const uint item = uint(base) + k;
     const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
-    work[2u * item] = t;
+    work[2u * item] = ref;
     work[2u * item + 1u] = (ty << 16) | tx;
   }
+}
+
+void main() {
+  const uint t = linear_id();
+  if (t >= params.triangle_count) return;
+  const uint flags = triangles[t].flags;
+  if ((flags & TRIANGLE_KEPT) == 0u) return;
+  if ((flags & TRIANGLE_CLIPPED) == 0u) {
+    bin(t, triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
+    return;
+  }
+  const uint first = triangles[t].clip_first, parts = flags >> TRIANGLE_PARTS_SHIFT;
+  if (uint64_t(first) + uint64_t(parts) > uint64_t(params.clip_capacity)) return;  // setup ran out: re-run
+  for (uint p = first; p < first + parts; ++p)
+    bin(WORK_CLIP_PART | p, clip_parts[p].min_x, clip_parts[p].max_x, clip_parts[p].min_y, clip_parts[p].max_y);
 }

@@ -26,6 +26,7 @@ layout(std430, set = 0, binding = 12) buffer IdOut { uint id_out[]; };
 layout(std430, set = 0, binding = 13) readonly buffer Texels { uint texels[]; };
 layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
 layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
+layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
 uint linear_id() {
@@ -33,6 +34,11 @@ uint linear_id() {
 }
 
 vec3 vec3_of(float a[3]) { return vec3(a[0], a[1], a[2]); }
+
+// A clipped part's source weights at its vertex i.
+vec3 part_weights(uint part, int i) {
+  return vec3(clip_parts[part].weights[3 * i], clip_parts[part].weights[3 * i + 1], clip_parts[part].weights[3 * i + 2]);
+}
 vec3 vec3_of4(float a[4]) { return vec3(a[0], a[1], a[2]); }
 
 // The object a global vertex / triangle belongs to (objects are few: a linear scan).

@@ -45,18 +45,32 @@ RO_CONST uint BINDING_ID = 12u;           // uint[pixels]
 RO_CONST uint BINDING_TEXELS = 13u;       // uint[all textures' texels], RGB8 packed, R low
 RO_CONST uint BINDING_WIRE_LAST = 14u;    // uint[pixels]: largest global index plotted (wireframe)
 RO_CONST uint BINDING_TEXEL = 15u;        // uint[pixels]: the winner's texel T*width + S, or ID_NONE
-RO_CONST uint BINDING_COUNT = 16u;
+RO_CONST uint BINDING_CLIP_PARTS = 16u;   // GpuClipPart[clip_capacity]: fan triangles of clipped triangles
+RO_CONST uint BINDING_COUNT = 17u;
 
-// Device counters (BINDING_COUNTERS). WORK_ITEMS counts every item the binning stage wanted to
-// write, also those beyond the buffer's capacity, so the host can grow the buffer and re-run.
+// Device counters (BINDING_COUNTERS). WORK_ITEMS and CLIP_PARTS count every item the binning and
+// setup stages wanted to write, also those beyond their buffers' capacity, so the host can grow
+// the buffers and re-run.
 RO_CONST uint COUNTER_BACK_FACING = 0u;
 RO_CONST uint COUNTER_DEGENERATE = 1u;
-RO_CONST uint COUNTER_GUARD_BAND = 2u;
+RO_CONST uint COUNTER_OUTSIDE = 2u;      // wholly beyond the guard band after clipping
 RO_CONST uint COUNTER_WORK_ITEMS = 3u;
-RO_CONST uint COUNTER_COUNT = 4u;
+RO_CONST uint COUNTER_CLIPPED = 4u;      // triangles clipped to the guard band
+RO_CONST uint COUNTER_NON_FINITE = 5u;
+RO_CONST uint COUNTER_CLIP_PARTS = 6u;   // GpuClipPart records wanted
+RO_CONST uint COUNTER_COUNT = 7u;
 
 // Triangle setup flags.
-RO_CONST uint TRIANGLE_KEPT = 1u;  // front-facing, non-degenerate, inside the guard band
+RO_CONST uint TRIANGLE_KEPT = 1u;      // front-facing and non-degenerate
+RO_CONST uint TRIANGLE_CLIPPED = 2u;   // drawn as parts clip_first .. clip_first + parts - 1
+RO_CONST uint TRIANGLE_PARTS_SHIFT = 8u;  // flags >> TRIANGLE_PARTS_SHIFT: its number of parts
+
+// A work item's triangle field: a triangle index, or with this bit a GpuClipPart index.
+RO_CONST uint WORK_CLIP_PART = 0x80000000u;
+// The depth key's low word is (triangle << KEY_PART_BITS) | fan index, so ties go to the earlier
+// triangle and, within a clipped one, the earlier fan triangle, as the CPU's drawing order.
+RO_CONST uint KEY_PART_BITS = 3u;  // CLIP_MAX_TRIANGLES <= 8
+RO_CONST uint MAX_GPU_TRIANGLES = 0x1fffffffu;  // 2^32 >> KEY_PART_BITS, less one for ID_NONE
 
 // Push constants: the same block for every pipeline.
 struct GpuParams {
@@ -70,7 +84,7 @@ struct GpuParams {
   uint work_count;      // raster: work items to process (<= work_capacity)
   uint tiles_x;
   uint background;      // pack_rgb(scene background)
-  uint pad0;
+  uint clip_capacity;   // GpuClipPart records the clip buffer holds
   uint pad1;
 };
 
@@ -110,11 +124,26 @@ struct GpuTriangle {
   int min_y;
   int max_x;
   int max_y;
-  uint flags;    // TRIANGLE_KEPT
-  uint object;   // index into GpuObject[]
+  uint flags;    // TRIANGLE_KEPT, TRIANGLE_CLIPPED, parts << TRIANGLE_PARTS_SHIFT
+  uint clip_first;  // clipped: its first GpuClipPart
   uint v[3];     // global vertex indices
   float z[3];    // window depth of the vertices
   float faceted[3];  // Lambert at the centroid (faceted modes)
+};
+
+// One fan triangle of a triangle clipped to the guard band (cpu/triangle_setup.h's ClippedSetup).
+struct GpuClipPart {
+  int64_t x[3];  // snapped window positions
+  int64_t y[3];
+  int64_t area2;
+  int bias[3];
+  int min_x;
+  int min_y;
+  int max_x;
+  int max_y;
+  float weights[9];  // the source triangle's barycentric weights at vertex i: weights[3i .. 3i+2]
+  uint triangle;     // the source triangle's global index
+  uint fan_index;    // k in the fan: the depth key's low bits
 };
 
 #ifdef __cplusplus

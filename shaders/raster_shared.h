@@ -48,11 +48,12 @@ RO_CONST int SUBPIXEL_BITS = 8;
 RO_CONST int64_t SUBPIXEL_ONE = int64_t(1) << SUBPIXEL_BITS;
 RO_CONST int64_t SUBPIXEL_HALF = int64_t(1) << (SUBPIXEL_BITS - 1);
 
-// Guard band. Snapped coordinates must satisfy |X|,|Y| <= GUARD_BAND_FIXED. With the largest
+// Guard band. Snapped coordinates satisfy |X|,|Y| <= GUARD_BAND_FIXED. With the largest
 // framebuffer (MAX_FRAMEBUFFER_SIDE) the sample positions are below 2^22 fixed units, so every
 // difference is below 2^30 + 2^22, every product of two below 2^60 and every edge function (a
 // difference of two products) and twice-area below 2^61 < 2^63: no int64 overflow is possible.
-// Triangles beyond the guard band are rejected and counted, never wrapped.
+// A triangle with a vertex beyond the band is clipped against it (clip_to_guard_band below), so
+// what is drawn always satisfies this bound; nothing visible is dropped, nothing wraps.
 RO_CONST int64_t GUARD_BAND_FIXED = int64_t(1) << 29;
 RO_CONST float GUARD_BAND_PIXELS = 2097152.0;  // GUARD_BAND_FIXED / 2^SUBPIXEL_BITS
 RO_CONST int MAX_FRAMEBUFFER_SIDE = 16384;
@@ -61,6 +62,11 @@ RO_CONST int MAX_FRAMEBUFFER_SIDE = 16384;
 RO_FN bool inside_guard_band(vec3 w) {
   return abs(w.x) <= GUARD_BAND_PIXELS && abs(w.y) <= GUARD_BAND_PIXELS;
 }
+
+// Window x and y finite (false for NaN and infinities): written as a comparison, which both
+// C++ and the shader compilers keep, rather than isnan/isinf.
+RO_CONST float FLOAT32_MAX = 3.40282347e38f;
+RO_FN bool finite_xy(vec3 w) { return abs(w.x) <= FLOAT32_MAX && abs(w.y) <= FLOAT32_MAX; }
 
 // Id buffer value for "no triangle".
 RO_CONST uint ID_NONE = 0xffffffffu;
@@ -180,6 +186,151 @@ RO_FN vec3 interpolate3(vec3 a0, vec3 a1, vec3 a2, vec3 w) {
               interpolate(a0.z, a1.z, a2.z, w));
 }
 
+// ---- Guard-band clipping -----------------------------------------------------------------
+// A triangle with a vertex beyond the guard band is clipped against it in window space
+// (Sutherland-Hodgman, planes x >= -G, x <= G, y >= -G, y <= G with G = GUARD_BAND_PIXELS), the
+// polygon snapped, and drawn as the fan (0, k+1, k+2) of its vertices. Each polygon vertex keeps
+// its barycentric weights in the source triangle, so attributes are interpolated from the source
+// triangle's vertices as if it had not been clipped.
+// Watertight: an intersection is always computed from the edge's endpoint inside the plane
+// towards the one outside (clip_intersect's argument order), whichever triangle the edge belongs
+// to, so two triangles sharing an edge get the same points bit for bit, hence the same snapped
+// segment, which the top-left rule then splits between them exactly.
+RO_CONST int CLIP_MAX_VERTICES = 9;   // a triangle cut by 4 planes has at most 7; 2 spare for rounding
+RO_CONST int CLIP_MAX_TRIANGLES = 7;  // its fan
+RO_CONST float FLOAT32_MIN_NORMAL = 1.17549435e-38f;
+
+struct ClipVertex {
+  float x;  // window coordinates, pixels
+  float y;
+  vec3 b;   // barycentric weights of the source triangle's vertices at this point
+};
+
+struct ClipPolygon {
+  int n;
+  ClipVertex v[CLIP_MAX_VERTICES];
+};
+
+// Subnormals flushed to zero on both sides: GPU drivers may flush them (llvmpipe does), C++ does not.
+RO_FN float flush_subnormal(float x) { return abs(x) < FLOAT32_MIN_NORMAL ? 0.0f : x; }
+
+// a + t * (b - a) for t in [0,1], without overflow for any finite a and b: halving is exact, and
+// doubling a rounded half gives the rounded whole, so this is the plain formula wherever that
+// is finite.
+RO_FN float clip_lerp(float a, float b, float t) {
+  PRECISE float half_a = flush_subnormal(0.5f * a);
+  PRECISE float half_b = flush_subnormal(0.5f * b);
+  PRECISE float h = flush_subnormal(half_b - half_a);
+  PRECISE float th = flush_subnormal(t * h);
+  PRECISE float r = a + 2.0f * th;
+  return flush_subnormal(r);
+}
+
+RO_FN float clip_coord(ClipVertex v, int plane) { return plane < 2 ? v.x : v.y; }
+RO_FN float clip_bound(int plane) { return (plane & 1) == 0 ? -GUARD_BAND_PIXELS : GUARD_BAND_PIXELS; }
+
+RO_FN bool clip_inside(ClipVertex v, int plane) {
+  const float c = clip_coord(v, plane);
+  return (plane & 1) == 0 ? c >= -GUARD_BAND_PIXELS : c <= GUARD_BAND_PIXELS;
+}
+
+// The point where the segment from `inner` (inside plane) to `outer` (outside) meets the plane.
+// On the plane's axis it is exactly the bound; the other coordinate and the weights are
+// interpolated. x is already inside [-G, G] when the y planes run; the clamp keeps rounding from
+// pushing it out, so every polygon vertex satisfies the range proof above.
+RO_FN ClipVertex clip_intersect(ClipVertex inner, ClipVertex outer, int plane) {
+  const float bound = clip_bound(plane);
+  const float ci = clip_coord(inner, plane), co = clip_coord(outer, plane);
+  PRECISE float num = 0.5f * bound - 0.5f * ci;
+  PRECISE float den = 0.5f * co - 0.5f * ci;
+  const float t = flush_subnormal(num / den);  // in [0, 1): |num| <= |den|, same sign
+  ClipVertex r;
+  if (plane < 2) {
+    r.x = bound;
+    r.y = clip_lerp(inner.y, outer.y, t);
+  } else {
+    r.x = clamp(clip_lerp(inner.x, outer.x, t), -GUARD_BAND_PIXELS, GUARD_BAND_PIXELS);
+    r.y = bound;
+  }
+  r.b = vec3(clip_lerp(inner.b.x, outer.b.x, t), clip_lerp(inner.b.y, outer.b.y, t),
+             clip_lerp(inner.b.z, outer.b.z, t));
+  return r;
+}
+
+// One Sutherland-Hodgman pass: the part of `poly` inside `plane`, in the same winding.
+RO_FN ClipPolygon clip_polygon_plane(ClipPolygon poly, int plane) {
+  ClipPolygon res;
+  res.n = 0;
+  for (int i = 0; i < poly.n; ++i) {
+    const ClipVertex cur = poly.v[i];
+    const ClipVertex next = poly.v[i + 1 == poly.n ? 0 : i + 1];
+    const bool cur_in = clip_inside(cur, plane), next_in = clip_inside(next, plane);
+    if (cur_in && res.n < CLIP_MAX_VERTICES) res.v[res.n++] = cur;
+    if (cur_in != next_in && res.n < CLIP_MAX_VERTICES)
+      res.v[res.n++] = cur_in ? clip_intersect(cur, next, plane) : clip_intersect(next, cur, plane);
+  }
+  return res;
+}
+
+RO_FN ClipVertex clip_vertex(vec3 w, vec3 b) {
+  ClipVertex v;
+  v.x = w.x;
+  v.y = w.y;
+  v.b = b;
+  return v;
+}
+
+// A triangle clipped to the guard band and snapped: the polygon's vertices (n of them, 0 when
+// nothing is left), their weights in the source triangle, and twice the polygon's signed area
+// (the sum over its fan), which decides facing as area2 does for an unclipped triangle.
+struct ClippedTriangle {
+  int n;
+  i64vec2 p[CLIP_MAX_VERTICES];
+  vec3 b[CLIP_MAX_VERTICES];
+  int64_t area2;
+};
+
+// w0, w1, w2 must be finite (finite_xy).
+RO_FN ClippedTriangle clip_to_guard_band(vec3 w0, vec3 w1, vec3 w2) {
+  ClipPolygon poly;
+  poly.n = 3;
+  poly.v[0] = clip_vertex(w0, vec3(1.0f, 0.0f, 0.0f));
+  poly.v[1] = clip_vertex(w1, vec3(0.0f, 1.0f, 0.0f));
+  poly.v[2] = clip_vertex(w2, vec3(0.0f, 0.0f, 1.0f));
+  for (int plane = 0; plane < 4; ++plane) poly = clip_polygon_plane(poly, plane);
+  ClippedTriangle c;
+  c.n = poly.n < 3 ? 0 : poly.n;
+  c.area2 = int64_t(0);
+  for (int i = 0; i < c.n; ++i) {
+    c.p[i] = i64vec2(snap(poly.v[i].x), snap(poly.v[i].y));
+    c.b[i] = poly.v[i].b;
+  }
+  // Each fan triangle's |area2| < 2^61; they tile a polygon inside the band, whose twice-area
+  // is at most 2 * (2 * GUARD_BAND_FIXED)^2 = 2^61: the sum cannot overflow.
+  for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_function(c.p[0], c.p[k + 1], c.p[k + 2]);
+  return c;
+}
+
+// Fan triangle k of a clipped polygon: vertex `corner` (0, 1, 2) is polygon vertex 0, k+1, k+2.
+RO_FN int fan_vertex(int k, int corner) { return corner == 0 ? 0 : k + corner; }
+
+// The source triangle's weights at a sample of a fan triangle, from the fan triangle's own
+// weights w and its vertices' source weights b0, b1, b2.
+RO_FN vec3 source_barycentric(vec3 b0, vec3 b1, vec3 b2, vec3 w) { return interpolate3(b0, b1, b2, w); }
+
+// The part of the segment a-b inside the guard band (a wireframe edge of a clipped triangle),
+// clipped plane by plane with clip_intersect's (inside, outside) order, so an edge and its
+// reverse give the same points; false when nothing is left.
+RO_FN bool clip_segment(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b) {
+  for (int plane = 0; plane < 4; ++plane) {
+    const bool a_in = clip_inside(a, plane), b_in = clip_inside(b, plane);
+    if (!a_in && !b_in) return false;
+    if (!a_in) a = clip_intersect(b, a, plane);
+    else if (!b_in) b = clip_intersect(a, b, plane);
+  }
+  return true;
+}
+
 // Point-sampled texel index S = floor(size * s). s outside [0,1] is clamped to [0,1] (clamp to
 // edge; spot's UVs leave [0,1] slightly), and s == 1.0 maps to the last texel, not one past it.
 RO_FN int texel_index(float s, int size) {
@@ -240,6 +391,37 @@ RO_FN void line_advance(RO_INOUT(LineWalk) l) {
   l.err += 2 * l.minor;
   if (l.x_major) l.x += 1;
   else l.y += 1;
+}
+
+// Restricts a walk to the steps whose major coordinate lies in [0, size), size being the
+// framebuffer's extent along the major axis: pixels outside it are never plotted, so the pixels
+// on screen are the full walk's, in at most `size` steps (a guard-band line is 2^22 pixels long).
+// The state after k steps is closed-form: the minor coordinate has stepped
+//   d_k = floor((2*minor*k + major - 1) / (2*major))
+// times (a tie steps late, as `err > 0` does), and err_k = 2*minor*(k+1) - major - 2*major*d_k.
+// test_bresenham checks the result against the full walk.
+RO_FN void line_clip_major(RO_INOUT(LineWalk) l, int width, int height) {
+  const int size = l.x_major ? width : height;
+  const int start = l.x_major ? l.x : l.y;
+  const int first = max(0, -start);
+  const int last = min(l.steps - 1, size - 1 - start);
+  if (first > last) {
+    l.steps = 0;
+    return;
+  }
+  if (first > 0) {  // then major >= first > 0
+    const int64_t k = int64_t(first), minor = int64_t(l.minor), major = int64_t(l.major);
+    const int64_t d = (int64_t(2) * minor * k + major - int64_t(1)) / (int64_t(2) * major);
+    l.err = int(int64_t(2) * minor * (k + int64_t(1)) - major - int64_t(2) * major * d);
+    if (l.x_major) {
+      l.x += first;
+      l.y += int(d) * l.minor_step;
+    } else {
+      l.y += first;
+      l.x += int(d) * l.minor_step;
+    }
+  }
+  l.steps = last - first + 1;
 }
 
 // Gouraud: Lambert at one vertex, position p and normal n in the model frame. The lighting frame

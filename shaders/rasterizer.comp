@@ -5,6 +5,7 @@
 // incrementally (exact in integers), and the same top-left biases. Each covered fragment inside
 // the near/far planes competes for its pixel with one 64-bit atomicMin on
 //   (float bits of z) << 32 | global triangle index.
+// (The low word is the index shifted by KEY_PART_BITS, plus the fan index of a clipped part.)
 // z is in [0,1), so its bit pattern orders like its value (-0.0 is mapped to +0.0, which the
 // CPU's strictly-less test treats as equal); ties go to the smaller index, which is the
 // earlier triangle, as the CPU's strictly-less test in draw order. The result therefore does
@@ -14,20 +15,39 @@
 void main() {
   const uint i = linear_id();
   if (i >= params.work_count) return;
-  const uint t = work[2u * i];
+  const uint ref = work[2u * i];
   const uint tile = work[2u * i + 1u];
   const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
-  const int x0 = max(triangles[t].min_x, tx << TILE_SHIFT);
-  const int x1 = min(triangles[t].max_x, (tx << TILE_SHIFT) + TILE_SIZE - 1);
-  const int y0 = max(triangles[t].min_y, ty << TILE_SHIFT);
-  const int y1 = min(triangles[t].max_y, (ty << TILE_SHIFT) + TILE_SIZE - 1);
+  // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
+  const bool is_part = (ref & WORK_CLIP_PART) != 0u;
+  const uint part = ref & ~WORK_CLIP_PART;
+  const uint t = is_part ? clip_parts[part].triangle : ref;
+  const uint key_low = (t << KEY_PART_BITS) | (is_part ? clip_parts[part].fan_index : 0u);
   i64vec2 v[3];
   int64_t bias[3];
-  for (int k = 0; k < 3; ++k) {
-    v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-    bias[k] = int64_t(triangles[t].bias[k]);
+  int64_t area2;
+  int box[4];
+  vec3 b[3];
+  if (is_part) {
+    for (int k = 0; k < 3; ++k) {
+      v[k] = i64vec2(clip_parts[part].x[k], clip_parts[part].y[k]);
+      bias[k] = int64_t(clip_parts[part].bias[k]);
+      b[k] = part_weights(part, k);
+    }
+    area2 = clip_parts[part].area2;
+    box = int[4](clip_parts[part].min_x, clip_parts[part].max_x, clip_parts[part].min_y, clip_parts[part].max_y);
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
+      bias[k] = int64_t(triangles[t].bias[k]);
+    }
+    area2 = triangles[t].area2;
+    box = int[4](triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
   }
-  const int64_t area2 = triangles[t].area2;
+  const int x0 = max(box[0], tx << TILE_SHIFT);
+  const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
+  const int y0 = max(box[2], ty << TILE_SHIFT);
+  const int y1 = min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
   const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
   const i64vec2 first = i64vec2(pixel_centre(x0), pixel_centre(y0));
   int64_t row[3], step_x[3], step_y[3];
@@ -41,12 +61,13 @@ void main() {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];
     for (int x = x0; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
-        const vec3 w = barycentric(e0, e1, e2, area2);
+        vec3 w = barycentric(e0, e1, e2, area2);
+        if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
         const float z = interpolate(z0, z1, z2, w);
         // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0
         if (z >= 0.0 && z < 1.0) {
           const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
-          const uint64_t key = (uint64_t(bits) << 32) | uint64_t(t);
+          const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
           const uint p = uint(y) * params.width + uint(x);
           atomicMin(depth_keys[p], key);
         }

@@ -34,6 +34,26 @@ vec3 gouraud_at(uint t, vec3 w) {
   return interpolate3(vec3_of(vertices[v0].colour), vec3_of(vertices[v1].colour), vec3_of(vertices[v2].colour), w);
 }
 
+// The source triangle's weights at pixel (x, y) of triangle t, or of its clipped part fan_index:
+// the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped
+// values, being exact integers).
+vec3 weights_at(uint t, uint fan_index, int x, int y) {
+  const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
+  i64vec2 v[3];
+  if ((triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
+    for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
+    return barycentric(edge_function(v[1], v[2], c), edge_function(v[2], v[0], c), edge_function(v[0], v[1], c),
+                       triangles[t].area2);
+  }
+  const uint first = triangles[t].clip_first, parts = triangles[t].flags >> TRIANGLE_PARTS_SHIFT;
+  uint p = first;
+  while (p + 1u < first + parts && clip_parts[p].fan_index != fan_index) ++p;
+  for (int k = 0; k < 3; ++k) v[k] = i64vec2(clip_parts[p].x[k], clip_parts[p].y[k]);
+  const vec3 w = barycentric(edge_function(v[1], v[2], c), edge_function(v[2], v[0], c), edge_function(v[0], v[1], c),
+                             clip_parts[p].area2);
+  return source_barycentric(part_weights(p, 0), part_weights(p, 1), part_weights(p, 2), w);
+}
+
 void main() {
   // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
   const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
@@ -47,8 +67,8 @@ void main() {
     return;
   }
   const uint64_t key = depth_keys[p];
-  const uint t = uint(key & uint64_t(0xffffffffu));
-  if (t == ID_NONE) {
+  const uint key_low = uint(key & uint64_t(0xffffffffu));
+  if (key_low == ID_NONE) {
     colour_out[p] = params.background;
     depth_out[p] = 1.0;
     id_out[p] = ID_NONE;
@@ -58,21 +78,16 @@ void main() {
   // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
   // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign.
   // The barycentrics are recomputed when shading needs them (smooth and texture modes).
+  const uint t = key_low >> KEY_PART_BITS;
   const uint z_bits = uint(key >> 32);
   float z = uintBitsToFloat(z_bits);
   vec3 w = vec3(0.0);
   if (MODE >= 3u || z_bits == 0u) {
-    const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
-    i64vec2 v[3];
-    for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-    const int64_t e0 = edge_function(v[1], v[2], c);
-    const int64_t e1 = edge_function(v[2], v[0], c);
-    const int64_t e2 = edge_function(v[0], v[1], c);
-    w = barycentric(e0, e1, e2, triangles[t].area2);
+    w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
     z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
   }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
-  const uint o = triangles[t].object;
+  const uint o = object_of_triangle(t);
   vec3 colour = vec3(1.0);
   uint texel = ID_NONE;
   switch (MODE) {

@@ -2,7 +2,89 @@
 #extension GL_GOOGLE_include_directive : require
 // Triangle setup (cpu/triangle_setup.cpp): snap to fixed point, cull in the same fixed order,
 // count each cull on the device, and prepare edge biases, the bounding box and the faceted colour.
+// A triangle crossing the guard band is clipped (raster_shared.h's clip_to_guard_band) and its
+// fan triangles of positive area written as GpuClipPart records, in a bounded buffer whose
+// counter the host checks (grow and re-run, as for the work items).
 #include "common.glsl"
+
+void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
+
+// Writes triangle t's parts; false when it is culled (counted).
+bool setup_clipped(uint t, vec3 w[3]) {
+  const ClippedTriangle c = clip_to_guard_band(w[0], w[1], w[2]);
+  if (c.n == 0) {  // outside: wholly beyond the guard band
+    count(COUNTER_OUTSIDE);
+    return false;
+  }
+  if (c.area2 == 0) {  // degenerate: zero area after snapping
+    count(COUNTER_DEGENERATE);
+    return false;
+  }
+  if (c.area2 < 0) {  // back-facing: clockwise on screen
+    count(COUNTER_BACK_FACING);
+    return false;
+  }
+  uint parts = 0u;
+  for (int k = 0; k + 2 < c.n; ++k) parts += edge_function(c.p[0], c.p[k + 1], c.p[k + 2]) > 0 ? 1u : 0u;
+  const uint64_t first = atomicAdd(counters[COUNTER_CLIP_PARTS], uint64_t(parts));
+  triangles[t].clip_first = uint(min(first, uint64_t(0xffffffffu)));
+  triangles[t].flags = TRIANGLE_KEPT | TRIANGLE_CLIPPED | (parts << TRIANGLE_PARTS_SHIFT);
+  if (first + uint64_t(parts) > uint64_t(params.clip_capacity)) return true;  // the host grows the buffer
+  uint r = uint(first);
+  for (int k = 0; k + 2 < c.n; ++k) {
+    i64vec2 v[3];
+    for (int corner = 0; corner < 3; ++corner) v[corner] = c.p[fan_vertex(k, corner)];
+    const int64_t area2 = edge_function(v[0], v[1], v[2]);
+    // A fan triangle that snapping made empty or inverted is a sliver of under a subpixel: skipped.
+    if (area2 <= 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      clip_parts[r].x[i] = v[i].x;
+      clip_parts[r].y[i] = v[i].y;
+      clip_parts[r].bias[i] = int(edge_bias(v[(i + 1) % 3], v[(i + 2) % 3]));
+      const vec3 b = c.b[fan_vertex(k, i)];
+      clip_parts[r].weights[3 * i] = b.x;
+      clip_parts[r].weights[3 * i + 1] = b.y;
+      clip_parts[r].weights[3 * i + 2] = b.z;
+    }
+    clip_parts[r].area2 = area2;
+    clip_parts[r].min_x = box_first(v[0].x, v[1].x, v[2].x);
+    clip_parts[r].min_y = box_first(v[0].y, v[1].y, v[2].y);
+    clip_parts[r].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
+    clip_parts[r].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
+    clip_parts[r].triangle = t;
+    clip_parts[r].fan_index = uint(k);
+    ++r;
+  }
+  return true;
+}
+
+// Triangle t inside the guard band; false when it is culled (counted).
+bool setup_unclipped(uint t, vec3 w[3]) {
+  i64vec2 v[3];
+  for (int i = 0; i < 3; ++i) v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
+  const int64_t area2 = edge_function(v[0], v[1], v[2]);
+  if (area2 == 0) {  // degenerate: zero area after snapping
+    count(COUNTER_DEGENERATE);
+    return false;
+  }
+  if (area2 < 0) {  // back-facing: clockwise on screen
+    count(COUNTER_BACK_FACING);
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    triangles[t].x[i] = v[i].x;
+    triangles[t].y[i] = v[i].y;
+    // edge i runs from v[i+1] to v[i+2], so e_i is the weight of vertex i
+    triangles[t].bias[i] = int(edge_bias(v[(i + 1) % 3], v[(i + 2) % 3]));
+  }
+  triangles[t].area2 = area2;
+  triangles[t].min_x = box_first(v[0].x, v[1].x, v[2].x);
+  triangles[t].min_y = box_first(v[0].y, v[1].y, v[2].y);
+  triangles[t].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
+  triangles[t].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
+  triangles[t].flags = TRIANGLE_KEPT;
+  return true;
+}
 
 void main() {
   const uint t = linear_id();
@@ -13,36 +95,25 @@ void main() {
   vec3 w[3];
   for (int i = 0; i < 3; ++i) w[i] = vec3_of(vertices[vi[i]].window);
   triangles[t].flags = 0u;
-  triangles[t].object = oi;
-  // outside: beyond the guard band the edge products could overflow int64
+  triangles[t].clip_first = 0u;
+  // non-finite: a window coordinate is NaN or infinite (an overflowing transform)
+  if (!finite_xy(w[0]) || !finite_xy(w[1]) || !finite_xy(w[2])) {
+    count(COUNTER_NON_FINITE);
+    return;
+  }
+  bool kept;
+  // clip: beyond the guard band the edge products could overflow int64
   if (!inside_guard_band(w[0]) || !inside_guard_band(w[1]) || !inside_guard_band(w[2])) {
-    atomicAdd(counters[COUNTER_GUARD_BAND], uint64_t(1));
-    return;
+    count(COUNTER_CLIPPED);
+    kept = setup_clipped(t, w);
+  } else {
+    kept = setup_unclipped(t, w);
   }
-  i64vec2 v[3];
-  for (int i = 0; i < 3; ++i) v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
-  const int64_t area2 = edge_function(v[0], v[1], v[2]);
-  if (area2 == 0) {  // degenerate: zero area after snapping
-    atomicAdd(counters[COUNTER_DEGENERATE], uint64_t(1));
-    return;
-  }
-  if (area2 < 0) {  // back-facing: clockwise on screen
-    atomicAdd(counters[COUNTER_BACK_FACING], uint64_t(1));
-    return;
-  }
+  if (!kept) return;
   for (int i = 0; i < 3; ++i) {
-    triangles[t].x[i] = v[i].x;
-    triangles[t].y[i] = v[i].y;
-    // edge i runs from v[i+1] to v[i+2], so e_i is the weight of vertex i
-    triangles[t].bias[i] = int(edge_bias(v[(i + 1) % 3], v[(i + 2) % 3]));
     triangles[t].v[i] = vi[i];
     triangles[t].z[i] = w[i].z;
   }
-  triangles[t].area2 = area2;
-  triangles[t].min_x = box_first(v[0].x, v[1].x, v[2].x);
-  triangles[t].min_y = box_first(v[0].y, v[1].y, v[2].y);
-  triangles[t].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
-  triangles[t].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
   if (params.mode == 2u || params.mode == 5u) {  // faceted, texture-faceted
     vec3 p[3];
     for (int i = 0; i < 3; ++i) {
@@ -55,5 +126,4 @@ void main() {
     triangles[t].faceted[1] = c.y;
     triangles[t].faceted[2] = c.z;
   }
-  triangles[t].flags = TRIANGLE_KEPT;
 }

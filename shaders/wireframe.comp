@@ -1,9 +1,11 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Wireframe (cpu/wireframe.h, cpu/renderer.cpp draw_outline): one thread per edge of a kept
-// triangle walks the same integer Bresenham line. Where outlines cross, the id buffer keeps the
-// smallest global index (atomicMin); the colour is the CPU's last writer, the largest index
-// (atomicMax into wire_last), resolved to its object's colour in shading.comp. No depth test.
+// triangle walks the same integer Bresenham line, over the steps on the target only
+// (line_clip_major). A clipped triangle's edge is first clipped to the guard band, as on the CPU.
+// Where outlines cross, the id buffer keeps the smallest global index (atomicMin); the colour is
+// the CPU's last writer, the largest index (atomicMax into wire_last), resolved to its object's
+// colour in shading.comp. No depth test.
 #include "common.glsl"
 
 void plot(int x, int y, uint t) {
@@ -13,10 +15,12 @@ void plot(int x, int y, uint t) {
   atomicMax(wire_last[p], t);
 }
 
-// cpu/wireframe.h's bresenham: raster_shared.h's LineWalk, from the end with the smaller major
-// coordinate, so a shared edge gives the same pixels from both triangles.
-void bresenham(int x0, int y0, int x1, int y1, uint t) {
-  LineWalk l = line_begin(x0, y0, x1, y1);
+// cpu/wireframe.h's bresenham_on_target: raster_shared.h's LineWalk, from the end with the
+// smaller major coordinate, so a shared edge gives the same pixels from both triangles.
+void draw_line(i64vec2 a, i64vec2 b, uint t) {
+  LineWalk l = line_begin(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS),
+                          int(b.y >> SUBPIXEL_BITS));
+  line_clip_major(l, int(params.width), int(params.height));
   for (int k = 0; k < l.steps; ++k) {
     plot(l.x, l.y, t);
     line_advance(l);
@@ -28,8 +32,14 @@ void main() {
   if (i >= 3u * params.triangle_count) return;
   const uint t = i / 3u;
   const int e = int(i % 3u);
-  if ((triangles[t].flags & TRIANGLE_KEPT) == 0u) return;
+  const uint flags = triangles[t].flags;
+  if ((flags & TRIANGLE_KEPT) == 0u) return;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
-  bresenham(int(triangles[t].x[s] >> SUBPIXEL_BITS), int(triangles[t].y[s] >> SUBPIXEL_BITS),
-            int(triangles[t].x[f] >> SUBPIXEL_BITS), int(triangles[t].y[f] >> SUBPIXEL_BITS), t);
+  if ((flags & TRIANGLE_CLIPPED) == 0u) {
+    draw_line(i64vec2(triangles[t].x[s], triangles[t].y[s]), i64vec2(triangles[t].x[f], triangles[t].y[f]), t);
+    return;
+  }
+  ClipVertex a = clip_vertex(vec3_of(vertices[triangles[t].v[s]].window), vec3(0.0));
+  ClipVertex b = clip_vertex(vec3_of(vertices[triangles[t].v[f]].window), vec3(0.0));
+  if (clip_segment(a, b)) draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
 }

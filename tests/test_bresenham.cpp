@@ -80,5 +80,31 @@ TEST(Bresenham, RandomLinesAreConnectedCloseAndSymmetric) {
   }
 }
 
+TEST(Bresenham, OnTargetWalkEqualsTheFullWalkOnTarget) {
+  // Tricky: line_clip_major jumps into the middle of a line by a closed form of the walk's state
+  // (minor steps taken, error term), including exact midpoint ties, lines starting left of or
+  // below the target, ending beyond it, or missing it. The pixels it plots, in order, must be
+  // exactly the full walk's pixels whose major coordinate is on the target.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> far(-3000, 3000), size(1, 300);
+  for (int i = 0; i < 20000; ++i) {
+    const int x0 = far(rng), y0 = far(rng), x1 = i % 3 ? far(rng) : x0 + far(rng) / 100, y1 = far(rng);
+    const int w = size(rng), h = size(rng);
+    const bool x_major = std::abs(x1 - x0) >= std::abs(y1 - y0);
+    Pixels full;
+    for (auto [x, y] : line(x0, y0, x1, y1))
+      if (x_major ? (x >= 0 && x < w) : (y >= 0 && y < h)) full.emplace_back(x, y);
+    Pixels clipped;
+    bresenham_on_target(x0, y0, x1, y1, w, h, [&](int x, int y) { clipped.emplace_back(x, y); });
+    ASSERT_EQ(clipped, full) << "line " << x0 << "," << y0 << " -> " << x1 << "," << y1 << " on " << w << "x" << h;
+  }
+  // A guard-band-long line (2^22 pixels) crossing a 16-pixel target: 16 pixels, ends included.
+  Pixels p;
+  bresenham_on_target(-(1 << 21), -5, 1 << 21, 7, 16, 16, [&](int x, int y) { p.emplace_back(x, y); });
+  ASSERT_EQ(p.size(), 16u);
+  EXPECT_EQ(p.front().first, 0);
+  EXPECT_EQ(p.back().first, 15);
+}
+
 }  // namespace
 }  // namespace ro

@@ -220,13 +220,15 @@ TEST(Lighting, FacetedUsesTheCentroidNotTheFaceCentre) {
   EXPECT_EQ(fb.colour[fb.index(fb.width / 2, fb.height / 2)], q | q << 8 | q << 16 | 0xff000000u);
 }
 
-TEST(GuardBand, FarAwayTrianglesAreRejectedAndCounted) {
+TEST(GuardBand, FarAwayTrianglesAreClippedAwayAndCounted) {
   // Tricky: 10^6 units to the side is ~10^8 pixels, past the guard band where the int64 edge
-  // products could overflow: rejected and counted, never wrapped into a wrong image.
+  // products could overflow: clipped away (wholly outside the band) and counted, never wrapped
+  // into a wrong image.
   Scene s = test::one_object_scene(test::asset("meshes/cube.obj"));
   s.objects[0].translation = {1.0e6f, 0.0f, 0.0f};
   const RenderResult r = render_cpu(load_scene(s), Mode::faceted, 30.0f);
-  EXPECT_EQ(r.stats.rejected_guard_band, 12u);
+  EXPECT_EQ(r.stats.clipped_guard_band, 12u);
+  EXPECT_EQ(r.stats.culled_outside, 12u);
   EXPECT_EQ(covered(r.framebuffer), 0u);
 }
 

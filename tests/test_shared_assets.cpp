@@ -124,10 +124,10 @@ void check_renders(const ro::LoadedScene& loaded, float angle_deg) {
     EXPECT_EQ(s.triangles, triangles);
     EXPECT_EQ(s.vertices, loaded.objects[0].mesh->file_positions);
     EXPECT_LE(s.culled(), s.triangles);
-    EXPECT_LE(s.culled() + s.rejected_guard_band, s.triangles);
+    EXPECT_LE(s.culled(), s.triangles);
     EXPECT_GT(s.culled_back_facing, 0u) << "a closed or curved mesh has back faces";
-    EXPECT_LT(s.culled() + s.rejected_guard_band, s.triangles) << "nothing was drawn";
-    EXPECT_EQ(s.rejected_guard_band, 0u) << "a normalised mesh is well inside the guard band";
+    EXPECT_LT(s.culled(), s.triangles) << "nothing was drawn";
+    EXPECT_EQ(s.clipped_guard_band, 0u) << "a normalised mesh is well inside the guard band";
 
     // Culling is decided before the mode is looked at, so it is the same in every mode
     // (DESIGN.md: culled and counted in every mode, wireframe included).

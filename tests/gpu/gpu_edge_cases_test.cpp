@@ -4,6 +4,8 @@
 // window positions are exact and the cases hit the integer rules precisely.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gpu_test_util.h"
 #include "scene.h"
 
@@ -79,9 +81,9 @@ TEST(EdgeCases, NearerLaterTriangleWins) {
   check_all_modes(hand_scene({{{2, 2, -1}, {60, 2, -1}, {30, 60, -1}}, {{2, 30, 1}, {60, 30, 1}, {30, 62, 1}}}));
 }
 
-// Culls of each kind: beyond the guard band (a vertex at 3e6 pixels), degenerate (collinear,
-// and distinct points that snap to one), back-facing (clockwise). The device counters must
-// equal the CPU's.
+// Culls of each kind: degenerate (collinear, and distinct points that snap to one), back-facing
+// (clockwise), and a triangle with a vertex at 3e6 pixels, beyond the guard band: clipped to it
+// and drawn, not culled. The device counters must equal the CPU's.
 TEST(EdgeCases, CullCounters) {
   const LoadedScene s = hand_scene({{{0, 0, 0}, {3.0e6f, 0, 0}, {0, 10, 0}},
                                     {{1, 1, 0}, {5, 5, 0}, {9, 9, 0}},
@@ -90,14 +92,15 @@ TEST(EdgeCases, CullCounters) {
                                     {{5, 5, 0}, {50, 5, 0}, {5, 50, 0}}});
   check_all_modes(s);
   const RenderResult gpu = gpu_renderer().render(s, Mode::depth, 0.0f);
-  EXPECT_EQ(gpu.stats.rejected_guard_band, 1u);
+  EXPECT_EQ(gpu.stats.clipped_guard_band, 1u);
+  EXPECT_EQ(gpu.stats.culled_outside, 0u);
   EXPECT_EQ(gpu.stats.culled_degenerate, 2u);
   EXPECT_EQ(gpu.stats.culled_back_facing, 1u);
 }
 
 // Inside the guard band but far off screen (1e6 pixels): the bounding box is clamped to the
-// frame, the edge products are near the int64 bound, and the wireframe walks a million pixels
-// of line to plot the few on screen.
+// frame, the edge products are near the int64 bound, and the wireframe lines, a million pixels
+// long, are walked only where they are on screen (line_clip_major).
 TEST(EdgeCases, HugeTriangleInsideGuardBand) {
   check_all_modes(hand_scene({{{-1.0e6f, -1.0e6f, 0}, {1.0e6f, -5.0e5f, 0}, {30, 1.0e6f, 0}}}));
 }
@@ -122,6 +125,57 @@ TEST(EdgeCases, TextureCoordinatesAndDegenerateLighting) {
                              {{0, 0, 0}, {0, 0, 1}, {0.6f, 0, 0.8f}});
   s.scene.light.position = glm::vec3(62, 2, 0);  // model frame = world frame here
   check_all_modes(s);
+}
+
+// Triangles beyond the guard band, clipped on both backends by raster_shared.h's one clip: a
+// fan of 300 triangles around an on-screen vertex reaching 1e8 pixels out (every shared edge
+// clipped twice, depths varying), a screen-covering triangle at 1e30 pixels behind it, and a
+// wholly-outside one.
+// Same coverage, ids, depth, colours (the parts interpolate the source triangle's attributes),
+// wireframe and counts on both sides.
+std::vector<Tri> huge_triangles() {
+  std::vector<Tri> tris;
+  const int N = 300;
+  const glm::vec2 c(29.3f, 35.1f);
+  for (int i = 0; i < N; ++i) {
+    const double a0 = 2.0 * M_PI * i / N, a1 = 2.0 * M_PI * (i + 1) / N;
+    tris.push_back({{c.x, c.y, 0.5f},
+                    {float(c.x + 1e8 * std::cos(a0)), float(c.y + 1e8 * std::sin(a0)), float(-1.0 + (i % 7) * 0.3)},
+                    {float(c.x + 1e8 * std::cos(a1)), float(c.y + 1e8 * std::sin(a1)), float(-1.0 + ((i + 1) % 7) * 0.3)}});
+  }
+  tris.push_back({{-1e30f, -1e30f, -1.9f}, {1e30f, -1e30f, -1.9f}, {0, 1e30f, -1.9f}});  // behind the fan
+  tris.push_back({{3e6f, 1.5e6f, 0}, {3e6f, 3e6f, 0}, {1.5e6f, 3e6f, 0}});
+  return tris;
+}
+
+TEST(EdgeCases, HugeTrianglesClippedAlike) {
+  std::vector<glm::vec2> uvs;
+  const std::vector<Tri> tris = huge_triangles();
+  for (size_t i = 0; i < 3 * tris.size(); ++i) uvs.push_back({float(i % 5) * 0.25f, float(i % 3) * 0.5f});
+  const LoadedScene s = hand_scene(tris, uvs);
+  check_all_modes(s);
+  const RenderResult gpu = gpu_renderer().render(s, Mode::texture_smooth, 0.0f);
+  EXPECT_EQ(gpu.stats.clipped_guard_band, 302u);
+  EXPECT_EQ(gpu.stats.culled_outside, 1u);
+  for (std::uint32_t id : gpu.framebuffer.id) EXPECT_LT(id, 300u);  // the fan covers the screen, in front
+}
+
+// A one-part clip buffer overflows on the first try: the host must read the counter, grow it,
+// re-run setup and binning, and still give the CPU's image.
+TEST(EdgeCases, ClipBufferGrowsAndRetries) {
+  GpuOptions options;
+  options.validation = true;
+  options.initial_clip_parts = 1;
+  GpuRenderer renderer(options);
+  const LoadedScene s = hand_scene(huge_triangles());
+  const RenderResult gpu = renderer.render(s, Mode::smooth, 0.0f);
+  EXPECT_GE(renderer.last_work_regrows(), 1u);
+  EXPECT_GE(renderer.clip_capacity(), 300u);
+  const Agreement a = compare(render_cpu(s, Mode::smooth, 0.0f), gpu);
+  EXPECT_TRUE(a.counts_equal);
+  EXPECT_EQ(a.id_differ, 0u) << a.where;
+  EXPECT_EQ(a.depth_differ, 0u) << a.where;
+  EXPECT_EQ(a.colour_differ, 0u) << a.where;
 }
 
 }  // namespace

@@ -20,10 +20,7 @@ GpuRenderer& gpu_renderer() {
 Agreement compare(const RenderResult& cpu, const RenderResult& gpu) {
   Agreement a;
   const Framebuffer &c = cpu.framebuffer, &g = gpu.framebuffer;
-  a.counts_equal = cpu.stats.triangles == gpu.stats.triangles &&
-                   cpu.stats.culled_back_facing == gpu.stats.culled_back_facing &&
-                   cpu.stats.culled_degenerate == gpu.stats.culled_degenerate &&
-                   cpu.stats.rejected_guard_band == gpu.stats.rejected_guard_band;
+  a.counts_equal = cpu.stats.same_counts(gpu.stats);
   if (c.width != g.width || c.height != g.height) {
     a.id_differ = a.depth_differ = a.colour_differ = SIZE_MAX;
     return a;
@@ -52,10 +49,8 @@ void expect_agreement(const LoadedScene& scene, Mode mode, float angle_deg, size
   const std::string what = cpu.stats.model + " " + std::string(mode_name(mode)) + " " +
                            std::to_string(scene.scene.width) + "x" + std::to_string(scene.scene.height) +
                            " at " + std::to_string(angle_deg) + " deg: " + a.where;
-  EXPECT_TRUE(a.counts_equal) << what << " culled cpu " << cpu.stats.culled_back_facing << "/"
-                              << cpu.stats.culled_degenerate << "/" << cpu.stats.rejected_guard_band << " gpu "
-                              << gpu.stats.culled_back_facing << "/" << gpu.stats.culled_degenerate << "/"
-                              << gpu.stats.rejected_guard_band;
+  EXPECT_TRUE(a.counts_equal) << what << " back-facing/degenerate/outside/clipped/non-finite: cpu "
+                              << cpu.stats.counts() << " gpu " << gpu.stats.counts();
   EXPECT_EQ(a.id_differ, 0u) << what;
   EXPECT_EQ(a.depth_differ, 0u) << what;
   EXPECT_LE(a.colour_differ, max_colour_differ) << what;

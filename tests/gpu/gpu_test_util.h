@@ -15,7 +15,7 @@ struct Agreement {
   size_t depth_differ = 0;   // pixels whose depth bits differ
   size_t colour_differ = 0;  // pixels whose RGBA8 differs
   size_t texel_differ = 0;   // pixels whose sampled texel differs (where Framebuffer has texels)
-  bool counts_equal = false; // triangles, culled back-facing / degenerate, guard band
+  bool counts_equal = false; // RenderStats::same_counts
   std::string where;         // first differing pixel, for the failure message
 };
 
