@@ -6,6 +6,7 @@
 
 #include "errors.h"
 #include "json_reader.h"
+#include "procedural_mesh.h"
 #include "scene.h"
 
 namespace ro {
@@ -13,9 +14,11 @@ namespace {
 
 using nlohmann::json;
 
-// A path whose ${assets} or ${shared} prefix names the project's or the shared assets folder.
+// A path whose ${assets} or ${shared} prefix names the project's or the shared assets folder;
+// a procedural mesh's name (procedural:KIND:PARAMETERS) is not a path and stays as it is.
 std::string resolve(const JsonReader& r, const json& j, const std::string& key) {
   std::string p = r.string(j, key, "a string (a file path)");
+  if (is_procedural_mesh(p)) return p;
   for (const auto& [variable, value] : {std::pair{std::string("${assets}"), asset_dir()},
                                         std::pair{std::string("${shared}"), shared_asset_dir()}})
     if (p.rfind(variable, 0) == 0) p = value + p.substr(variable.size());
@@ -120,13 +123,14 @@ SceneSet load_scene_set(const std::string& path) {
   for (size_t i = 0; i < j["scenes"].size(); ++i) {
     const json& s = j["scenes"][i];
     const std::string where = "scenes[" + std::to_string(i) + "]";
-    r.only_keys(s, where, {"name", "scene", "mesh", "texture", "size", "modes", "angles"});
+    r.only_keys(s, where, {"name", "comment", "scene", "mesh", "texture", "size", "modes", "angles"});
     SceneSetEntry e;
     if (!s.contains("name")) r.fail(where + ".name", "expected a string");
     e.name = r.string(s["name"], where + ".name", "a string");
     if (!std::regex_match(e.name, std::regex("[A-Za-z0-9_.-]+")))
       r.fail(where + ".name", "use letters, digits, '_', '-' and '.' only (it names a folder)");
     if (!names.insert(e.name).second) r.fail(where + ".name", "'" + e.name + "' appears twice");
+    if (s.contains("comment")) e.comment = r.string(s["comment"], where + ".comment", "a string");
     if (s.contains("scene")) e.scene = resolve(r, s["scene"], where + ".scene");
     if (s.contains("mesh")) e.mesh = resolve(r, s["mesh"], where + ".mesh");
     if (s.contains("texture")) e.texture = resolve(r, s["texture"], where + ".texture");

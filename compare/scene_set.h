@@ -11,6 +11,7 @@ namespace ro {
 
 struct SceneSetEntry {
   std::string name;
+  std::string comment;               // what the case stresses (JSON has no comments); not used otherwise
   std::string scene, mesh, texture;  // as raster render's --scene, --mesh, --texture; all "" = default scene
   std::string size;                  // WIDTHxHEIGHT, "" = the scene's
   std::vector<Mode> modes;

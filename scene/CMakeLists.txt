@@ -1,5 +1,6 @@
 add_library(raster_scene STATIC
   obj_loader.cpp
+  procedural_mesh.cpp
   texture.cpp
   scene_file.cpp
   transforms.cpp

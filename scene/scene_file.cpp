@@ -6,6 +6,7 @@
 #include "../shaders/raster_shared.h"
 #include "errors.h"
 #include "json_reader.h"
+#include "procedural_mesh.h"
 #include "scene.h"
 #include "transforms.h"
 
@@ -38,7 +39,8 @@ ObjectDesc read_object(const JsonReader& r, const json& j, const std::string& ke
                        "angle_deg", "rotation_speed_deg_s", "draw_order"});
   ObjectDesc o;
   if (!j.contains("mesh")) r.fail(key + ".mesh", "missing (every object needs a mesh)");
-  o.mesh = r.path(j["mesh"], key + ".mesh");
+  o.mesh = r.string(j["mesh"], key + ".mesh", "a string (a file path or procedural:KIND:PARAMETERS)");
+  if (!is_procedural_mesh(o.mesh)) o.mesh = r.relative_to_file(o.mesh);
   if (j.contains("texture")) o.texture = r.path(j["texture"], key + ".texture");
   if (j.contains("diffuse")) o.diffuse = r.vec3(j["diffuse"], key + ".diffuse");
   if (j.contains("scale")) {
@@ -128,7 +130,8 @@ LoadedScene load_scene(const Scene& scene) {
     LoadedObject o;
     o.id = int(i);
     o.desc = scene.objects[i];
-    auto mesh = std::make_shared<Mesh>(load_obj(o.desc.mesh));
+    auto mesh = std::make_shared<Mesh>(is_procedural_mesh(o.desc.mesh) ? make_procedural_mesh(o.desc.mesh)
+                                                                       : load_obj(o.desc.mesh));
     std::string texture = o.desc.texture.empty() ? mesh->material_texture : o.desc.texture;
     if (!texture.empty()) o.texture = std::make_shared<Texture>(load_texture(texture));
     o.mesh = mesh;
