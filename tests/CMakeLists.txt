@@ -13,15 +13,17 @@ set(RASTER_TESTS
   test_assets
   test_render_command
   test_compare
-  test_compare_images)
+  test_compare_images
+  test_stiff_coverage)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
   target_compile_definitions(${name} PRIVATE
     RASTER_BINARY="$<TARGET_FILE:raster>"
     RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"
+    RASTER_MAKE_STIFF_ASSETS="$<TARGET_FILE:raster_make_stiff_assets>"
     RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
-  add_dependencies(${name} raster raster_make_assets)
+  add_dependencies(${name} raster raster_make_assets raster_make_stiff_assets)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
@@ -33,6 +35,11 @@ add_test(NAME compare.ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
+# The stiff set (docs/stiff-cases.md): CPU and GPU must agree on every pixel of every case.
+add_test(NAME compare.stiff_scene_set
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
+          --out ${PROJECT_BINARY_DIR}/compare-report-stiff)
+set_tests_properties(compare.stiff_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
 
 # raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
 add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)

@@ -27,6 +27,26 @@ TEST(Assets, CommittedFilesMatchTheGenerator) {
   }
 }
 
+TEST(Assets, CommittedStiffFilesMatchTheirGenerator) {
+  // The stiff set's exact meshes are only exact as generated: a hand edit that moved a vertex
+  // off its dyadic grid would silently turn a tie into a non-tie.
+  const auto dir = test::temp_dir("stiff_assets");
+  const auto r = test::run_command(std::string(RASTER_MAKE_STIFF_ASSETS) + " " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  size_t files = 0;
+  for (const char* folder : {"meshes/stiff", "textures/stiff"})
+    for (const auto& entry : std::filesystem::directory_iterator(dir / folder)) {
+      const std::string f = std::string(folder) + "/" + entry.path().filename().string();
+      EXPECT_EQ(bytes_of(entry.path()), bytes_of(test::asset(f))) << f << " differs from the generator's output";
+      ++files;
+    }
+  EXPECT_EQ(files, 11u);
+  // And nothing committed there that the generator no longer writes.
+  for (const char* folder : {"meshes/stiff", "textures/stiff"})
+    for (const auto& entry : std::filesystem::directory_iterator(test::asset(folder)))
+      EXPECT_TRUE(std::filesystem::exists(dir / folder / entry.path().filename())) << entry.path();
+}
+
 TEST(Assets, CubeHas24VerticesWithNormalsAndUvs) {
   const Mesh cube = load_obj(test::asset("meshes/cube.obj"));
   EXPECT_EQ(cube.file_positions, 24u);
