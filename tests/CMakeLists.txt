@@ -14,7 +14,9 @@ set(RASTER_TESTS
   test_render_command
   test_compare
   test_compare_images
-  test_stiff_coverage)
+  test_stiff_coverage
+  test_stiff_depth
+  test_stiff_numbers)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
