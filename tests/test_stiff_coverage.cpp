@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "errors.h"
+#include "procedural_mesh.h"
 #include "rasterizer.h"
 #include "stiff_support.h"
 #include "triangle_setup.h"
@@ -199,6 +201,25 @@ TEST(StiffFramebuffers, ExtremeSizesCoverTheExactUnion) {
     // In 1x1 and 4096x1 the knot (2.4 units of a 3-unit-tall view) may miss every centre.
     if (w > 1 && h > 1) {
       EXPECT_GT(covered, 0u) << w << "x" << h << " shows the model";
+    }
+  }
+}
+
+TEST(StiffProcedural, GridNamesAndErrors) {
+  // The million-triangle case is a name, not a file: its layout is checked here, and a bad name
+  // must be an input error naming it, not an empty or huge mesh.
+  const Mesh m = make_procedural_mesh("procedural:grid:3x2");
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_EQ(m.file_positions, 12u);
+  EXPECT_EQ(m.positions[0], glm::vec3(-0.6f, -0.4f, 0.0f));
+  EXPECT_EQ(m.positions[11], glm::vec3(0.6f, 0.4f, 0.0f));
+  for (const char* bad : {"procedural:cube:3", "procedural:grid:0x5", "procedural:grid:3", "procedural:grid:4096x4097",
+                          "procedural:"}) {
+    try {
+      make_procedural_mesh(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
     }
   }
 }
