@@ -114,6 +114,16 @@ std::string resolve_material_texture(const std::string& obj_path, const std::str
   return "";
 }
 
+// v / |v|, or zero for a zero vector. In float32 as the seed's parser does, except where the
+// float32 square of the length underflows or overflows (a normal of length 1e-30 or 1e30 in the
+// file): there in double, so the normal keeps its direction instead of becoming zero.
+glm::vec3 unit_or_zero(glm::vec3 v) {
+  const float square = glm::dot(v, v);
+  if (square >= FLT_MIN && square <= FLT_MAX) return v / glm::length(v);  // glm::length is sqrt(dot)
+  const double exact = glm::length(glm::dvec3(v));
+  return exact > 0.0 && std::isfinite(exact) ? glm::vec3(glm::dvec3(v) / exact) : glm::vec3(0.0f);
+}
+
 void normalise_positions(Mesh& mesh) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -134,16 +144,10 @@ std::vector<glm::vec3> averaged_position_normals(const tinyobj::attrib_t& attrib
   std::vector<glm::vec3> sums(attrib.vertices.size() / 3, glm::vec3(0.0f));
   for (size_t c = 0; c + 2 < corners.size(); c += 3) {
     int a = corners[c].vertex_index, b = corners[c + 1].vertex_index, d = corners[c + 2].vertex_index;
-    glm::vec3 n = glm::cross(position(b) - position(a), position(d) - position(a));
-    float len = glm::length(n);
-    if (!(len > 0.0f)) continue;  // degenerate face: no direction to contribute
-    n /= len;
-    sums[a] += n, sums[b] += n, sums[d] += n;
+    const glm::vec3 n = unit_or_zero(glm::cross(position(b) - position(a), position(d) - position(a)));
+    sums[a] += n, sums[b] += n, sums[d] += n;  // a degenerate face adds zero: no direction to contribute
   }
-  for (glm::vec3& n : sums) {
-    float len = glm::length(n);
-    n = len > 0.0f ? n / len : glm::vec3(0.0f);
-  }
+  for (glm::vec3& n : sums) n = unit_or_zero(n);
   return sums;
 }
 
@@ -208,9 +212,7 @@ Mesh load_obj(const std::string& path) {
       mesh.positions.emplace_back(p[0], p[1], p[2]);
       if (n >= 0) {
         const float* q = &attrib.normals[3 * n];
-        glm::vec3 normal(q[0], q[1], q[2]);
-        float len = glm::length(normal);
-        mesh.normals.push_back(len > 0.0f ? normal / len : glm::vec3(0.0f));
+        mesh.normals.push_back(unit_or_zero(glm::vec3(q[0], q[1], q[2])));
       } else {
         mesh.normals.push_back(computed[c.vertex_index]);
       }

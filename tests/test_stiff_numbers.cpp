@@ -213,10 +213,10 @@ TEST(StiffNormals, UnitNormalLitZeroNormalBlack) {
   EXPECT_EQ(red_range(r.framebuffer, 3).second, 0);
 }
 
-// Disabled: fails today. scene/obj_loader.cpp normalises file normals with glm::length in
-// float, whose dot product underflows to 0 for length 1e-30 and overflows to infinity for 1e30,
-// so both become zero normals and the rectangles render black (docs/stiff-cases.md).
-TEST(StiffNormals, DISABLED_TinyAndHugeNormalsKeepTheirDirection) {
+// scene/obj_loader.cpp once normalised file normals with glm::length in float, whose dot product
+// underflows to 0 for length 1e-30 and overflows to infinity for 1e30, so both became zero
+// normals and rendered black; it now falls back to double there (unit_or_zero).
+TEST(StiffNormals, TinyAndHugeNormalsKeepTheirDirection) {
   // Tricky: a normal's length carries no meaning; 1e-30 and 1e30 are valid floats whose squares
   // are not, so normalising them naively loses the direction.
   const RenderResult r = render_cpu(load_scene(stiff::stiff_scene("normals.json")), Mode::smooth, 0.0f);
