@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "backends.h"
+#include "count_check.h"
 #include "errors.h"
 #include "frame_data.h"
 #include "image_io.h"
@@ -100,8 +101,10 @@ BackendFigures figures_of(const std::string& backend, const RenderStats& s) {
 
 // Finishes a case: thresholds, images, console line; drops the per-pixel data.
 void finish_case(const fs::path& out, const std::string& folder, const FrameData& a, const FrameData& b,
-                 const Thresholds& t, CaseReport& c, RunReport& run, size_t count) {
+                 const Thresholds& t, CaseReport& c, RunReport& run, size_t count,
+                 const std::vector<std::string>& other_failures = {}) {
   c.failures = threshold_failures(c.diff, t);
+  c.failures.insert(c.failures.end(), other_failures.begin(), other_failures.end());
   write_case_images(out, folder, a, b, c);
   c.diff.classes.clear(), c.diff.classes.shrink_to_fit();
   c.diff.magnitude.clear(), c.diff.magnitude.shrink_to_fit();
@@ -144,7 +147,8 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
         c.name = e.name + "/" + c.mode + "/" + format("%g", angle);
         c.diff = compare_frames(a, b);
         c.backends = {figures_of(run.reference_backend, ra.stats), figures_of(run.test_backend, rb.stats)};
-        finish_case(out, e.name + "/" + c.mode + "_" + format("%g", angle), a, b, run.thresholds, c, run, count);
+        finish_case(out, e.name + "/" + c.mode + "_" + format("%g", angle), a, b, run.thresholds, c, run, count,
+                    count_failures(ra.stats, rb.stats, run.thresholds));
       }
     }
   }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "count_check.h"
 #include "diff.h"
 #include "errors.h"
 #include "image_io.h"
@@ -30,6 +31,23 @@ FrameData base_frame() {
 }
 
 size_t count(const PairDiff& d, DiffClass c) { return d.per_class[int(c)].pixels; }
+
+// Counts are checked where coverage must be exact: a triangle clipped on one backend and culled
+// outside on the other changes no pixel, but is a disagreement all the same.
+TEST(CompareCounts, DifferingCountsFailOnlyWhereCoverageMustBeExact) {
+  RenderStats a, b;
+  a.triangles = b.triangles = 10;
+  a.clipped_guard_band = b.clipped_guard_band = 2;
+  EXPECT_TRUE(count_failures(a, b, strict_thresholds()).empty());
+  b.culled_outside = 1;
+  const std::vector<std::string> f = count_failures(a, b, strict_thresholds());
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0].find("0/0/0/2/0 vs 0/0/1/2/0"), std::string::npos) << f[0];
+  EXPECT_EQ(count_failures(a, b, default_thresholds()).size(), 1u);  // coverage=0 there too
+  Thresholds loose = default_thresholds();
+  loose.per_class[int(DiffClass::coverage)].pixels = 5;
+  EXPECT_TRUE(count_failures(a, b, loose).empty());
+}
 
 TEST(CompareClasses, IdenticalInputsReportZero) {
   const PairDiff d = compare_frames(base_frame(), base_frame());

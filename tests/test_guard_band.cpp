@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rasterizer.h"
+#include "stiff_support.h"
 #include "renderer.h"
 #include "triangle_setup.h"
 #include "wireframe.h"
@@ -218,6 +219,60 @@ TEST(GuardBand, WireframeOfAHugeTriangleIsItsClippedEdges) {
     }
   // Edge 0-1 crosses all 64 columns; edges 1-2 and 2-0 cross the top rows only (nearly vertical).
   EXPECT_GE(plotted, 64);
+}
+
+// The stiff set's huge cases against an exact reference that needs no clipping: the snapped
+// vertices' edge functions in 128-bit integers (stiff_support.h), which cannot overflow at these
+// sizes. At every pixel the renderer's winner must cover the pixel in that exact test, except
+// where the centre lies within 0.01 pixel of one of its edges: there the clipped edge, whose end
+// on the band carries float32 rounding, may fall on the other side. Those pixels are counted.
+struct HugeCheck {
+  size_t covered = 0, wrong = 0, near_edge = 0;
+};
+
+HugeCheck check_against_unclipped(const std::string& scene_file) {
+  const LoadedScene s = load_scene(stiff::stiff_scene(scene_file));
+  const std::vector<vec3> w = stiff::vertex_stage_windows(s);
+  const RenderResult r = render_cpu(s, Mode::depth, 0.0f);
+  const Framebuffer& fb = r.framebuffer;
+  const Mesh& mesh = *s.objects[0].mesh;
+  HugeCheck c;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const std::uint32_t id = fb.id[fb.index(x, y)];
+      if (id == ID_NONE) continue;
+      ++c.covered;
+      const glm::uvec3 t = mesh.triangles[id];
+      const stiff::Fixed a = stiff::snap8(w[t.x].x, w[t.x].y), b = stiff::snap8(w[t.y].x, w[t.y].y),
+                         d = stiff::snap8(w[t.z].x, w[t.z].y);
+      if (stiff::covers(a, b, d, x, y)) continue;
+      const dvec2 p(x + 0.5, y + 0.5);
+      auto at = [](stiff::Fixed f) { return dvec2(double(f.x) / 256.0, double(f.y) / 256.0); };
+      const double near = std::min({distance_to_line(at(a), at(b), p), distance_to_line(at(b), at(d), p),
+                                    distance_to_line(at(d), at(a), p)});
+      ++(near < 0.01 ? c.near_edge : c.wrong);
+    }
+  return c;
+}
+
+TEST(GuardBand, StiffHugeCoverCoversEveryPixelAsTheUnclippedTriangle) {
+  // One triangle with vertices ~1e7 pixels out (scale 3e5): before clipping it was dropped and
+  // the frame was empty. Every pixel, and each by the exact test.
+  const HugeCheck c = check_against_unclipped("huge_cover.json");
+  EXPECT_EQ(c.covered, 320u * 180u);
+  EXPECT_EQ(c.wrong, 0u);
+  EXPECT_EQ(c.near_edge, 0u);  // no edge crosses the screen
+}
+
+TEST(GuardBand, StiffHugeKnotCloseUpHasNoHoles) {
+  // The torus knot at scale 1e5, looking at a vertex of its surface: the triangles around it
+  // reach millions of pixels beyond the band. The surface covers the whole screen (it used to
+  // show holes where clipped triangles were dropped), each pixel by a triangle that covers it.
+  const HugeCheck c = check_against_unclipped("huge_knot.json");
+  EXPECT_EQ(c.covered, 320u * 180u);
+  EXPECT_EQ(c.wrong, 0u);
+  EXPECT_LE(c.near_edge, 8u) << "pixels within 0.01 px of an edge decided differently";
+  RecordProperty("near_edge", int(c.near_edge));
 }
 
 }  // namespace
