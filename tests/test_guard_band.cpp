@@ -275,5 +275,72 @@ TEST(GuardBand, StiffHugeKnotCloseUpHasNoHoles) {
   RecordProperty("near_edge", int(c.near_edge));
 }
 
+// Depth of a covered pixel against the float64 plane through the winner's window vertices; the
+// largest error, and the float32 interpolation's own bound there, 2^-21 * (|z0| + |z1| + |z2|):
+// weights rounded to float32 (2^-24 relative) times vertex depths far outside [0,1].
+std::pair<double, double> depth_error_against_plane(const std::string& scene_file, size_t& covered) {
+  const LoadedScene s = load_scene(stiff::stiff_scene(scene_file));
+  const std::vector<vec3> w = stiff::vertex_stage_windows(s);
+  const RenderResult r = render_cpu(s, Mode::depth, 0.0f);
+  const Framebuffer& fb = r.framebuffer;
+  double worst = 0.0, bound = 0.0;
+  covered = 0;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const std::uint32_t id = fb.id[fb.index(x, y)];
+      if (id == ID_NONE) continue;
+      ++covered;
+      const glm::uvec3 t = s.objects[0].mesh->triangles[id];
+      const dvec2 P[3] = {dvec2(w[t.x]), dvec2(w[t.y]), dvec2(w[t.z])};
+      const double Z[3] = {w[t.x].z, w[t.y].z, w[t.z].z};
+      const dvec2 p(x + 0.5, y + 0.5);
+      const double area = orient(P[0], P[1], P[2]);
+      const double z = (orient(P[1], P[2], p) * Z[0] + orient(P[2], P[0], p) * Z[1] + orient(P[0], P[1], p) * Z[2]) / area;
+      worst = std::max(worst, std::fabs(double(fb.depth[fb.index(x, y)]) - z));
+      bound = std::max(bound, std::ldexp(std::fabs(Z[0]) + std::fabs(Z[1]) + std::fabs(Z[2]), -21));
+    }
+  return {worst, bound};
+}
+
+TEST(GuardBand, GroundQuadBeyondTheBandDrawsAsWithinIt) {
+  // The stiff ground quad through the origin, 1e6 pixels wide (inside the band) and 1e7 (both
+  // triangles clipped): scaling a plane through the origin leaves it the same plane, so the two
+  // frames cover the same pixels with the same triangles. Depth: the vertices' window depths are
+  // far outside [0,1] (thousands), so float32 interpolation carries their rounding; both frames
+  // stay within that bound of the float64 plane, clipped or not.
+  const RenderResult inside = render_cpu(load_scene(stiff::stiff_scene("huge_ground.json")), Mode::depth, 0.0f);
+  const RenderResult beyond = render_cpu(load_scene(stiff::stiff_scene("huge_ground_band.json")), Mode::depth, 0.0f);
+  EXPECT_EQ(inside.stats.clipped_guard_band, 0u);
+  EXPECT_EQ(beyond.stats.clipped_guard_band, 2u);
+  // Only pixels at the quad's diagonal (its two triangles' shared edge, snapped at different
+  // distances from the screen in the two frames) may change hands, and only when their centre is
+  // within 0.01 pixel of it.
+  const LoadedScene quad = load_scene(stiff::stiff_scene("huge_ground.json"));
+  const std::vector<vec3> w = stiff::vertex_stage_windows(quad);
+  const glm::uvec3 t0 = quad.objects[0].mesh->triangles[0], t1 = quad.objects[0].mesh->triangles[1];
+  std::vector<std::uint32_t> shared;
+  for (std::uint32_t v : {t0.x, t0.y, t0.z})
+    if (v == t1.x || v == t1.y || v == t1.z) shared.push_back(v);
+  ASSERT_EQ(shared.size(), 2u);
+  size_t changed = 0;
+  const Framebuffer& fb = inside.framebuffer;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const size_t i = fb.index(x, y);
+      ASSERT_EQ(fb.id[i] == ID_NONE, beyond.framebuffer.id[i] == ID_NONE) << x << "," << y;
+      if (fb.id[i] == beyond.framebuffer.id[i]) continue;
+      ++changed;
+      EXPECT_LT(distance_to_line(dvec2(w[shared[0]]), dvec2(w[shared[1]]), dvec2(x + 0.5, y + 0.5)), 0.01) << x << "," << y;
+    }
+  RecordProperty("pixels changing hands at the diagonal", int(changed));
+  for (const char* scene : {"huge_ground.json", "huge_ground_band.json"}) {
+    size_t covered = 0;
+    const auto [worst, bound] = depth_error_against_plane(scene, covered);
+    EXPECT_GT(covered, 10000u) << scene;  // the band of the plane between the near and far planes
+    EXPECT_LE(worst, bound) << scene;
+    RecordProperty(std::string(scene) + " worst depth error", std::to_string(worst) + " (bound " + std::to_string(bound) + ")");
+  }
+}
+
 }  // namespace
 }  // namespace ro
