@@ -3,6 +3,7 @@
 // (the device's work runs on other threads on lavapipe). The gpu rows also report the device
 // time per stage from the timestamp queries (ms per frame, averaged).
 //   build/release/bench/bench_gpu [--benchmark_filter=gpu]
+// and the stiff set's million-triangle and huge-knot cases: --benchmark_filter=stiff
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -37,6 +38,16 @@ const ro::LoadedScene& cube() {
   return scene;
 }
 
+// Stiff cases (assets/scenes/sets/stiff.json) at their own 320x180: a million triangles, and the
+// torus knot's surface at scale 1e5, where thousands of triangles are clipped to the guard band.
+const ro::LoadedScene& stiff(const char* file) {
+  static std::map<std::string, ro::LoadedScene> scenes;
+  auto it = scenes.find(file);
+  if (it == scenes.end())
+    it = scenes.emplace(file, ro::load_scene(ro::load_scene_file(ro::asset_dir() + "/scenes/stiff/" + file))).first;
+  return it->second;
+}
+
 ro::GpuRenderer& gpu() {
   static ro::GpuRenderer renderer{ro::GpuOptions{}};
   return renderer;
@@ -44,19 +55,19 @@ ro::GpuRenderer& gpu() {
 
 // Buffers reused frame after frame, as in bench_cpu (the gpu rows also include allocating the
 // returned framebuffer and the read-back copy).
-void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {
+void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle) {
   ro::RenderResult r;
   for (auto _ : state) {
-    ro::render_cpu(*scene, mode, 30.0f, r);
+    ro::render_cpu(*scene, mode, angle, r);
     benchmark::DoNotOptimize(r.framebuffer.colour.data());
   }
 }
 
-void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode) {
+void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle) {
   std::map<std::string, double> stage_sum;
-  gpu().render(*scene, mode, 30.0f);  // warm-up: llvmpipe JIT-compiles at first dispatch; buffers get sized
+  gpu().render(*scene, mode, angle);  // warm-up: llvmpipe JIT-compiles at first dispatch; buffers get sized
   for (auto _ : state) {
-    ro::RenderResult r = gpu().render(*scene, mode, 30.0f);
+    ro::RenderResult r = gpu().render(*scene, mode, angle);
     for (const auto& [stage, ms] : r.stats.stage_ms) stage_sum[stage] += ms;
     benchmark::DoNotOptimize(r);
   }
@@ -74,9 +85,18 @@ int main(int argc, char** argv) {
       const ro::Mode mode = static_cast<ro::Mode>(m);
       const std::string prefix = std::string(scene_name) + "_1600x900/", mode_part = "/" + std::string(ro::mode_name(mode));
       const ro::LoadedScene* loaded = scene();
-      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode)
+      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
-      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode)
+      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 30.0f)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+  for (const char* file : {"million.json", "huge_knot.json"})
+    for (ro::Mode mode : {ro::Mode::wireframe, ro::Mode::depth, ro::Mode::texture_smooth}) {
+      const std::string prefix = std::string("stiff_") + file + "/", mode_part = "/" + std::string(ro::mode_name(mode));
+      const ro::LoadedScene* loaded = &stiff(file);
+      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 0.0f)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 0.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
     }
   benchmark::Initialize(&argc, argv);

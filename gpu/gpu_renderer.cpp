@@ -110,7 +110,6 @@ class Pipelines {
         module_info.codeSize = code.size() * 4;
         module_info.pCode = code.data();
         VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules[s]));
-        if (s != RESOLVE) pipelines[s] = create_pipeline(modules[s], nullptr);
       }
       VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
       VkDescriptorPoolCreateInfo pool_info{};
@@ -153,15 +152,18 @@ class Pipelines {
   }
   ~Pipelines() { release(); }
 
-  // The resolve pipeline of a mode (its specialization constant 0), created on first use.
-  VkPipeline resolve(Mode mode) {
-    VkPipeline& p = resolve_pipelines[int(mode)];
-    if (!p) {
-      const std::uint32_t value = std::uint32_t(mode);
-      const VkSpecializationMapEntry entry{0, 0, sizeof value};
-      const VkSpecializationInfo spec{1, &entry, sizeof value, &value};
-      p = create_pipeline(modules[RESOLVE], &spec);
-    }
+  // The pipeline of a stage, with or without guard-band clipping (specialization constant 1,
+  // CLIPPING), created on first use. llvmpipe runs a branch under a mask even when no lane takes
+  // it, so frames without clipped triangles use pipelines that have no clipping code at all.
+  VkPipeline stage(Stage s, bool clipping) {
+    VkPipeline& p = pipelines[clipping][s];
+    if (!p) p = create_specialised(modules[s], 0, clipping);
+    return p;
+  }
+  // The resolve pipeline of a mode (specialization constant 0, MODE), likewise.
+  VkPipeline resolve(Mode mode, bool clipping) {
+    VkPipeline& p = resolve_pipelines[clipping][int(mode)];
+    if (!p) p = create_specialised(modules[RESOLVE], std::uint32_t(mode), clipping);
     return p;
   }
 
@@ -217,7 +219,9 @@ class Pipelines {
     if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
-  void dispatch(Stage s, const GpuParams& params, std::uint64_t n) { dispatch(pipelines[s], params, n); }
+  void dispatch(Stage s, bool clipping, const GpuParams& params, std::uint64_t n) {
+    dispatch(stage(s, clipping), params, n);
+  }
   void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
@@ -254,6 +258,12 @@ class Pipelines {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
+  VkPipeline create_specialised(VkShaderModule module, std::uint32_t mode, bool clipping) {
+    const std::uint32_t values[2] = {mode, clipping ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[2] = {{0, 0, 4}, {1, 4, 4}};
+    const VkSpecializationInfo spec{2, entries, sizeof values, values};
+    return create_pipeline(module, &spec);
+  }
   VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
     VkComputePipelineCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
@@ -266,30 +276,35 @@ class Pipelines {
   }
   void release() {
     VkDevice d = c_.device();
-    for (VkPipeline p : resolve_pipelines)
-      if (p) vkDestroyPipeline(d, p, nullptr);
-    resolve_pipelines.fill(VK_NULL_HANDLE);
+    for (auto& set : resolve_pipelines)
+      for (VkPipeline& p : set) {
+        if (p) vkDestroyPipeline(d, p, nullptr);
+        p = VK_NULL_HANDLE;
+      }
     if (queries) vkDestroyQueryPool(d, queries, nullptr);
     if (fence) vkDestroyFence(d, fence, nullptr);
     if (command_pool) vkDestroyCommandPool(d, command_pool, nullptr);
     if (descriptor_pool) vkDestroyDescriptorPool(d, descriptor_pool, nullptr);
-    for (VkPipeline p : pipelines)
-      if (p) vkDestroyPipeline(d, p, nullptr);
+    for (auto& set : pipelines)
+      for (VkPipeline& p : set) {
+        if (p) vkDestroyPipeline(d, p, nullptr);
+        p = VK_NULL_HANDLE;
+      }
     for (VkShaderModule m : modules)
       if (m) vkDestroyShaderModule(d, m, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (set_layout) vkDestroyDescriptorSetLayout(d, set_layout, nullptr);
     queries = VK_NULL_HANDLE, fence = VK_NULL_HANDLE, command_pool = VK_NULL_HANDLE;
     descriptor_pool = VK_NULL_HANDLE, layout = VK_NULL_HANDLE, set_layout = VK_NULL_HANDLE;
-    pipelines.fill(VK_NULL_HANDLE), modules.fill(VK_NULL_HANDLE);
+    modules.fill(VK_NULL_HANDLE);
   }
 
   const GpuContext& c_;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
-  std::array<VkPipeline, STAGE_COUNT> pipelines{};  // RESOLVE: see resolve_pipelines
-  std::array<VkPipeline, MODE_COUNT> resolve_pipelines{};
+  std::array<std::array<VkPipeline, STAGE_COUNT>, 2> pipelines{};  // [clipping][stage]; RESOLVE: see below
+  std::array<std::array<VkPipeline, MODE_COUNT>, 2> resolve_pipelines{};  // [clipping][mode]
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -499,6 +514,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // work or clip buffer while the binning or setup counter says the buffer was too small.
   regrows_ = 0;
   const std::uint64_t* counters = b.view<std::uint64_t>(BINDING_COUNTERS);
+  // Without clipping first, unless the last frame clipped; setup counts the triangles that need
+  // it either way, and the pipelines without it draw none of them, so then the submission runs
+  // again with clipping.
+  bool clipping = clipping_;
   const std::uint64_t max_parts = max_clip_parts();
   for (;;) {
     b.ensure(BINDING_WORK, std::uint64_t(work_capacity_) * 8, "work items");
@@ -518,16 +537,21 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     }
     p.barrier();
     p.timestamp(0);
-    p.dispatch(VERTEX, params, params.vertex_count);
+    p.dispatch(VERTEX, clipping, params, params.vertex_count);
     p.barrier();
     p.timestamp(1);
-    p.dispatch(SETUP, params, params.triangle_count);
+    p.dispatch(SETUP, clipping, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, params, params.triangle_count);
+    if (!wireframe) p.dispatch(BINNING, clipping, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
+    if (!clipping && counters[COUNTER_CLIPPED] > 0) {
+      clipping = true;
+      ++regrows_;
+      continue;
+    }
     const std::uint64_t parts = counters[COUNTER_CLIP_PARTS];
     if (parts > clip_capacity_) {  // binning skipped the clipped triangles: grow and re-run
       if (parts > max_parts)
@@ -547,6 +571,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   }
   s.culled_back_facing = counters[COUNTER_BACK_FACING];
   s.culled_degenerate = counters[COUNTER_DEGENERATE];
+  clipping_ = counters[COUNTER_CLIPPED] > 0;
   s.culled_outside = counters[COUNTER_OUTSIDE];
   s.clipped_guard_band = counters[COUNTER_CLIPPED];
   s.rejected_non_finite = counters[COUNTER_NON_FINITE];
@@ -555,11 +580,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   p.begin();
   p.timestamp(4);
-  if (wireframe) p.dispatch(WIREFRAME, params, 3ull * params.triangle_count);
-  else p.dispatch(RASTER, params, params.work_count);
+  if (wireframe) p.dispatch(WIREFRAME, clipping, params, 3ull * params.triangle_count);
+  else p.dispatch(RASTER, clipping, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch_pixels(p.resolve(mode), params);
+  p.dispatch_pixels(p.resolve(mode, clipping), params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

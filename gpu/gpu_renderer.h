@@ -44,6 +44,9 @@ class GpuRenderer {
   unsigned last_work_regrows() const { return regrows_; }
   std::uint32_t work_capacity() const { return work_capacity_; }
   std::uint32_t clip_capacity() const { return clip_capacity_; }
+  // Whether the last frame had triangles clipped to the guard band (and so used the pipelines
+  // with clipping; the others have none of its code).
+  bool last_frame_clipped() const { return clipping_; }
 
  private:
   std::uint64_t max_work_items() const;  // what the device's storage buffer range holds
@@ -55,6 +58,7 @@ class GpuRenderer {
   std::unique_ptr<gpu::SceneGeometry> geometry_;  // the last scene's meshes and textures, uploaded
   std::uint32_t work_capacity_;
   std::uint32_t clip_capacity_;
+  bool clipping_ = false;
   unsigned regrows_ = 0;
 };
 

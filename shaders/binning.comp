@@ -29,7 +29,7 @@ void main() {
   if (t >= params.triangle_count) return;
   const uint flags = triangles[t].flags;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
-  if ((flags & TRIANGLE_CLIPPED) == 0u) {
+  if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
     bin(t, triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
     return;
   }

@@ -10,6 +10,11 @@ layout(local_size_x = 64) in;  // gpu_shared.h's LOCAL_SIZE
 
 layout(push_constant, std430) uniform Params { GpuParams params; };
 
+// Guard-band clipping compiled in (specialization constant 1): the host uses pipelines without
+// it until a frame has a triangle beyond the band (gpu_renderer.cpp), since llvmpipe would run
+// the clipping code under a mask for every triangle and pixel even when none needs it.
+layout(constant_id = 1) const bool CLIPPING = true;
+
 layout(std430, set = 0, binding = 0) readonly buffer Objects { GpuObject objects[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };

@@ -19,7 +19,7 @@ void main() {
   const uint tile = work[2u * i + 1u];
   const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
-  const bool is_part = (ref & WORK_CLIP_PART) != 0u;
+  const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;
   const uint part = ref & ~WORK_CLIP_PART;
   const uint t = is_part ? clip_parts[part].triangle : ref;
   const uint key_low = (t << KEY_PART_BITS) | (is_part ? clip_parts[part].fan_index : 0u);

@@ -9,7 +9,7 @@
 
 // The mode is a specialization constant, one pipeline per mode: llvmpipe runs both sides of a
 // branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
-layout(constant_id = 0) const uint MODE = 1u;
+layout(constant_id = 0) const uint MODE = 1u;  // (constant 1, CLIPPING, is in common.glsl)
 
 // Point-sampled texel of object o (cpu/shading.h's texel_at, texel_colour); white without a
 // texture. `index` gets the texel's T*width + S, or stays ID_NONE.
@@ -40,7 +40,7 @@ vec3 gouraud_at(uint t, vec3 w) {
 vec3 weights_at(uint t, uint fan_index, int x, int y) {
   const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
   i64vec2 v[3];
-  if ((triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
+  if (!CLIPPING || (triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
     for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
     return barycentric(edge_function(v[1], v[2], c), edge_function(v[2], v[0], c), edge_function(v[0], v[1], c),
                        triangles[t].area2);

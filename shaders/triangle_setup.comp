@@ -105,6 +105,7 @@ void main() {
   // clip: beyond the guard band the edge products could overflow int64
   if (!inside_guard_band(w[0]) || !inside_guard_band(w[1]) || !inside_guard_band(w[2])) {
     count(COUNTER_CLIPPED);
+    if (!CLIPPING) return;  // the host runs this again with the clipping pipelines
     kept = setup_clipped(t, w);
   } else {
     kept = setup_unclipped(t, w);

@@ -35,7 +35,7 @@ void main() {
   const uint flags = triangles[t].flags;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
-  if ((flags & TRIANGLE_CLIPPED) == 0u) {
+  if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
     draw_line(i64vec2(triangles[t].x[s], triangles[t].y[s]), i64vec2(triangles[t].x[f], triangles[t].y[f]), t);
     return;
   }

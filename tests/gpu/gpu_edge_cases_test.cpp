@@ -178,5 +178,23 @@ TEST(EdgeCases, ClipBufferGrowsAndRetries) {
   EXPECT_EQ(a.colour_differ, 0u) << a.where;
 }
 
+// Frames without a triangle beyond the band run pipelines compiled without clipping; the first
+// frame that has one is run again with clipping, and the next ordinary frame goes back. Each
+// frame matches the CPU whichever pipelines drew it.
+TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
+  GpuOptions options;
+  options.validation = true;
+  GpuRenderer renderer(options);
+  const LoadedScene plain = hand_scene({{{2, 2, 0}, {62, 2, 0}, {30, 62, 0}}});
+  const LoadedScene huge = hand_scene(huge_triangles());
+  for (const auto& [scene, clipped] : {std::pair{&plain, false}, {&huge, true}, {&huge, true}, {&plain, false}}) {
+    const RenderResult gpu = renderer.render(*scene, Mode::texture_smooth, 0.0f);
+    EXPECT_EQ(renderer.last_frame_clipped(), clipped);
+    const Agreement a = compare(render_cpu(*scene, Mode::texture_smooth, 0.0f), gpu);
+    EXPECT_TRUE(a.counts_equal);
+    EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ, 0u) << a.where;
+  }
+}
+
 }  // namespace
 }  // namespace ro::test
