@@ -1,5 +1,5 @@
 // Generates the meshes and textures of the stiff scene set (assets/scenes/sets/stiff.json,
-// docs/stiff-cases.md) into OUTPUT_DIR/meshes/stiff and OUTPUT_DIR/textures/stiff.
+// docs/numerics.md, "Stiff and extreme cases") into OUTPUT_DIR/meshes/stiff and OUTPUT_DIR/textures/stiff.
 //
 // Exact meshes: every vertex is a dyadic rational (a multiple of 2^-16) and each mesh ends with
 // an "anchor", a zero-area triangle from (-0.6,-0.6,0) through (0,0,0) to (0.6,0.6,0), so the

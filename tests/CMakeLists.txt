@@ -38,7 +38,7 @@ add_test(NAME compare.ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
-# The stiff set (docs/stiff-cases.md): CPU and GPU must agree on every pixel of every case.
+# The stiff set (docs/numerics.md, "Stiff and extreme cases"): CPU and GPU must agree on every pixel of every case.
 add_test(NAME compare.stiff_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
           --out ${PROJECT_BINARY_DIR}/compare-report-stiff)

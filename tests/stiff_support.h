@@ -1,4 +1,4 @@
-// Helpers of the stiff-set tests (docs/stiff-cases.md): the scenes, the vertex stage's window
+// Helpers of the stiff-set tests (docs/numerics.md, "Stiff and extreme cases"): the scenes, the vertex stage's window
 // coordinates, and an exact coverage written here from DESIGN.md's text (not the renderer's
 // functions), so each expected value is computed independently of what it checks.
 #pragma once

@@ -1,4 +1,4 @@
-// The stiff set's coverage cases (docs/stiff-cases.md): needles, fans, subpixel triangles, exact
+// The stiff set's coverage cases (docs/numerics.md, "Stiff and extreme cases"): needles, fans, subpixel triangles, exact
 // ties, a million triangles and extreme framebuffers. Each expected image is computed by the
 // exact coverage of stiff_support.h, from DESIGN.md's rules, not by the renderer's functions.
 #include <gtest/gtest.h>

@@ -1,9 +1,10 @@
-// The stiff set's depth cases (docs/stiff-cases.md): coplanar and 1-ulp-apart surfaces, a model
+// The stiff set's depth cases (docs/numerics.md, "Stiff and extreme cases"): coplanar and 1-ulp-apart surfaces, a model
 // through both clipping planes, extreme far/near ratios. Expected values are closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scene_set.h"
 #include "stiff_support.h"
 
 namespace ro {
@@ -117,6 +118,35 @@ TEST(StiffDepth, ExtremeFarNearRatiosStayWithinTheFloat32Bound) {
       }
     EXPECT_GT(covered, 1000u) << file;
   }
+}
+
+TEST(StiffSweep, EveryCaseHasFiniteDepthsValidIdsAndConsistentCounts) {
+  // Across every case of the stiff set and every mode it lists: no NaN or infinity reaches the
+  // depth buffer, a covered pixel's depth is in [0,1] and an uncovered one keeps 1.0, every id
+  // names a triangle of the scene, and the culls never exceed the triangles.
+  const SceneSet set = load_scene_set(test::asset("scenes/sets/stiff.json"));
+  size_t frames = 0;
+  for (const SceneSetEntry& e : set.scenes) {
+    Scene scene = e.scene.empty() ? default_scene() : load_scene_file(e.scene);
+    if (!e.size.empty()) parse_size("size", e.size, scene.width, scene.height);
+    const LoadedScene loaded = load_scene(scene);
+    for (Mode mode : e.modes)
+      for (float angle : e.angles) {
+        const RenderResult r = render_cpu(loaded, mode, angle);
+        const Framebuffer& fb = r.framebuffer;
+        ++frames;
+        size_t bad = 0;
+        for (size_t i = 0; i < fb.depth.size(); ++i) {
+          const float z = fb.depth[i];
+          bad += !std::isfinite(z) || z < 0.0f || z > 1.0f || (fb.id[i] == ID_NONE && z != 1.0f) ||
+                 (fb.id[i] != ID_NONE && fb.id[i] >= r.stats.triangles);
+        }
+        EXPECT_EQ(bad, 0u) << e.name << " " << mode_name(mode);
+        EXPECT_LE(r.stats.culled() + r.stats.rejected_non_finite, r.stats.triangles) << e.name;
+        EXPECT_LE(r.stats.clipped_guard_band, r.stats.triangles) << e.name;
+      }
+  }
+  EXPECT_GE(frames, 40u);  // the set's 30 cases and their modes were all rendered
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The stiff set's numeric cases (docs/stiff-cases.md): far from the origin, extreme and
+// The stiff set's numeric cases (docs/numerics.md, "Stiff and extreme cases"): far from the origin, extreme and
 // non-uniform scales, texture coordinates at 0 and 1, lights at and inside the surface, extreme
 // normals. Expected values are float64 closed forms written here.
 #include <gtest/gtest.h>
