@@ -129,11 +129,13 @@ RO_FN vec3 centroid3(vec3 a, vec3 b, vec3 c) {
   return vec3(s.x / 3.0f, s.y / 3.0f, s.z / 3.0f);
 }
 
-// Window coordinate -> fixed point with SUBPIXEL_BITS fraction bits, ties to even.
-// The multiplication by a power of two is exact.
-RO_FN int64_t snap(float window_coord) {
-  return int64_t(round_even(window_coord * float(SUBPIXEL_ONE)));
+// Window coordinate -> fixed point with `bits` fraction bits, ties to even. The multiplication
+// by a power of two is exact.
+RO_FN int64_t snap_bits(float window_coord, int bits) {
+  return int64_t(round_even(window_coord * float(int64_t(1) << bits)));
 }
+// The contract's SUBPIXEL_BITS.
+RO_FN int64_t snap(float window_coord) { return snap_bits(window_coord, SUBPIXEL_BITS); }
 
 // Fixed-point position of pixel i's centre, i + 0.5.
 RO_FN int64_t pixel_centre(int i) { return (int64_t(i) << SUBPIXEL_BITS) + SUBPIXEL_HALF; }
@@ -227,19 +229,21 @@ RO_FN float clip_lerp(float a, float b, float t) {
 }
 
 RO_FN float clip_coord(ClipVertex v, int plane) { return plane < 2 ? v.x : v.y; }
-RO_FN float clip_bound(int plane) { return (plane & 1) == 0 ? -GUARD_BAND_PIXELS : GUARD_BAND_PIXELS; }
+// The band is G = GUARD_BAND_PIXELS in the contract; the numeric variants of the error study
+// (cpu/numeric_variant.h) pass their own.
+RO_FN float clip_bound(int plane, float band) { return (plane & 1) == 0 ? -band : band; }
 
-RO_FN bool clip_inside(ClipVertex v, int plane) {
+RO_FN bool clip_inside(ClipVertex v, int plane, float band) {
   const float c = clip_coord(v, plane);
-  return (plane & 1) == 0 ? c >= -GUARD_BAND_PIXELS : c <= GUARD_BAND_PIXELS;
+  return (plane & 1) == 0 ? c >= -band : c <= band;
 }
 
 // The point where the segment from `inner` (inside plane) to `outer` (outside) meets the plane.
 // On the plane's axis it is exactly the bound; the other coordinate and the weights are
 // interpolated. x is already inside [-G, G] when the y planes run; the clamp keeps rounding from
 // pushing it out, so every polygon vertex satisfies the range proof above.
-RO_FN ClipVertex clip_intersect(ClipVertex inner, ClipVertex outer, int plane) {
-  const float bound = clip_bound(plane);
+RO_FN ClipVertex clip_intersect(ClipVertex inner, ClipVertex outer, int plane, float band) {
+  const float bound = clip_bound(plane, band);
   const float ci = clip_coord(inner, plane), co = clip_coord(outer, plane);
   PRECISE float num = 0.5f * bound - 0.5f * ci;
   PRECISE float den = 0.5f * co - 0.5f * ci;
@@ -249,7 +253,7 @@ RO_FN ClipVertex clip_intersect(ClipVertex inner, ClipVertex outer, int plane) {
     r.x = bound;
     r.y = clip_lerp(inner.y, outer.y, t);
   } else {
-    r.x = clamp(clip_lerp(inner.x, outer.x, t), -GUARD_BAND_PIXELS, GUARD_BAND_PIXELS);
+    r.x = clamp(clip_lerp(inner.x, outer.x, t), -band, band);
     r.y = bound;
   }
   r.b = vec3(clip_lerp(inner.b.x, outer.b.x, t), clip_lerp(inner.b.y, outer.b.y, t),
@@ -258,16 +262,16 @@ RO_FN ClipVertex clip_intersect(ClipVertex inner, ClipVertex outer, int plane) {
 }
 
 // One Sutherland-Hodgman pass: the part of `poly` inside `plane`, in the same winding.
-RO_FN ClipPolygon clip_polygon_plane(ClipPolygon poly, int plane) {
+RO_FN ClipPolygon clip_polygon_plane(ClipPolygon poly, int plane, float band) {
   ClipPolygon res;
   res.n = 0;
   for (int i = 0; i < poly.n; ++i) {
     const ClipVertex cur = poly.v[i];
     const ClipVertex next = poly.v[i + 1 == poly.n ? 0 : i + 1];
-    const bool cur_in = clip_inside(cur, plane), next_in = clip_inside(next, plane);
+    const bool cur_in = clip_inside(cur, plane, band), next_in = clip_inside(next, plane, band);
     if (cur_in && res.n < CLIP_MAX_VERTICES) res.v[res.n++] = cur;
     if (cur_in != next_in && res.n < CLIP_MAX_VERTICES)
-      res.v[res.n++] = cur_in ? clip_intersect(cur, next, plane) : clip_intersect(next, cur, plane);
+      res.v[res.n++] = cur_in ? clip_intersect(cur, next, plane, band) : clip_intersect(next, cur, plane, band);
   }
   return res;
 }
@@ -290,25 +294,30 @@ struct ClippedTriangle {
   int64_t area2;
 };
 
-// w0, w1, w2 must be finite (finite_xy).
-RO_FN ClippedTriangle clip_to_guard_band(vec3 w0, vec3 w1, vec3 w2) {
+// w0, w1, w2 must be finite (finite_xy). Snapped with `bits` subpixel bits to a band of `band`
+// pixels (the contract: SUBPIXEL_BITS and GUARD_BAND_PIXELS, clip_to_guard_band below).
+RO_FN ClippedTriangle clip_to_band(vec3 w0, vec3 w1, vec3 w2, float band, int bits) {
   ClipPolygon poly;
   poly.n = 3;
   poly.v[0] = clip_vertex(w0, vec3(1.0f, 0.0f, 0.0f));
   poly.v[1] = clip_vertex(w1, vec3(0.0f, 1.0f, 0.0f));
   poly.v[2] = clip_vertex(w2, vec3(0.0f, 0.0f, 1.0f));
-  for (int plane = 0; plane < 4; ++plane) poly = clip_polygon_plane(poly, plane);
+  for (int plane = 0; plane < 4; ++plane) poly = clip_polygon_plane(poly, plane, band);
   ClippedTriangle c;
   c.n = poly.n < 3 ? 0 : poly.n;
   c.area2 = int64_t(0);
   for (int i = 0; i < c.n; ++i) {
-    c.p[i] = i64vec2(snap(poly.v[i].x), snap(poly.v[i].y));
+    c.p[i] = i64vec2(snap_bits(poly.v[i].x, bits), snap_bits(poly.v[i].y, bits));
     c.b[i] = poly.v[i].b;
   }
   // Each fan triangle's |area2| < 2^61; they tile a polygon inside the band, whose twice-area
   // is at most 2 * (2 * GUARD_BAND_FIXED)^2 = 2^61: the sum cannot overflow.
   for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_function(c.p[0], c.p[k + 1], c.p[k + 2]);
   return c;
+}
+
+RO_FN ClippedTriangle clip_to_guard_band(vec3 w0, vec3 w1, vec3 w2) {
+  return clip_to_band(w0, w1, w2, GUARD_BAND_PIXELS, SUBPIXEL_BITS);
 }
 
 // Fan triangle k of a clipped polygon: vertex `corner` (0, 1, 2) is polygon vertex 0, k+1, k+2.
@@ -321,14 +330,18 @@ RO_FN vec3 source_barycentric(vec3 b0, vec3 b1, vec3 b2, vec3 w) { return interp
 // The part of the segment a-b inside the guard band (a wireframe edge of a clipped triangle),
 // clipped plane by plane with clip_intersect's (inside, outside) order, so an edge and its
 // reverse give the same points; false when nothing is left.
-RO_FN bool clip_segment(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b) {
+RO_FN bool clip_segment_to_band(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b, float band) {
   for (int plane = 0; plane < 4; ++plane) {
-    const bool a_in = clip_inside(a, plane), b_in = clip_inside(b, plane);
+    const bool a_in = clip_inside(a, plane, band), b_in = clip_inside(b, plane, band);
     if (!a_in && !b_in) return false;
-    if (!a_in) a = clip_intersect(b, a, plane);
-    else if (!b_in) b = clip_intersect(a, b, plane);
+    if (!a_in) a = clip_intersect(b, a, plane, band);
+    else if (!b_in) b = clip_intersect(a, b, plane, band);
   }
   return true;
+}
+
+RO_FN bool clip_segment(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b) {
+  return clip_segment_to_band(a, b, GUARD_BAND_PIXELS);
 }
 
 // Point-sampled texel index S = floor(size * s). s outside [0,1] is clamped to [0,1] (clamp to
