@@ -24,6 +24,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)  # exact rationals: the study's ground truth
 
 # Where the project's own assets and the shared test assets live (overridable at run time by
 # RASTER_ASSETS and RASTER_SHARED_ASSETS).

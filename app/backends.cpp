@@ -1,6 +1,7 @@
 #include "backends.h"
 
 #include "errors.h"
+#include "variant_renderer.h"
 
 namespace ro {
 
@@ -10,10 +11,17 @@ RenderResult Backends::render(const std::string& backend, const LoadedScene& sce
   return r;
 }
 
-void Backends::render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg,
+void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mode, float angle_deg,
                       RenderResult& out) {
-  if (backend == "cpu") return render_cpu(scene, mode, angle_deg, out);
+  const size_t colon = spec.find(':');
+  const std::string backend = spec.substr(0, colon);
+  const std::string numeric = colon == std::string::npos ? "fixed8" : spec.substr(colon + 1);
+  const std::optional<NumericVariant> variant = parse_numeric(numeric);
+  if (!variant) input_error("--numeric", "unknown numeric variant '" + numeric + "' (" + numeric_names() + ")");
+  if (backend == "cpu") return render_cpu_numeric(scene, mode, angle_deg, *variant, out);
   if (backend == "gpu") {
+    if (!variant->is_contract())
+      input_error("--numeric", "the gpu backend runs only fixed8 so far; " + numeric + " is cpu only (docs/study.md)");
     if (!gpu_) {
       GpuOptions options;
       options.device = device_;

@@ -13,7 +13,9 @@ class Backends {
  public:
   explicit Backends(int device = -1) : device_(device) {}
 
-  // "cpu" or "gpu". Throws DeviceError when the backend cannot run here.
+  // "cpu" or "gpu", optionally with a numeric variant, "cpu:float32" (numeric_variant.h; the
+  // default is the contract, fixed8; the gpu backend runs only that so far). Throws InputError
+  // for an unknown name and DeviceError when the backend cannot run here.
   RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
   // The same into `out`, reusing its buffers (for animation).
   void render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);

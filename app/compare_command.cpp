@@ -191,7 +191,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--depth-b", o->depth_b, "depth PFM of image B");
   c->add_option("--id-b", o->id_b, "id PFM of image B");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
-  c->add_option("--backends", o->backends, "REFERENCE,TEST")->capture_default_str();
+  c->add_option("--backends", o->backends, "REFERENCE,TEST; a backend may name a numeric variant, "
+                                           "cpu:exact,cpu:float32 (docs/study.md)")->capture_default_str();
   c->add_option("--out", o->out, "report folder")->capture_default_str();
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "backends.h"
+#include "numeric_variant.h"
 #include "errors.h"
 #include "frame_outputs.h"
 #include "image_io.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct RenderOptions {
   std::string backend = "cpu";
+  std::string numeric = "fixed8";  // the contract
   std::string mode = "all";
   SceneChoice scene;
   float angle_deg = 0.0f;
@@ -32,7 +34,7 @@ using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>
 std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const RenderOptions& o,
                        const std::string& png_path, bool single, OutputFiles& files) {
   const LoadedScene& loaded = scenes.get(mode, o.scene);
-  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
+  RenderResult r = backends.render(o.backend + ":" + o.numeric, loaded, mode, o.angle_deg);
   if (r.stats.rejected_non_finite)
     std::cerr << "warning: " << r.stats.rejected_non_finite
               << " triangles with a NaN or infinite window coordinate (an overflowing transform) were not drawn\n";
@@ -87,6 +89,8 @@ void add_render_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (and depth, id, stats)");
   render->add_option("--backend", o->backend, "cpu or gpu")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
+  render->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() +
+                                                 " (docs/study.md; the gpu backend runs fixed8 only)")->capture_default_str();
   render->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices` (default: RASTER_DEVICE, else the first suitable)");
   render->add_option("--mode", o->mode, "wireframe, depth, faceted, smooth, texture, texture-faceted, "
                                          "texture-smooth, multi-object, or all")->capture_default_str();

@@ -1,6 +1,8 @@
 add_library(raster_cpu STATIC
   vertex_stage.cpp
   triangle_setup.cpp
-  renderer.cpp)
+  renderer.cpp
+  numeric_variant.cpp
+  variant_renderer.cpp)
 target_include_directories(raster_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_cpu PUBLIC raster_scene)
+target_link_libraries(raster_cpu PUBLIC raster_scene PRIVATE PkgConfig::GMPXX)

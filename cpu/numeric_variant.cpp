@@ -1,0 +1,34 @@
+#include "numeric_variant.h"
+
+#include <cmath>
+
+namespace ro {
+
+float NumericVariant::guard_band_pixels() const {
+  if (subpixel_bits == 8) return 2097152.0f;                        // the contract's 2^21
+  return std::min(2097152.0f, std::ldexp(1.0f, 30 - subpixel_bits));  // 2^26 -> 2^21; 2^18; 2^14
+}
+
+const std::vector<NumericVariant>& numeric_variants() {
+  static const std::vector<NumericVariant> all = {
+      {"fixed4", NumericKind::fixed, 4},       {"fixed8", NumericKind::fixed, 8},
+      {"fixed12", NumericKind::fixed, 12},     {"fixed16", NumericKind::fixed, 16},
+      {"fixed4-i32", NumericKind::fixed_i32, 4}, {"float32", NumericKind::float32, 0},
+      {"float32-incremental", NumericKind::float32_incremental, 0},
+      {"float64", NumericKind::float64, 0},    {"exact", NumericKind::exact, 0}};
+  return all;
+}
+
+std::optional<NumericVariant> parse_numeric(std::string_view name) {
+  for (const NumericVariant& v : numeric_variants())
+    if (v.name == name) return v;
+  return std::nullopt;
+}
+
+std::string numeric_names() {
+  std::string s;
+  for (const NumericVariant& v : numeric_variants()) s += (s.empty() ? "" : ", ") + v.name;
+  return s;
+}
+
+}  // namespace ro

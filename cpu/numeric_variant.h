@@ -1,0 +1,38 @@
+// The numeric variants of the error-against-run-time study (DESIGN.md, "Numeric variants";
+// docs/study.md): how coverage is decided. The contract is fixed8; the others trade exactness or
+// range for speed, and `exact` is the ground truth they are measured against.
+#pragma once
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ro {
+
+enum class NumericKind {
+  fixed,                // N subpixel bits, int64 edge functions stepped incrementally (exact)
+  fixed_i32,            // 4 subpixel bits, 32-bit edge functions with defined wrap-around
+  float32,              // float32 edge functions evaluated directly on unsnapped coordinates
+  float32_incremental,  // float32 edge functions stepped by additions (the seed's method)
+  float64,              // float64 edge functions evaluated directly
+  exact,                // exact signs on the unsnapped float32 coordinates (cpu only)
+};
+
+struct NumericVariant {
+  std::string name;
+  NumericKind kind = NumericKind::fixed;
+  int subpixel_bits = 8;  // fixed kinds
+  // Guard band in pixels for the fixed kinds: snapped |X|, |Y| <= 2^30 fixed units and sample
+  // positions below 2^(14+N) <= 2^30, so differences stay below 2^31, products below 2^62 and
+  // edge functions below 2^63. fixed8 keeps the contract's 2^21.
+  float guard_band_pixels() const;
+  bool is_contract() const { return kind == NumericKind::fixed && subpixel_bits == 8; }
+};
+
+// Every variant, in the study's order.
+const std::vector<NumericVariant>& numeric_variants();
+std::optional<NumericVariant> parse_numeric(std::string_view name);
+// "fixed4, fixed8, ..." for messages and --help.
+std::string numeric_names();
+
+}  // namespace ro

@@ -1,0 +1,352 @@
+#include "variant_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "exact_orient.h"
+#include "shading.h"
+#include "vertex_stage.h"
+#include "wireframe.h"
+
+namespace ro {
+namespace {
+
+// ---- what every variant shares: the frame, a fragment's depth test and shading ---------------
+
+struct Frame {
+  Mode mode;
+  Framebuffer& fb;
+  RenderStats& stats;
+  std::vector<double>* depth64;  // exact: the depth test in double
+};
+
+struct Triangle {
+  TriangleAttributes a;
+  std::uint32_t id;
+  std::uint32_t wire_colour;
+  glm::vec3 w[3];  // window coordinates
+};
+
+// As renderer.cpp's fill_triangle: per-fragment near/far clip, strictly-less depth test, shade.
+void fragment(const Frame& f, const Triangle& t, int x, int y, glm::vec3 w) {
+  const float z = interpolate(t.a.v[0]->window.z, t.a.v[1]->window.z, t.a.v[2]->window.z, w);
+  if (!(z >= 0.0f && z <= 1.0f)) return;
+  const size_t i = f.fb.index(x, y);
+  if (!(z < f.fb.depth[i])) return;
+  f.fb.depth[i] = z;
+  f.fb.id[i] = t.id;
+  f.fb.texel[i] = ID_NONE;
+  f.fb.colour[i] = pack_rgb(shade(f.mode, t.a, w, z, f.fb.texel[i]));
+}
+
+// The exact variant's fragment: weights, depth and attributes in double, quantised at the end.
+void fragment_double(const Frame& f, const Triangle& t, int x, int y, glm::dvec3 w) {
+  auto mix = [&](auto get) { return get(0) * w.x + get(1) * w.y + get(2) * w.z; };
+  const double z = mix([&](int k) { return double(t.a.v[k]->window.z); });
+  if (!(z >= 0.0 && z <= 1.0)) return;
+  const size_t i = f.fb.index(x, y);
+  if (!(z < (*f.depth64)[i])) return;
+  (*f.depth64)[i] = z;
+  f.fb.depth[i] = float(z);
+  f.fb.id[i] = t.id;
+  f.fb.texel[i] = ID_NONE;
+  const glm::dvec3 gouraud = mix([&](int k) { return glm::dvec3(t.a.v[k]->colour); });
+  auto texel = [&]() -> glm::dvec3 {
+    if (!t.a.texture) return glm::dvec3(1.0);
+    const glm::dvec2 uv = mix([&](int k) { return glm::dvec2(t.a.v[k]->uv); });
+    auto index = [](double s, int size) { return std::min(int(std::floor(size * std::clamp(s, 0.0, 1.0))), size - 1); };
+    f.fb.texel[i] = std::uint32_t(index(uv.y, t.a.texture->height)) * std::uint32_t(t.a.texture->width) +
+                    std::uint32_t(index(uv.x, t.a.texture->width));
+    return glm::dvec3(texel_colour(*t.a.texture, f.fb.texel[i]));
+  };
+  glm::dvec3 c(1.0);
+  switch (f.mode) {
+    case Mode::depth: c = glm::dvec3(z); break;
+    case Mode::faceted: c = glm::dvec3(t.a.faceted); break;
+    case Mode::smooth: c = gouraud; break;
+    case Mode::texture: c = texel(); break;
+    case Mode::texture_faceted: c = texel() * glm::dvec3(t.a.faceted); break;
+    case Mode::texture_smooth:
+    case Mode::multi_object: c = texel() * gouraud; break;
+    case Mode::wireframe: break;
+  }
+  f.fb.colour[i] = pack_rgb(glm::vec3(c));
+}
+
+void plot_line(const Frame& f, const Triangle& t, int x0, int y0, int x1, int y1) {
+  bresenham_on_target(x0, y0, x1, y1, f.fb.width, f.fb.height, [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= f.fb.width || y >= f.fb.height) return;
+    const size_t i = f.fb.index(x, y);
+    f.fb.colour[i] = t.wire_colour;
+    f.fb.id[i] = std::min(f.fb.id[i], t.id);
+  });
+}
+
+// Pixel range [first, last] holding every centre of a span [lo, hi] of window coordinates,
+// clamped to [0, size-1] before converting (the span may be far beyond any int).
+int first_pixel(double lo) { return int(std::max(0.0, std::floor(lo))); }
+int last_pixel(double hi, int size) { return int(std::min(double(size - 1), std::floor(hi))); }
+
+// ---- fixed point: N subpixel bits, int64 (exact) or wrapping 32-bit edge functions ----------
+
+struct Fixed64 {
+  using E = int64_t;
+  static E edge(i64vec2 a, i64vec2 b, i64vec2 p) { return edge_function(a, b, p); }
+  static E mul(int64_t a, int64_t b) { return a * b; }
+};
+// The classic fast path: 32-bit products that wrap. Wrap-around is defined (unsigned
+// arithmetic, then read as two's complement), never undefined behaviour.
+struct Fixed32 {
+  using E = std::int32_t;
+  static E wrap(std::uint32_t u) { return E(u); }
+  static E edge(i64vec2 a, i64vec2 b, i64vec2 p) {
+    const std::uint32_t l = std::uint32_t(b.x - a.x) * std::uint32_t(p.y - a.y);
+    const std::uint32_t r = std::uint32_t(b.y - a.y) * std::uint32_t(p.x - a.x);
+    return wrap(l - r);
+  }
+  static E mul(int64_t a, int64_t b) { return wrap(std::uint32_t(a) * std::uint32_t(b)); }
+};
+
+// Draws one snapped triangle (or a clipped part, with `source` weights) with incremental
+// stepping, as cpu/rasterizer.h does at 8 bits.
+template <class A>
+void fill_fixed(const Frame& f, const Triangle& t, const i64vec2 v[3], int bits, const glm::vec3* source) {
+  using E = typename A::E;
+  const E area2 = A::edge(v[0], v[1], v[2]);
+  if (area2 <= 0) return;  // a part inverted by snapping (or by wrap-around)
+  const int64_t one = int64_t(1) << bits, half = one >> 1;
+  const int x0 = int(std::max<int64_t>(std::min({v[0].x, v[1].x, v[2].x}) >> bits, 0));
+  const int y0 = int(std::max<int64_t>(std::min({v[0].y, v[1].y, v[2].y}) >> bits, 0));
+  const int x1 = int(std::min<int64_t>(std::max({v[0].x, v[1].x, v[2].x}) >> bits, f.fb.width - 1));
+  const int y1 = int(std::min<int64_t>(std::max({v[0].y, v[1].y, v[2].y}) >> bits, f.fb.height - 1));
+  if (x0 > x1 || y0 > y1) return;
+  const i64vec2 first((int64_t(x0) << bits) + half, (int64_t(y0) << bits) + half);
+  E row[3], step_x[3], step_y[3], bias[3];
+  for (int k = 0; k < 3; ++k) {
+    const i64vec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+    row[k] = A::edge(a, b, first);
+    step_x[k] = A::mul(-(b.y - a.y), one);
+    step_y[k] = A::mul(b.x - a.x, one);
+    bias[k] = E(edge_bias(a, b));
+  }
+  auto add = [](E a, E b) { return E(std::uint32_t(a) + std::uint32_t(b)); };  // int32: wraps, defined
+  for (int y = y0; y <= y1; ++y) {
+    E e[3] = {row[0], row[1], row[2]};
+    for (int x = x0; x <= x1; ++x) {
+      if (e[0] >= bias[0] && e[1] >= bias[1] && e[2] >= bias[2]) {
+        glm::vec3 w(float(e[0]) / float(area2), float(e[1]) / float(area2), float(e[2]) / float(area2));
+        if (source) w = source_barycentric(source[0], source[1], source[2], w);
+        fragment(f, t, x, y, w);
+      }
+      for (int k = 0; k < 3; ++k) e[k] = sizeof(E) == 8 ? E(e[k] + step_x[k]) : add(e[k], step_x[k]);
+    }
+    for (int k = 0; k < 3; ++k) row[k] = sizeof(E) == 8 ? E(row[k] + step_y[k]) : add(row[k], step_y[k]);
+  }
+}
+
+template <class A>
+void draw_fixed(const Frame& f, const Triangle& t, int bits, float band) {
+  const glm::vec3* w = t.w;
+  const bool inside = std::fabs(w[0].x) <= band && std::fabs(w[0].y) <= band && std::fabs(w[1].x) <= band &&
+                      std::fabs(w[1].y) <= band && std::fabs(w[2].x) <= band && std::fabs(w[2].y) <= band;
+  ClippedTriangle c;
+  if (inside) {
+    c.n = 3;
+    for (int k = 0; k < 3; ++k) c.p[k] = i64vec2(snap_bits(w[k].x, bits), snap_bits(w[k].y, bits));
+    c.area2 = A::edge(c.p[0], c.p[1], c.p[2]);
+  } else {
+    ++f.stats.clipped_guard_band;
+    c = clip_to_band(w[0], w[1], w[2], band, bits);
+    if (c.n == 0) return void(++f.stats.culled_outside);  // outside: wholly beyond the band
+    if constexpr (sizeof(typename A::E) == 4) c.area2 = 0;
+    if constexpr (sizeof(typename A::E) == 4)
+      for (int k = 0; k + 2 < c.n; ++k) c.area2 += A::edge(c.p[0], c.p[k + 1], c.p[k + 2]);
+  }
+  const typename A::E area2 = typename A::E(c.area2);
+  if (area2 == 0) return void(++f.stats.culled_degenerate);
+  if (area2 < 0) return void(++f.stats.culled_back_facing);
+  if (f.mode == Mode::wireframe) {
+    for (int e = 0; e < 3; ++e) {
+      ClipVertex a = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
+      if (!clip_segment_to_band(a, b, band)) continue;
+      plot_line(f, t, int(snap_bits(a.x, bits) >> bits), int(snap_bits(a.y, bits) >> bits),
+                int(snap_bits(b.x, bits) >> bits), int(snap_bits(b.y, bits) >> bits));
+    }
+    return;
+  }
+  if (inside) return fill_fixed<A>(f, t, c.p, bits, nullptr);
+  for (int k = 0; k + 2 < c.n; ++k) {
+    const i64vec2 v[3] = {c.p[0], c.p[k + 1], c.p[k + 2]};
+    const glm::vec3 source[3] = {c.b[0], c.b[k + 1], c.b[k + 2]};
+    fill_fixed<A>(f, t, v, bits, source);
+  }
+}
+
+// ---- floating point: edge functions on the unsnapped window coordinates ---------------------
+
+// Top-left rule on unsnapped coordinates, as raster_shared.h's is_top_left.
+template <class T>
+bool top_left(T ax, T ay, T bx, T by) { return by < ay || (by == ay && bx < ax); }
+
+template <class T, bool Incremental>
+void draw_float(const Frame& f, const Triangle& t) {
+  T x[3], y[3];
+  for (int k = 0; k < 3; ++k) x[k] = T(t.w[k].x), y[k] = T(t.w[k].y);
+  auto edge = [&](int k, T px, T py) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const T l = (x[b] - x[a]) * (py - y[a]);
+    const T r = (y[b] - y[a]) * (px - x[a]);
+    return T(l - r);
+  };
+  const T area2 = edge(2, x[2], y[2]);  // edge 2 runs v0 -> v1; at v2 it is twice the area
+  if (area2 == T(0)) return void(++f.stats.culled_degenerate);
+  if (!(area2 > T(0))) return void(++f.stats.culled_back_facing);
+  if (f.mode == Mode::wireframe) {
+    for (int e = 0; e < 3; ++e) {
+      ClipVertex a = clip_vertex(t.w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(t.w[(e + 2) % 3], glm::vec3(0.0f));
+      if (!clip_segment_to_band(a, b, GUARD_BAND_PIXELS)) continue;  // only to keep the ends in int range
+      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
+    }
+    return;
+  }
+  // Pixel centres (i + 0.5) inside [min, max] of the coordinates.
+  const int x0 = first_pixel(double(std::min({x[0], x[1], x[2]})) - 0.5);
+  const int x1 = last_pixel(double(std::max({x[0], x[1], x[2]})) - 0.5 + 1.0, f.fb.width);
+  const int y0 = first_pixel(double(std::min({y[0], y[1], y[2]})) - 0.5);
+  const int y1 = last_pixel(double(std::max({y[0], y[1], y[2]})) - 0.5 + 1.0, f.fb.height);
+  if (x0 > x1 || y0 > y1) return;
+  bool tl[3];
+  T step_x[3], step_y[3], row[3];
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    tl[k] = top_left(x[a], y[a], x[b], y[b]);
+    step_x[k] = -(y[b] - y[a]);
+    step_y[k] = x[b] - x[a];
+    row[k] = edge(k, T(x0) + T(0.5), T(y0) + T(0.5));
+  }
+  for (int py = y0; py <= y1; ++py) {
+    T e[3] = {row[0], row[1], row[2]};
+    for (int px = x0; px <= x1; ++px) {
+      if constexpr (!Incremental)
+        for (int k = 0; k < 3; ++k) e[k] = edge(k, T(px) + T(0.5), T(py) + T(0.5));
+      bool in = true;
+      for (int k = 0; k < 3; ++k) in = in && (e[k] > T(0) || (e[k] == T(0) && tl[k]));
+      if (in) fragment(f, t, px, py, glm::vec3(float(e[0] / area2), float(e[1] / area2), float(e[2] / area2)));
+      if constexpr (Incremental)
+        for (int k = 0; k < 3; ++k) e[k] += step_x[k];
+    }
+    if constexpr (Incremental)
+      for (int k = 0; k < 3; ++k) row[k] += step_y[k];
+  }
+}
+
+// ---- exact: exact signs on the unsnapped float32 coordinates, weights in double ------------
+
+void draw_exact(const Frame& f, const Triangle& t) {
+  double x[3], y[3];
+  for (int k = 0; k < 3; ++k) x[k] = t.w[k].x, y[k] = t.w[k].y;
+  auto edge = [&](int k, double px, double py) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    return exact_orient(x[a], y[a], x[b], y[b], px, py);
+  };
+  const OrientResult area = edge(2, x[2], y[2]);
+  if (area.sign == 0) return void(++f.stats.culled_degenerate);
+  if (area.sign < 0) return void(++f.stats.culled_back_facing);
+  if (f.mode == Mode::wireframe) {
+    for (int e = 0; e < 3; ++e) {
+      ClipVertex a = clip_vertex(t.w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(t.w[(e + 2) % 3], glm::vec3(0.0f));
+      if (!clip_segment_to_band(a, b, GUARD_BAND_PIXELS)) continue;
+      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
+    }
+    return;
+  }
+  const int x0 = first_pixel(std::min({x[0], x[1], x[2]}) - 0.5), x1 = last_pixel(std::max({x[0], x[1], x[2]}) + 0.5, f.fb.width);
+  const int y0 = first_pixel(std::min({y[0], y[1], y[2]}) - 0.5), y1 = last_pixel(std::max({y[0], y[1], y[2]}) + 0.5, f.fb.height);
+  bool tl[3];
+  for (int k = 0; k < 3; ++k) tl[k] = top_left(x[(k + 1) % 3], y[(k + 1) % 3], x[(k + 2) % 3], y[(k + 2) % 3]);
+  for (int py = y0; py <= y1; ++py)
+    for (int px = x0; px <= x1; ++px) {
+      OrientResult e[3];
+      bool in = true;
+      for (int k = 0; k < 3 && in; ++k) {
+        e[k] = edge(k, px + 0.5, py + 0.5);
+        in = e[k].sign > 0 || (e[k].sign == 0 && tl[k]);
+      }
+      if (!in) continue;
+      const double sum = e[0].approx + e[1].approx + e[2].approx;  // twice the area, in double
+      fragment_double(f, t, px, py, glm::dvec3(e[0].approx, e[1].approx, e[2].approx) / sum);
+    }
+}
+
+void render(const LoadedScene& loaded, Mode mode, float angle_deg, const NumericVariant& variant, RenderResult& r) {
+  const Scene& scene = loaded.scene;
+  const auto start = std::chrono::steady_clock::now();
+  r.stats = RenderStats{};
+  r.objects.clear();
+  RenderStats& s = r.stats;
+  s.mode = std::string(mode_name(mode));
+  s.backend = "cpu:" + variant.name;
+  Framebuffer& fb = r.framebuffer;
+  if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
+  fb.clear(pack_rgb(scene.background));
+  std::vector<double> depth64;
+  if (variant.kind == NumericKind::exact) depth64.assign(fb.depth.size(), 1.0);
+  const Frame f{mode, fb, s, &depth64};
+
+  const FrameTransforms frame = frame_transforms(scene);
+  std::uint32_t global = 0;
+  for (const LoadedObject& object : loaded.objects) {
+    const Mesh& mesh = *object.mesh;
+    s.model += (s.model.empty() ? "" : "+") + mesh.name;
+    s.vertices += mesh.file_positions;
+    s.triangles += mesh.triangles.size();
+    r.objects.push_back({object.id, global, std::uint32_t(mesh.triangles.size())});
+    const ObjectTransforms ot = object_transforms(object.desc, angle_deg, frame, scene.light);
+    const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, ot, object.desc.diffuse, scene.light);
+    const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;
+    for (const glm::uvec3& tri : mesh.triangles) {
+      const WindowVertex &v0 = vertices[tri.x], &v1 = vertices[tri.y], &v2 = vertices[tri.z];
+      Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, pack_rgb(object.desc.diffuse),
+                 {v0.window, v1.window, v2.window}};
+      // non-finite: a window coordinate is NaN or infinite; nothing to draw
+      if (!finite_xy(v0.window) || !finite_xy(v1.window) || !finite_xy(v2.window)) {
+        ++s.rejected_non_finite;
+        continue;
+      }
+      if (mode == Mode::faceted || mode == Mode::texture_faceted)
+        t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
+                                      mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+      switch (variant.kind) {
+        case NumericKind::fixed: draw_fixed<Fixed64>(f, t, variant.subpixel_bits, variant.guard_band_pixels()); break;
+        case NumericKind::fixed_i32: draw_fixed<Fixed32>(f, t, variant.subpixel_bits, variant.guard_band_pixels()); break;
+        case NumericKind::float32: draw_float<float, false>(f, t); break;
+        case NumericKind::float32_incremental: draw_float<float, true>(f, t); break;
+        case NumericKind::float64: draw_float<double, false>(f, t); break;
+        case NumericKind::exact: draw_exact(f, t); break;
+      }
+    }
+  }
+  s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
+                        RenderResult& out) {
+  if (variant.is_contract()) return render_cpu(scene, mode, angle_deg, out);
+  render(scene, mode, angle_deg, variant, out);
+}
+
+RenderResult render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant) {
+  RenderResult r;
+  render_cpu_numeric(scene, mode, angle_deg, variant, r);
+  return r;
+}
+
+void render_cpu_fixed_generic(const LoadedScene& scene, Mode mode, float angle_deg, int subpixel_bits, RenderResult& out) {
+  NumericVariant v{"fixed" + std::to_string(subpixel_bits), NumericKind::fixed, subpixel_bits};
+  render(scene, mode, angle_deg, v, out);
+}
+
+}  // namespace ro

@@ -1,0 +1,19 @@
+// The CPU renderer under a numeric variant (numeric_variant.h): the same vertex stage, culls,
+// depth test and shading as render_cpu, with coverage and interpolation weights decided by the
+// variant's arithmetic. fixed8 is the contract: render_cpu itself.
+#pragma once
+#include "numeric_variant.h"
+#include "renderer.h"
+
+namespace ro {
+
+void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
+                        RenderResult& out);
+RenderResult render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant);
+
+// The generic fixed-point path at any N, also at N = 8 (render_cpu_numeric sends fixed8 to
+// render_cpu; this one exists so a test can check the two agree bit for bit).
+void render_cpu_fixed_generic(const LoadedScene& scene, Mode mode, float angle_deg, int subpixel_bits,
+                              RenderResult& out);
+
+}  // namespace ro
