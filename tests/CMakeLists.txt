@@ -17,7 +17,8 @@ set(RASTER_TESTS
   test_guard_band
   test_stiff_coverage
   test_stiff_depth
-  test_stiff_numbers)
+  test_stiff_numbers
+  test_numeric_variants)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -1,0 +1,115 @@
+// The numeric variants (cpu/numeric_variant.h): the generic fixed-point path equals the contract's
+// renderer at 8 bits, and `exact` equals an independent exact rasterizer written here.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "test_support.h"
+#include "variant_renderer.h"
+
+namespace ro {
+namespace {
+
+using glm::vec3;
+
+bool same_frames(const RenderResult& a, const RenderResult& b, std::string& where) {
+  const Framebuffer &x = a.framebuffer, &y = b.framebuffer;
+  for (size_t i = 0; i < x.colour.size(); ++i)
+    if (x.colour[i] != y.colour[i] || x.id[i] != y.id[i] || x.texel[i] != y.texel[i] ||
+        std::memcmp(&x.depth[i], &y.depth[i], 4) != 0) {
+      where = "pixel " + std::to_string(i);
+      return false;
+    }
+  return a.stats.same_counts(b.stats);
+}
+
+TEST(NumericVariants, GenericFixedAtEightBitsIsTheContract) {
+  // The study times fixed4/12/16 on the generic path and fixed8 on render_cpu; the comparison is
+  // fair only if the generic path at N = 8 is the contract bit for bit (colour, depth, ids,
+  // texels, counts), also where triangles are clipped to the guard band.
+  std::vector<Scene> scenes = {test::one_object_scene(test::asset("meshes/torus_knot.obj"), test::asset("textures/checker.tex")),
+                               load_scene_file(test::asset("scenes/stiff/huge_knot.json")),
+                               load_scene_file(test::asset("scenes/stiff/fan.json"))};
+  for (const Scene& scene : scenes) {
+    const LoadedScene loaded = load_scene(scene);
+    for (int m = 0; m < MODE_COUNT; ++m) {
+      RenderResult generic;
+      render_cpu_fixed_generic(loaded, Mode(m), 20.0f, 8, generic);
+      std::string where;
+      EXPECT_TRUE(same_frames(render_cpu(loaded, Mode(m), 20.0f), generic, where)) << scene.path << " mode " << m << " " << where;
+    }
+  }
+}
+
+// ---- an independent exact rasterizer: dyadic coordinates scaled to integers, __int128 -------
+
+constexpr int SIDE = 64;
+constexpr double SCALE = 1024.0;  // every test coordinate is a multiple of 1/1024
+
+struct Exact {
+  __int128 x, y;
+};
+Exact scaled(double x, double y) { return {__int128(x * SCALE), __int128(y * SCALE)}; }
+__int128 orient(Exact a, Exact b, Exact p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); }
+// DESIGN.md's rule, counter-clockwise in the y-up frame: inside, or on a left (b.y < a.y) or top
+// (b.y == a.y, b.x < a.x) edge.
+bool inside(Exact a, Exact b, Exact p) {
+  const __int128 e = orient(a, b, p);
+  return e > 0 || (e == 0 && (b.y < a.y || (b.y == a.y && b.x < a.x)));
+}
+
+// One triangle in a 64x64 frame whose camera maps model units to pixels exactly.
+LoadedScene one_triangle(vec3 a, vec3 b, vec3 c) {
+  LoadedScene s;
+  s.scene.width = SIDE, s.scene.height = SIDE;
+  s.scene.camera.left = 0.0f, s.scene.camera.right = float(SIDE);
+  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(SIDE);
+  auto mesh = std::make_shared<Mesh>();
+  mesh->name = "t";
+  for (vec3 p : {a, b, c}) mesh->positions.push_back(p), mesh->normals.push_back(vec3(0, 0, 1)), mesh->uvs.push_back({0, 0});
+  mesh->triangles.push_back({0, 1, 2});
+  mesh->file_positions = 3;
+  LoadedObject o;
+  o.desc.scale = vec3(1.0f);
+  o.mesh = mesh;
+  s.objects.push_back(o);
+  s.scene.objects.push_back(o.desc);
+  return s;
+}
+
+TEST(NumericVariants, ExactEqualsAnIndependentExactRasterizer) {
+  // Random triangles, and adversarial ones: vertices on pixel centres, edges through them (half
+  // integer coordinates), slivers, collinear and repeated vertices, both windings. Coverage,
+  // facing and degeneracy must be exactly the brute force's.
+  const NumericVariant exact = *parse_numeric("exact");
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> coord(-4 * 1024, 68 * 1024), half(-8, 136), small(-3, 3);
+  size_t covered_total = 0, cases = 0;
+  for (int i = 0; i < 3000; ++i) {
+    double p[3][2];
+    for (auto& q : p)
+      for (double& c : q) c = i % 3 == 0 ? half(rng) * 0.5 : coord(rng) / SCALE;
+    if (i % 5 == 1) p[2][0] = p[0][0] + (p[1][0] - p[0][0]) * 2, p[2][1] = p[0][1] + (p[1][1] - p[0][1]) * 2;  // collinear
+    if (i % 7 == 2) p[1][0] = p[0][0] + small(rng) / SCALE, p[1][1] = p[0][1] + small(rng) / SCALE;           // sliver
+    const LoadedScene s = one_triangle(vec3(float(p[0][0]), float(p[0][1]), 0), vec3(float(p[1][0]), float(p[1][1]), 0),
+                                       vec3(float(p[2][0]), float(p[2][1]), 0));
+    const RenderResult r = render_cpu_numeric(s, Mode::depth, 0.0f, exact);
+    const Exact a = scaled(p[0][0], p[0][1]), b = scaled(p[1][0], p[1][1]), c = scaled(p[2][0], p[2][1]);
+    const __int128 area = orient(a, b, c);
+    ASSERT_EQ(r.stats.culled_degenerate, area == 0 ? 1u : 0u) << i;
+    ASSERT_EQ(r.stats.culled_back_facing, area < 0 ? 1u : 0u) << i;
+    for (int y = 0; y < SIDE; ++y)
+      for (int x = 0; x < SIDE; ++x) {
+        const Exact centre = scaled(x + 0.5, y + 0.5);
+        const bool expected = area > 0 && inside(b, c, centre) && inside(c, a, centre) && inside(a, b, centre);
+        ASSERT_EQ(r.framebuffer.id[r.framebuffer.index(x, y)] != ID_NONE, expected) << "case " << i << " pixel " << x << "," << y;
+        covered_total += expected;
+      }
+    ++cases;
+  }
+  EXPECT_GT(covered_total, 100000u);  // the cases covered pixels, not only empty frames
+}
+
+}  // namespace
+}  // namespace ro
