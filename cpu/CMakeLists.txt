@@ -3,6 +3,7 @@ add_library(raster_cpu STATIC
   triangle_setup.cpp
   renderer.cpp
   numeric_variant.cpp
-  variant_renderer.cpp)
+  variant_renderer.cpp
+  variant_coverage.cpp)
 target_include_directories(raster_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_cpu PUBLIC raster_scene PRIVATE PkgConfig::GMPXX)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "test_support.h"
+#include "variant_coverage.h"
 #include "variant_renderer.h"
 
 namespace ro {
@@ -109,6 +110,30 @@ TEST(NumericVariants, ExactEqualsAnIndependentExactRasterizer) {
     ++cases;
   }
   EXPECT_GT(covered_total, 100000u);  // the cases covered pixels, not only empty frames
+}
+
+TEST(NumericVariants, PixelPredicateEqualsTheRenderer) {
+  // The study counts cracks and overlaps with variant_covers, one pixel at a time; it must make
+  // the renderer's decision at every pixel, for every variant: small and screen-sized triangles,
+  // ones large enough to wrap 32-bit edge functions (thousands of pixels at 4 bits), and ones far
+  // beyond the guard band (clipped).
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> near(-8.0, 72.0), wide(-6000.0, 6000.0), huge(-3e7, 3e7);
+  for (const NumericVariant& v : numeric_variants())
+    for (int i = 0; i < 120; ++i) {
+      auto pick = [&] { return i % 3 == 0 ? near(rng) : i % 3 == 1 ? wide(rng) : (i % 2 ? huge(rng) : near(rng)); };
+      vec3 w[3];
+      // Model z = 2 is window depth 0 exactly, so 0 * weight passes the near/far clip even where a
+      // broken variant's weights are wild (fixed4-i32 after wrap-around): the id buffer is coverage.
+      for (vec3& p : w) p = vec3(float(pick()), float(pick()), 2.0f);
+      const LoadedScene s = one_triangle(w[0], w[1], w[2]);
+      const RenderResult r = render_cpu_numeric(s, Mode::depth, 0.0f, v);
+      size_t differ = 0;
+      for (int y = 0; y < SIDE; ++y)
+        for (int x = 0; x < SIDE; ++x)
+          differ += (r.framebuffer.id[r.framebuffer.index(x, y)] != ID_NONE) != variant_covers(v, w, SIDE, SIDE, x, y);
+      ASSERT_EQ(differ, 0u) << v.name << " case " << i;
+    }
 }
 
 }  // namespace
