@@ -4,6 +4,7 @@ add_library(raster_cpu STATIC
   renderer.cpp
   numeric_variant.cpp
   variant_renderer.cpp
-  variant_coverage.cpp)
+  variant_coverage.cpp
+  watertight.cpp)
 target_include_directories(raster_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_cpu PUBLIC raster_scene PRIVATE PkgConfig::GMPXX)

@@ -130,18 +130,23 @@ void fill_fixed(const Frame& f, const Triangle& t, const i64vec2 v[3], int bits,
     step_y[k] = A::mul(b.x - a.x, one);
     bias[k] = E(edge_bias(a, b));
   }
-  auto add = [](E a, E b) { return E(std::uint32_t(a) + std::uint32_t(b)); };  // int32: wraps, defined
+  // int64 adds exactly (the range proof); int32 wraps, through unsigned arithmetic (defined).
+  auto add = [](E a, E b) {
+    if constexpr (sizeof(E) == 8) return E(a + b);
+    else return E(std::uint32_t(a) + std::uint32_t(b));
+  };
+  const float area = float(area2);
   for (int y = y0; y <= y1; ++y) {
-    E e[3] = {row[0], row[1], row[2]};
+    E e0 = row[0], e1 = row[1], e2 = row[2];
     for (int x = x0; x <= x1; ++x) {
-      if (e[0] >= bias[0] && e[1] >= bias[1] && e[2] >= bias[2]) {
-        glm::vec3 w(float(e[0]) / float(area2), float(e[1]) / float(area2), float(e[2]) / float(area2));
+      if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
+        glm::vec3 w(float(e0) / area, float(e1) / area, float(e2) / area);
         if (source) w = source_barycentric(source[0], source[1], source[2], w);
         fragment(f, t, x, y, w);
       }
-      for (int k = 0; k < 3; ++k) e[k] = sizeof(E) == 8 ? E(e[k] + step_x[k]) : add(e[k], step_x[k]);
+      e0 = add(e0, step_x[0]), e1 = add(e1, step_x[1]), e2 = add(e2, step_x[2]);
     }
-    for (int k = 0; k < 3; ++k) row[k] = sizeof(E) == 8 ? E(row[k] + step_y[k]) : add(row[k], step_y[k]);
+    row[0] = add(row[0], step_y[0]), row[1] = add(row[1], step_y[1]), row[2] = add(row[2], step_y[2]);
   }
 }
 
@@ -225,19 +230,21 @@ void draw_float(const Frame& f, const Triangle& t) {
     step_y[k] = x[b] - x[a];
     row[k] = edge(k, T(x0) + T(0.5), T(y0) + T(0.5));
   }
+  // Inside an edge: e > 0, or e == 0 on a top or left edge.
+  auto in = [&](T e, int k) { return e > T(0) || (e == T(0) && tl[k]); };
   for (int py = y0; py <= y1; ++py) {
-    T e[3] = {row[0], row[1], row[2]};
+    T e0 = row[0], e1 = row[1], e2 = row[2];
+    const T cy = T(py) + T(0.5);
     for (int px = x0; px <= x1; ++px) {
-      if constexpr (!Incremental)
-        for (int k = 0; k < 3; ++k) e[k] = edge(k, T(px) + T(0.5), T(py) + T(0.5));
-      bool in = true;
-      for (int k = 0; k < 3; ++k) in = in && (e[k] > T(0) || (e[k] == T(0) && tl[k]));
-      if (in) fragment(f, t, px, py, glm::vec3(float(e[0] / area2), float(e[1] / area2), float(e[2] / area2)));
-      if constexpr (Incremental)
-        for (int k = 0; k < 3; ++k) e[k] += step_x[k];
+      if constexpr (!Incremental) {
+        const T cx = T(px) + T(0.5);
+        e0 = edge(0, cx, cy), e1 = edge(1, cx, cy), e2 = edge(2, cx, cy);
+      }
+      if (in(e0, 0) && in(e1, 1) && in(e2, 2))
+        fragment(f, t, px, py, glm::vec3(float(e0 / area2), float(e1 / area2), float(e2 / area2)));
+      if constexpr (Incremental) e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
     }
-    if constexpr (Incremental)
-      for (int k = 0; k < 3; ++k) row[k] += step_y[k];
+    if constexpr (Incremental) row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
   }
 }
 

@@ -1,6 +1,7 @@
 #include "procedural_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 
 #include "errors.h"
@@ -36,6 +37,26 @@ Mesh grid(const std::string& name, long long w, long long h) {
   return mesh;
 }
 
+// N counter-clockwise triangles around the origin, the disc of radius 0.6: long shared edges
+// through one vertex at every angle, with coordinates that are not dyadic (cos, sin).
+Mesh fan(const std::string& name, long long n) {
+  Mesh mesh;
+  mesh.name = name.substr(std::string(PROCEDURAL_PREFIX).size());
+  mesh.path = name;
+  mesh.has_uvs = true;
+  const double pi = 3.14159265358979323846;
+  auto add = [&](double x, double y) {
+    mesh.positions.emplace_back(float(x), float(y), 0.0f);
+    mesh.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    mesh.uvs.emplace_back(float(0.5 + x / 1.2), float(0.5 + y / 1.2));
+  };
+  add(0.0, 0.0);
+  for (long long i = 0; i < n; ++i) add(0.6 * std::cos(2.0 * pi * double(i) / double(n)), 0.6 * std::sin(2.0 * pi * double(i) / double(n)));
+  for (long long i = 0; i < n; ++i) mesh.triangles.emplace_back(0u, unsigned(1 + i), unsigned(1 + (i + 1) % n));
+  mesh.file_positions = mesh.positions.size();
+  return mesh;
+}
+
 }  // namespace
 
 bool is_procedural_mesh(const std::string& name) { return name.rfind(PROCEDURAL_PREFIX, 0) == 0; }
@@ -45,7 +66,16 @@ Mesh make_procedural_mesh(const std::string& name) {
   const std::string rest = name.substr(std::min(name.size(), std::string(PROCEDURAL_PREFIX).size()));
   if (!is_procedural_mesh(name) || !std::regex_match(rest, m, std::regex(R"(([a-z]+):(.*))")))
     input_error(name, "expected procedural:KIND:PARAMETERS, such as procedural:grid:1000x500");
-  if (m[1] != "grid") input_error(name, "unknown procedural mesh '" + m[1].str() + "' (known: grid)");
+  if (m[1] == "fan") {
+    std::smatch count;
+    const std::string parameters = m[2];
+    if (!std::regex_match(parameters, count, std::regex(R"(\d{1,8})")))
+      input_error(name, "expected fan:N with N triangles, such as fan:2000");
+    const long long n = std::stoll(parameters);
+    if (n < 3 || n > (long long)MAX_TRIANGLES) input_error(name, "a fan needs 3 to 2^24 triangles");
+    return fan(name, n);
+  }
+  if (m[1] != "grid") input_error(name, "unknown procedural mesh '" + m[1].str() + "' (known: grid, fan)");
   std::smatch size;
   const std::string parameters = m[2];
   if (!std::regex_match(parameters, size, std::regex(R"((\d{1,8})x(\d{1,8}))")))

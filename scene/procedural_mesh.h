@@ -15,7 +15,10 @@ bool is_procedural_mesh(const std::string& name);
 // "procedural:grid:WxH": a flat grid of W x H square cells in the z = 0 plane, two
 // counter-clockwise triangles a cell (2*W*H triangles, cell (i, j) holds triangles 2*(j*W + i)
 // and 2*(j*W + i) + 1), normals +z, texture coordinates running 0..1 across it, already
-// normalised (the longer side spans [-0.6, 0.6]). Throws InputError naming the mesh for an
+// normalised (the longer side spans [-0.6, 0.6]).
+// "procedural:fan:N": N triangles around the origin forming the disc of radius 0.6 in z = 0,
+// vertices at angles 2 pi i / N (not dyadic: floating-point edge functions round on them).
+// Throws InputError naming the mesh for an
 // unknown kind, malformed parameters, or more than MAX_TRIANGLES triangles.
 Mesh make_procedural_mesh(const std::string& name);
 
