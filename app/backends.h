@@ -19,6 +19,8 @@ class Backends {
   RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
   // The same into `out`, reusing its buffers (for animation).
   void render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
+  // The gpu backend's device, "" until it has rendered.
+  std::string gpu_device_name() const { return gpu_ ? gpu_->device_name() : ""; }
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable

@@ -8,6 +8,7 @@
 #include "errors.h"
 #include "compare_command.h"
 #include "render_command.h"
+#include "study_command.h"
 #include "view_command.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   ro::add_render_command(app, exit_status);
   ro::add_compare_command(app, exit_status);
   ro::add_view_command(app, exit_status);
+  ro::add_study_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,6 +45,22 @@ add_test(NAME compare.stiff_scene_set
           --out ${PROJECT_BINARY_DIR}/compare-report-stiff)
 set_tests_properties(compare.stiff_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
 
+# raster study (docs/study.md): the small study, all variants on both backends with its images
+# kept; then its JSON is validated against docs/study.schema.json (python3-jsonschema) and
+# recounted from the images (test_study).
+set(RASTER_STUDY_DIR ${PROJECT_BINARY_DIR}/study-ci)
+add_test(NAME study.ci_run
+  COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames 2 --keep-images --out ${RASTER_STUDY_DIR})
+set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu)
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME study.schema_valid
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/validate_schema.py ${PROJECT_SOURCE_DIR}/docs/study.schema.json ${RASTER_STUDY_DIR}/study.json)
+set_tests_properties(study.schema_valid PROPERTIES FIXTURES_REQUIRED study_ci)
+add_executable(test_study test_study.cpp)
+target_link_libraries(test_study PRIVATE raster_compare GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED study_ci ENVIRONMENT "RASTER_STUDY_DIR=${RASTER_STUDY_DIR}")
+
 # raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
 add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)
 target_link_libraries(test_viewer_state PRIVATE raster_view_logic raster_gpu GTest::gtest_main)

@@ -1,0 +1,267 @@
+// `raster study`: error against run time for each numeric variant (docs/study.md). Every case of a
+// scene set is rendered by the exact variant (the ground truth) and by each variant on each
+// backend, in interleaved rounds so all of them see the same machine; the errors are compare's
+// classes against exact, the cracks are counted along shared edges, and the times are medians.
+#include "study_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "backends.h"
+#include "errors.h"
+#include "frame_data.h"
+#include "frame_outputs.h"
+#include "image_io.h"
+#include "images.h"
+#include "numeric_variant.h"
+#include "scene_choice.h"
+#include "scene_set.h"
+#include "study_report.h"
+#include "variant_renderer.h"
+
+namespace ro {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StudyOptions {
+  std::string set;
+  std::string numeric;  // comma-separated; "" = all
+  std::string backends = "cpu,gpu";
+  int frames = 5;
+  std::string out = "study";
+  int device = -1;
+  bool keep_images = false;  // every run's PNG and id PFM, so the report can be recounted
+};
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  for (size_t start = 0; start <= list.size();) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    if (comma > start) out.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One (variant, backend) of a case while it runs: its last frame and its frame times.
+struct Job {
+  NumericVariant variant;
+  std::string backend;
+  StudyRun* run;
+  RenderResult result;
+  std::vector<double> ms;
+};
+
+class Study {
+ public:
+  Study(const StudyOptions& o, const SceneSet& set) : o_(o), set_(set), backends_(o.device) {
+    for (const std::string& name : o.numeric.empty() ? std::vector<std::string>{} : split(o.numeric)) {
+      const auto v = parse_numeric(name);
+      if (!v) input_error("--numeric", "unknown numeric variant '" + name + "' (" + numeric_names() + ")");
+      variants_.push_back(*v);
+    }
+    if (variants_.empty()) variants_ = numeric_variants();
+    backend_names_ = split(o.backends);
+    for (const std::string& b : backend_names_)
+      if (b != "cpu" && b != "gpu") input_error("--backends", "unknown backend '" + b + "' (cpu, gpu)");
+    if (backend_names_.empty()) input_error("--backends", "expected a list such as cpu,gpu");
+    if (o.frames < 1 || o.frames > 1000) input_error("--frames", "expected 1 to 1000 frames");
+  }
+
+  StudyReport run() {
+    StudyReport report;
+    report.scene_set = set_.path;
+    report.frames = o_.frames;
+    for (const NumericVariant& v : variants_) report.numeric.push_back(v.name);
+    report.backends = backend_names_;
+    size_t total = 0, done = 0;
+    for (const SceneSetEntry& e : set_.scenes) total += e.modes.size() * e.angles.size();
+    SceneCache scenes;
+    for (const SceneSetEntry& e : set_.scenes) {
+      StudyScene scene{e.name, e.comment, 0, 0, {}};
+      scene_name_ = e.name;
+      std::map<float, std::vector<std::optional<WatertightCounts>>> cracks;  // per angle, per variant
+      for (Mode mode : e.modes) {
+        const LoadedScene& loaded = scenes.get(mode, SceneChoice{e.scene, e.mesh, e.texture, e.size});
+        scene.width = loaded.scene.width, scene.height = loaded.scene.height;
+        for (float angle : e.angles) {
+          std::fprintf(stderr, "study [%zu/%zu] %s/%s/%g\n", ++done, total, e.name.c_str(), std::string(mode_name(mode)).c_str(), angle);
+          if (mode != Mode::wireframe && !cracks.count(angle))
+            for (const NumericVariant& v : variants_) cracks[angle].push_back(count_cracks(loaded, angle, v));
+          scene.cases.push_back(run_case(loaded, mode, angle, mode == Mode::wireframe ? nullptr : &cracks[angle]));
+        }
+      }
+      mark_worst_cases(scene);
+      report.scenes.push_back(std::move(scene));
+    }
+    report.device = backends_.gpu_device_name();
+    return report;
+  }
+
+ private:
+  StudyCase run_case(const LoadedScene& loaded, Mode mode, float angle,
+                     const std::vector<std::optional<WatertightCounts>>* cracks) {
+    current_scene_ = &loaded, current_mode_ = mode, current_angle_ = angle;
+    StudyCase c;
+    c.mode = std::string(mode_name(mode));
+    c.angle_deg = angle;
+    c.variants.resize(variants_.size());
+    std::vector<Job> jobs;
+    for (size_t i = 0; i < variants_.size(); ++i) {
+      StudyVariant& v = c.variants[i];
+      v.numeric = variants_[i].name;
+      if (cracks) v.watertight = (*cracks)[i];
+      v.runs.resize(backend_names_.size());
+      for (size_t b = 0; b < backend_names_.size(); ++b) {
+        StudyRun& r = v.runs[b];
+        r.backend = backend_names_[b];
+        if (r.backend == "gpu" && !variants_[i].is_contract()) {
+          r.skipped = "the gpu backend runs only fixed8 so far";
+          continue;
+        }
+        jobs.push_back({variants_[i], r.backend, &r, {}, {}});
+      }
+    }
+    // Warm-up frame (the gpu compiles its pipelines at first use), then interleaved timed rounds.
+    for (Job& j : jobs) render(j);
+    for (int f = 0; f < o_.frames; ++f)
+      for (Job& j : jobs) {
+        const auto start = std::chrono::steady_clock::now();
+        render(j);
+        j.ms.push_back(ms_since(start));
+      }
+    Framebuffer fb(loaded.scene.width, loaded.scene.height);
+    std::vector<double> clears;
+    for (int f = 0; f < std::max(o_.frames, 3); ++f) {
+      const auto start = std::chrono::steady_clock::now();
+      fb.clear(0);
+      clears.push_back(ms_since(start));
+    }
+    c.clear_ms = median(clears);
+    const RenderResult exact = render_cpu_numeric(loaded, mode, angle, *parse_numeric("exact"));
+    const FrameData reference = frame_from_render(exact);
+    const std::string folder = "cases/" + scene_name_ + "/" + c.mode + "_" + fmt_angle(angle) + "/";
+    if (o_.keep_images) c.exact_png = keep(folder + "exact", exact);
+    for (Job& j : jobs) {
+      j.run->ran = true;
+      j.run->frames = o_.frames;
+      j.run->ms_median = median(j.ms);
+      j.run->ms_min = *std::min_element(j.ms.begin(), j.ms.end());
+      PairDiff d = compare_frames(reference, frame_from_render(j.result));
+      for (int k = 1; k < DIFF_CLASS_COUNT; ++k) j.run->classes[k] = d.per_class[k].pixels;
+      if (o_.keep_images) j.run->png = keep(folder + j.variant.name + "_" + j.backend, j.result);
+      keep_if_worst(j, d, reference, c);
+    }
+    return c;
+  }
+
+  // Writes a frame's PNG and id PFM (docs/formats.md) under the report; returns the PNG's path in it.
+  std::string keep(const std::string& stem, const RenderResult& r) {
+    const fs::path base = fs::path(o_.out) / stem;
+    fs::create_directories(base.parent_path());
+    const Framebuffer& fb = r.framebuffer;
+    write_files_atomically({{base.string() + ".png", encode_png(fb.width, fb.height, fb.colour)},
+                            {base.string() + ".ids.pfm", id_pfm(fb, r.objects)}});
+    return stem + ".png";
+  }
+
+  void render(Job& j) {
+    backends_.render(j.backend + ":" + j.variant.name, *current_scene_, current_mode_, current_angle_, j.result);
+  }
+
+  // The worst case (most wrong pixels) of each variant and backend in a scene gets its heatmap.
+  struct Worst {
+    std::size_t wrong = 0;
+    StudyRun* run = nullptr;
+    std::string folder;
+    PairDiff diff;
+    FrameData reference;
+  };
+  void keep_if_worst(const Job& j, PairDiff& d, const FrameData& reference, const StudyCase& c) {
+    Worst& w = worst_of_[{j.variant.name, j.backend}];
+    if (j.run->wrong() == 0 || j.run->wrong() <= w.wrong) return;
+    w = {j.run->wrong(), j.run, c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.variant.name + "_" + j.backend, std::move(d), reference};
+  }
+  void mark_worst_cases(StudyScene& scene) {
+    for (auto& [key, w] : worst_of_) {
+      if (!w.run) continue;
+      const fs::path dir = fs::path(o_.out) / "cases" / scene.name / w.folder;
+      fs::create_directories(dir);
+      const std::string rel = "cases/" + scene.name + "/" + w.folder;
+      const Image heat = heatmap_image(w.diff), mask = class_mask_image(w.diff, w.reference);
+      write_files_atomically({{(dir / "heatmap.png").string(), encode_png(heat.width, heat.height, heat.rgba)},
+                              {(dir / "mask.png").string(), encode_png(mask.width, mask.height, mask.rgba)}});
+      w.run->heatmap_png = rel + "/heatmap.png";
+      w.run->mask_png = rel + "/mask.png";
+    }
+    worst_of_.clear();
+  }
+  static std::string fmt_angle(float a) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", a);
+    return b;
+  }
+
+  const StudyOptions& o_;
+  const SceneSet& set_;
+  Backends backends_;
+  std::vector<NumericVariant> variants_;
+  std::vector<std::string> backend_names_;
+  std::map<std::pair<std::string, std::string>, Worst> worst_of_;
+  const LoadedScene* current_scene_ = nullptr;  // the case run_case is running
+  std::string scene_name_;
+  Mode current_mode_ = Mode::depth;
+  float current_angle_ = 0.0f;
+};
+
+int run_study(const StudyOptions& o) {
+  const SceneSet set = load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/study.json" : o.set);
+  Study study(o, set);
+  fs::create_directories(o.out);
+  // A study left from an earlier run must not pass for this one's while it is incomplete.
+  fs::remove(fs::path(o.out) / "study.json"), fs::remove(fs::path(o.out) / "index.html");
+  const StudyReport report = study.run();
+  const std::string json = study_json(report), html = study_html(report);
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files = {
+      {(fs::path(o.out) / "study.json").string(), {json.begin(), json.end()}},
+      {(fs::path(o.out) / "index.html").string(), {html.begin(), html.end()}}};
+  for (const StudyScene& s : report.scenes) {
+    const std::string svg = study_svg(s);
+    files.push_back({(fs::path(o.out) / ("plot-" + s.name + ".svg")).string(), {svg.begin(), svg.end()}});
+  }
+  write_files_atomically(files);
+  std::printf("study: %zu scenes, %zu variants x %zu backends; report: %s\n", report.scenes.size(), report.numeric.size(),
+              report.backends.size(), fs::absolute(fs::path(o.out) / "index.html").lexically_normal().c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app, int& exit_status) {
+  auto o = std::make_shared<StudyOptions>();
+  CLI::App* c = app.add_subcommand("study", "Error against run time for each numeric variant, against the exact one");
+  c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/study.json");
+  c->add_option("--numeric", o->numeric, "comma-separated variants (default: all: " + numeric_names() + ")");
+  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs fixed8 only so far)")->capture_default_str();
+  c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
+  c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
+  c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
+  c->add_flag("--keep-images", o->keep_images, "write every run's PNG and id PFM beside the report (for recounting)");
+  c->callback([o, &exit_status] { exit_status = run_study(*o); });
+}
+
+}  // namespace ro

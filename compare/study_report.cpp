@@ -1,0 +1,231 @@
+#include "study_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "html_text.h"
+
+namespace ro {
+namespace {
+
+using nlohmann::json;
+
+std::string fmt(const char* spec, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+json classes_json(const StudyRun& r) {
+  json j = json::object();
+  for (int c = 1; c < DIFF_CLASS_COUNT; ++c) j[DIFF_CLASS_NAMES[c]] = r.classes[c];
+  return j;
+}
+
+json run_json(const StudyRun& r, std::size_t pixels) {
+  if (!r.ran) return {{"backend", r.backend}, {"ran", false}, {"skipped", r.skipped}};
+  json j = {{"backend", r.backend},   {"ran", true},         {"ms_median", r.ms_median},
+            {"ms_min", r.ms_min},     {"frames", r.frames},  {"classes", classes_json(r)},
+            {"wrong", r.wrong()},     {"wrong_percent", 100.0 * double(r.wrong()) / double(pixels)}};
+  j["heatmap"] = r.heatmap_png.empty() ? json(nullptr) : json(r.heatmap_png);
+  j["mask"] = r.mask_png.empty() ? json(nullptr) : json(r.mask_png);
+  j["image"] = r.png.empty() ? json(nullptr) : json(r.png);
+  return j;
+}
+
+// Plot geometry: log10 of ms across, log10(wrong + 1) up.
+struct Axes {
+  double x0, x1, y1;  // decades shown: [x0, x1] and [0, y1]
+  static constexpr double W = 640, H = 380, L = 64, R = 150, T = 28, B = 48;
+  double px(double ms) const { return L + (std::log10(ms) - x0) / (x1 - x0) * (W - L - R); }
+  double py(double wrong) const { return H - B - std::log10(wrong + 1.0) / y1 * (H - T - B); }
+};
+
+Axes axes_for(const std::vector<StudyPoint>& points) {
+  double lo = 1e300, hi = -1e300, top = 1.0;
+  for (const StudyPoint& p : points) {
+    lo = std::min(lo, std::log10(std::max(p.ms, 1e-3)));
+    hi = std::max(hi, std::log10(std::max(p.ms, 1e-3)));
+    top = std::max(top, std::log10(double(p.wrong) + 1.0));
+  }
+  if (points.empty()) lo = 0, hi = 1;
+  return {std::floor(lo), std::max(std::ceil(hi), std::floor(lo) + 1.0), std::ceil(top + 0.01)};
+}
+
+const char* backend_colour(const std::string& backend) { return backend == "gpu" ? "#e8590c" : "#1c7ed6"; }
+
+}  // namespace
+
+std::vector<StudyPoint> study_points(const StudyScene& scene) {
+  std::map<std::pair<std::string, std::string>, StudyPoint> sums;
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, bool> complete;
+  for (const StudyCase& c : scene.cases)
+    for (const StudyVariant& v : c.variants)
+      for (const StudyRun& r : v.runs) {
+        const auto key = std::make_pair(v.numeric, r.backend);
+        if (!sums.count(key)) order.push_back(key), sums[key] = {v.numeric, r.backend}, complete[key] = true;
+        if (!r.ran) {
+          complete[key] = false;
+          continue;
+        }
+        StudyPoint& p = sums[key];
+        p.ms += r.ms_median;
+        p.wrong += r.wrong();
+        if (v.watertight) p.holes += v.watertight->holes, p.double_hits += v.watertight->double_hits;
+      }
+  std::vector<StudyPoint> points;
+  for (const auto& key : order)
+    if (complete[key]) points.push_back(sums[key]);
+  for (StudyPoint& p : points) {
+    p.pareto = true;
+    for (const StudyPoint& q : points)
+      if (&q != &p && q.ms <= p.ms && q.wrong <= p.wrong && (q.ms < p.ms || q.wrong < p.wrong)) p.pareto = false;
+  }
+  return points;
+}
+
+std::string study_json(const StudyReport& report) {
+  json scenes = json::array();
+  for (const StudyScene& s : report.scenes) {
+    const std::size_t pixels = std::size_t(s.width) * std::size_t(s.height);
+    json cases = json::array();
+    for (const StudyCase& c : s.cases) {
+      json variants = json::array();
+      for (const StudyVariant& v : c.variants) {
+        json runs = json::array();
+        for (const StudyRun& r : v.runs) runs.push_back(run_json(r, pixels));
+        json w = nullptr;
+        if (v.watertight)
+          w = {{"shared_edges", v.watertight->shared_edges}, {"holes", v.watertight->holes},
+               {"double_hits", v.watertight->double_hits}};
+        variants.push_back({{"numeric", v.numeric}, {"watertight", w}, {"runs", runs}});
+      }
+      cases.push_back({{"mode", c.mode}, {"angle_deg", c.angle_deg}, {"clear_ms", c.clear_ms},
+                       {"exact_image", c.exact_png.empty() ? json(nullptr) : json(c.exact_png)}, {"variants", variants}});
+    }
+    json points = json::array();
+    for (const StudyPoint& p : study_points(s))
+      points.push_back({{"numeric", p.numeric}, {"backend", p.backend}, {"ms", p.ms}, {"wrong", p.wrong},
+                        {"holes", p.holes}, {"double_hits", p.double_hits}, {"pareto", p.pareto}});
+    scenes.push_back({{"name", s.name}, {"comment", s.comment}, {"width", s.width}, {"height", s.height},
+                      {"pixels", pixels}, {"cases", cases}, {"points", points}});
+  }
+  const json j = {{"schema", "raster-oracle-study"}, {"version", STUDY_SCHEMA_VERSION}, {"scene_set", report.scene_set},
+                  {"frames", report.frames}, {"numeric", report.numeric}, {"backends", report.backends},
+                  {"device", report.device.empty() ? json(nullptr) : json(report.device)}, {"scenes", scenes}};
+  return j.dump(2) + "\n";
+}
+
+std::string study_svg(const StudyScene& scene) {
+  const std::vector<StudyPoint> points = study_points(scene);
+  const Axes a = axes_for(points);
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%g", Axes::W) + "\" height=\"" +
+                  fmt("%g", Axes::H) + "\" viewBox=\"0 0 " + fmt("%g", Axes::W) + " " + fmt("%g", Axes::H) +
+                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s += "<text x=\"" + fmt("%g", Axes::L) + "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">" + escape(scene.name) + " (" +
+       std::to_string(scene.width) + "x" + std::to_string(scene.height) + ")</text>\n";
+  const double left = Axes::L, right = Axes::W - Axes::R, top = Axes::T, bottom = Axes::H - Axes::B;
+  s += "<rect x=\"" + fmt("%g", left) + "\" y=\"" + fmt("%g", top) + "\" width=\"" + fmt("%g", right - left) + "\" height=\"" +
+       fmt("%g", bottom - top) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+  for (double d = a.x0; d <= a.x1 + 1e-9; d += 1.0) {  // ms decades
+    const double x = a.px(std::pow(10.0, d));
+    s += "<line x1=\"" + fmt("%.1f", x) + "\" y1=\"" + fmt("%g", top) + "\" x2=\"" + fmt("%.1f", x) + "\" y2=\"" + fmt("%g", bottom) +
+         "\" stroke=\"#eee\"/><text x=\"" + fmt("%.1f", x) + "\" y=\"" + fmt("%g", bottom + 14) + "\" text-anchor=\"middle\">" +
+         fmt("%g", std::pow(10.0, d)) + "</text>\n";
+  }
+  for (double d = 0.0; d <= a.y1 + 1e-9; d += 1.0) {  // wrong-pixel decades (the axis is wrong + 1)
+    const double y = a.py(std::pow(10.0, d) - 1.0);
+    s += "<line x1=\"" + fmt("%g", left) + "\" y1=\"" + fmt("%.1f", y) + "\" x2=\"" + fmt("%g", right) + "\" y2=\"" + fmt("%.1f", y) +
+         "\" stroke=\"#eee\"/><text x=\"" + fmt("%g", left - 6) + "\" y=\"" + fmt("%.1f", y + 4) + "\" text-anchor=\"end\">" +
+         (d == 0.0 ? std::string("0") : fmt("%g", std::pow(10.0, d))) + "</text>\n";
+  }
+  s += "<text x=\"" + fmt("%g", (left + right) / 2) + "\" y=\"" + fmt("%g", Axes::H - 10) +
+       "\" text-anchor=\"middle\">ms per frame (log), summed over the scene's cases</text>\n";
+  s += "<text transform=\"translate(14," + fmt("%g", (top + bottom) / 2) +
+       ") rotate(-90)\" text-anchor=\"middle\">wrong pixels against exact (log, +1)</text>\n";
+  std::vector<StudyPoint> front;
+  for (const StudyPoint& p : points)
+    if (p.pareto) front.push_back(p);
+  std::sort(front.begin(), front.end(), [](const StudyPoint& x, const StudyPoint& y) { return x.ms < y.ms; });
+  if (front.size() > 1) {
+    s += "<polyline fill=\"none\" stroke=\"#2b8a3e\" stroke-width=\"1.5\" stroke-dasharray=\"5,3\" points=\"";
+    for (const StudyPoint& p : front) s += fmt("%.1f", a.px(p.ms)) + "," + fmt("%.1f", a.py(double(p.wrong))) + " ";
+    s += "\"/>\n";
+  }
+  std::vector<std::pair<double, double>> labels;  // placed so far: a label near another moves down
+  for (const StudyPoint& p : points) {
+    const double x = a.px(p.ms), y = a.py(double(p.wrong));
+    double ly = y + 4;
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const auto& [ox, oy] : labels)
+        if (std::fabs(ox - x) < 70 && std::fabs(oy - ly) < 11) ly = oy + 11, moved = true;
+    }
+    labels.push_back({x, ly});
+    s += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"" + (p.pareto ? "5" : "3.5") + "\" fill=\"" +
+         backend_colour(p.backend) + "\"" + (p.pareto ? " stroke=\"#2b8a3e\" stroke-width=\"2\"" : "") + "><title>" +
+         escape(p.numeric + " on " + p.backend + ": " + fmt("%.3g", p.ms) + " ms, " + std::to_string(p.wrong) + " wrong") +
+         "</title></circle><text x=\"" + fmt("%.1f", x + 7) + "\" y=\"" + fmt("%.1f", ly) + "\">" + escape(p.numeric) +
+         (p.backend == "cpu" ? "" : " (" + escape(p.backend) + ")") + "</text>\n";
+  }
+  const double lx = right + 14;
+  s += "<circle cx=\"" + fmt("%g", lx) + "\" cy=\"40\" r=\"4\" fill=\"" + backend_colour("cpu") + "\"/><text x=\"" + fmt("%g", lx + 8) +
+       "\" y=\"44\">cpu</text>\n<circle cx=\"" + fmt("%g", lx) + "\" cy=\"58\" r=\"4\" fill=\"" + backend_colour("gpu") +
+       "\"/><text x=\"" + fmt("%g", lx + 8) + "\" y=\"62\">gpu</text>\n<line x1=\"" + fmt("%g", lx - 6) + "\" y1=\"76\" x2=\"" +
+       fmt("%g", lx + 6) + "\" y2=\"76\" stroke=\"#2b8a3e\" stroke-dasharray=\"5,3\"/><text x=\"" + fmt("%g", lx + 8) +
+       "\" y=\"80\">Pareto front</text>\n</svg>\n";
+  return s;
+}
+
+std::string study_html(const StudyReport& report) {
+  std::string h = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>raster study</title>\n<style>\n"
+                  "body { font-family: sans-serif; margin: 20px; } h2 { margin-top: 32px; }\n"
+                  ".scene { display: flex; gap: 24px; align-items: flex-start; flex-wrap: wrap; }\n"
+                  "table { border-collapse: collapse; font-size: 13px; } td, th { border: 1px solid #ccc; padding: 3px 7px; }\n"
+                  "td.num { text-align: right; } tr.pareto td { background: #ebfbee; } .note { color: #555; max-width: 980px; }\n"
+                  "</style></head><body>\n<h1>raster study: error against run time</h1>\n";
+  h += "<p class=\"note\">Scene set " + escape(report.scene_set) + ", " + std::to_string(report.frames) +
+       " timed frames per case (median). Error: pixels whose coverage, winner or texel differ from the <code>exact</code> "
+       "variant; shading-only differences are in the case table of study.json. Holes and double hits: pixel centres along "
+       "edges shared by two front-facing neighbours that neither or both cover. Pareto-front rows are green." +
+       (report.device.empty() ? std::string() : " GPU: " + escape(report.device) + ".") + "</p>\n";
+  for (const StudyScene& s : report.scenes) {
+    h += "<h2>" + escape(s.name) + "</h2>\n";
+    if (!s.comment.empty()) h += "<p class=\"note\">" + escape(s.comment) + "</p>\n";
+    h += "<div class=\"scene\">" + study_svg(s);
+    h += "<table><tr><th>numeric</th><th>backend</th><th>ms</th><th>wrong</th><th>holes</th><th>double hits</th><th>worst case</th></tr>\n";
+    for (const StudyPoint& p : study_points(s)) {
+      std::string link;
+      for (const StudyCase& c : s.cases)
+        for (const StudyVariant& v : c.variants)
+          for (const StudyRun& r : v.runs)
+            if (v.numeric == p.numeric && r.backend == p.backend && !r.heatmap_png.empty())
+              link = "<a href=\"" + href(r.heatmap_png) + "\">heatmap</a> <a href=\"" + href(r.mask_png) + "\">classes</a>";
+      h += std::string("<tr") + (p.pareto ? " class=\"pareto\"" : "") + "><td>" + escape(p.numeric) + "</td><td>" +
+           escape(p.backend) + "</td><td class=\"num\">" + fmt("%.3g", p.ms) + "</td><td class=\"num\">" + std::to_string(p.wrong) +
+           "</td><td class=\"num\">" + std::to_string(p.holes) + "</td><td class=\"num\">" + std::to_string(p.double_hits) +
+           "</td><td>" + link + "</td></tr>\n";
+    }
+    h += "</table></div>\n";
+    std::map<std::pair<std::string, std::string>, std::vector<std::string>> skipped;  // (backend, why) -> variants
+    for (const StudyCase& c : s.cases)
+      for (const StudyVariant& v : c.variants)
+        for (const StudyRun& r : v.runs) {
+          std::vector<std::string>& names = skipped[{r.backend, r.skipped}];
+          if (!r.ran && std::find(names.begin(), names.end(), v.numeric) == names.end()) names.push_back(v.numeric);
+        }
+    for (const auto& [why, names] : skipped) {
+      if (names.empty()) continue;
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      h += "<p class=\"note\">not run on " + escape(why.first) + ": " + escape(list) + " (" + escape(why.second) + ")</p>\n";
+    }
+  }
+  return h + "</body></html>\n";
+}
+
+}  // namespace ro

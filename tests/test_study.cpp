@@ -1,0 +1,105 @@
+// The small study CI runs (tests/CMakeLists.txt, study.ci_run: assets/scenes/sets/study-ci.json
+// with --keep-images): its report must equal a recount from the images it kept, the fixed-point
+// variants must be watertight, and the float variants' cracks must be reported where they exist.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "diff.h"
+#include "frame_data.h"
+
+namespace ro {
+namespace {
+
+using nlohmann::json;
+
+std::string study_dir() {
+  const char* d = std::getenv("RASTER_STUDY_DIR");
+  return d ? d : "";
+}
+
+json report() {
+  std::ifstream in(study_dir() + "/study.json");
+  EXPECT_TRUE(in.good()) << "no study.json in " << study_dir() << " (run the study.ci_run test first)";
+  return in.good() ? json::parse(in) : json::object();
+}
+
+FrameData kept(const std::string& png) {
+  const std::string stem = png.substr(0, png.size() - 4);
+  return frame_from_files(study_dir() + "/" + png, "", study_dir() + "/" + stem + ".ids.pfm");
+}
+
+TEST(Study, ReportEqualsARecountFromTheKeptImages) {
+  // Tricky: the study classifies frames in memory; the recount reads the PNG and id PFM it wrote
+  // and classifies them again. Any drift between what was rendered and what was reported fails.
+  const json r = report();
+  size_t runs = 0;
+  for (const json& scene : r["scenes"])
+    for (const json& c : scene["cases"]) {
+      ASSERT_TRUE(c["exact_image"].is_string());
+      const FrameData exact = kept(c["exact_image"]);
+      for (const json& v : c["variants"])
+        for (const json& run : v["runs"]) {
+          if (!run["ran"]) continue;
+          const PairDiff d = compare_frames(exact, kept(run["image"]));
+          for (int k = 1; k < DIFF_CLASS_COUNT; ++k)
+            EXPECT_EQ(run["classes"][DIFF_CLASS_NAMES[k]].get<size_t>(), d.per_class[k].pixels)
+                << scene["name"] << " " << c["mode"] << " " << v["numeric"] << " " << run["backend"] << " " << DIFF_CLASS_NAMES[k];
+          ++runs;
+        }
+    }
+  EXPECT_GE(runs, 27u);  // 3 cases x 9 variants on the cpu, at least
+}
+
+TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
+  // Every fixed-point variant, whatever its subpixel bits, is watertight on the fans (exact
+  // integer edge functions and the top-left rule); float32-incremental, whose edge values drift
+  // along a row, leaves holes in the wide fan, and the study says so.
+  const json r = report();
+  size_t incremental_holes = 0;
+  for (const json& scene : r["scenes"])
+    for (const json& p : scene["points"]) {
+      const std::string n = p["numeric"];
+      if (n.rfind("fixed", 0) == 0 && n != "fixed4-i32") {
+        EXPECT_EQ(p["holes"].get<size_t>(), 0u) << scene["name"] << " " << n;
+        EXPECT_EQ(p["double_hits"].get<size_t>(), 0u) << scene["name"] << " " << n;
+      }
+      if (n == "exact") {
+        EXPECT_EQ(p["wrong"].get<size_t>(), 0u) << "exact against itself";
+      }
+      if (n == "float32-incremental" && scene["name"] == "fan-small") incremental_holes += p["holes"].get<size_t>();
+    }
+  EXPECT_GT(incremental_holes, 0u);
+}
+
+TEST(Study, GpuFixed8ReportsTheCpusNumbers) {
+  // The gpu backend runs fixed8 bit-identical to the cpu on lavapipe, so its row must carry the
+  // same error; the variants it does not run are reported as not run, with the reason.
+  const json r = report();
+  size_t compared = 0, skipped = 0;
+  for (const json& scene : r["scenes"])
+    for (const json& c : scene["cases"])
+      for (const json& v : c["variants"]) {
+        const json* cpu = nullptr;
+        for (const json& run : v["runs"])
+          if (run["backend"] == "cpu") cpu = &run;
+        for (const json& run : v["runs"]) {
+          if (run["backend"] != "gpu") continue;
+          if (!run["ran"]) {
+            ++skipped;
+            EXPECT_FALSE(run["skipped"].get<std::string>().empty());
+            continue;
+          }
+          ASSERT_NE(cpu, nullptr);
+          EXPECT_EQ(run["classes"], (*cpu)["classes"]) << scene["name"] << " " << v["numeric"];
+          ++compared;
+        }
+      }
+  EXPECT_EQ(compared, 3u);  // fixed8 in each of the 3 cases
+  EXPECT_EQ(skipped, 3u * 8u);
+}
+
+}  // namespace
+}  // namespace ro
