@@ -15,7 +15,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
                       RenderResult& out) {
   const size_t colon = spec.find(':');
   const std::string backend = spec.substr(0, colon);
-  const std::string numeric = colon == std::string::npos ? "fixed8" : spec.substr(colon + 1);
+  const std::string numeric = colon == std::string::npos ? numeric_ : spec.substr(colon + 1);
   const std::optional<NumericVariant> variant = parse_numeric(numeric);
   if (!variant) input_error("--numeric", "unknown numeric variant '" + numeric + "' (" + numeric_names() + ")");
   if (backend == "cpu") return render_cpu_numeric(scene, mode, angle_deg, *variant, out);

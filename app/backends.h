@@ -11,7 +11,7 @@ namespace ro {
 
 class Backends {
  public:
-  explicit Backends(int device = -1) : device_(device) {}
+  explicit Backends(int device = -1, std::string numeric = "fixed8") : device_(device), numeric_(std::move(numeric)) {}
 
   // "cpu" or "gpu", optionally with a numeric variant, "cpu:float32" (numeric_variant.h; the
   // default is the contract, fixed8; the gpu backend runs only that so far). Throws InputError
@@ -24,6 +24,7 @@ class Backends {
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable
+  std::string numeric_;  // the variant of a backend named without one (--numeric)
   std::unique_ptr<GpuRenderer> gpu_;
 };
 

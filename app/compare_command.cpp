@@ -9,6 +9,7 @@
 
 #include "backends.h"
 #include "count_check.h"
+#include "numeric_variant.h"
 #include "errors.h"
 #include "frame_data.h"
 #include "image_io.h"
@@ -28,6 +29,7 @@ struct CompareOptions {
   std::string depth_a, id_a, depth_b, id_b;
   std::string set;
   std::string backends = "cpu,gpu";
+  std::string numeric = "fixed8";  // for the backends named without a variant
   std::string out = "compare-report";
   std::vector<std::string> thresholds;  // CLASS=LIMIT
   bool strict = false;
@@ -127,7 +129,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
 }
 
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
-  Backends backends(o.device);
+  Backends backends(o.device, o.numeric);
   const size_t comma = o.backends.find(',');
   if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
@@ -193,6 +195,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
   c->add_option("--backends", o->backends, "REFERENCE,TEST; a backend may name a numeric variant, "
                                            "cpu:exact,cpu:float32 (docs/study.md)")->capture_default_str();
+  c->add_option("--numeric", o->numeric, "numeric variant of the backends named without one: " + numeric_names())
+      ->capture_default_str();
   c->add_option("--out", o->out, "report folder")->capture_default_str();
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");

@@ -34,7 +34,7 @@ using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>
 std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const RenderOptions& o,
                        const std::string& png_path, bool single, OutputFiles& files) {
   const LoadedScene& loaded = scenes.get(mode, o.scene);
-  RenderResult r = backends.render(o.backend + ":" + o.numeric, loaded, mode, o.angle_deg);
+  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
   if (r.stats.rejected_non_finite)
     std::cerr << "warning: " << r.stats.rejected_non_finite
               << " triangles with a NaN or infinite window coordinate (an overflowing transform) were not drawn\n";
@@ -51,7 +51,7 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
 
 int run_render(const RenderOptions& o) {
   if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
-  Backends backends(o.device);  // one device for every mode of the run
+  Backends backends(o.device, o.numeric);  // one device for every mode of the run
   SceneCache scenes;
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())

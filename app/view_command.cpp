@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "backends.h"
+#include "numeric_variant.h"
 #include "errors.h"
 #include "gpu_context.h"
 #include "image_io.h"
@@ -30,6 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ViewOptions {
   std::string backend = "cpu";
+  std::string numeric = "fixed8";  // the cpu backend's numeric variant
   std::string mode = "texture-smooth";
   ViewSources sources;
   std::string size = "1600x900";
@@ -96,7 +98,7 @@ int run_view(const ViewOptions& o) {
     std::cerr << "raster view: no Vulkan device can show the window: " << e.what() << NO_WINDOW_HINT << "\n";
     return 2;
   }
-  Backends backends(o.device);
+  Backends backends(o.device, o.numeric);
   AnimationClock clock;
   Timing timing;
   bool print_pending = true, backend_failed = false;
@@ -185,6 +187,8 @@ void add_view_command(CLI::App& app, int& exit_status) {
   view->add_option("--mesh", o->sources.mesh, "OBJ for the model (default: ../shared/assets/meshes/ogre.obj if present, else the scene's)");
   view->add_option("--texture", o->sources.texture, "texture (.tex or PNG) for the model");
   view->add_option("--size", o->size, "initial window size WIDTHxHEIGHT (frames follow the window's size)")->capture_default_str();
+  view->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() + " (the gpu backend runs fixed8 only)")
+      ->capture_default_str();
   view->add_option("--device", o->device, "Vulkan device index from `raster devices` (presentation and gpu backend)");
   view->add_option("--save-dir", o->save_dir, "folder for S (raster-view-NNN.png)")->capture_default_str();
   view->add_flag("--print-state", o->print_state, "print a state line after the first frame, each key and each save (for scripts and tests)");

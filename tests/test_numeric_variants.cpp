@@ -136,5 +136,27 @@ TEST(NumericVariants, PixelPredicateEqualsTheRenderer) {
     }
 }
 
+TEST(NumericVariants, CommandLineNamesAndErrors) {
+  // --numeric on render and study, cpu:VARIANT in compare: an unknown name, or a variant the gpu
+  // does not run, is an input error naming the option (exit 2, nothing written).
+  const auto dir = test::temp_dir("numeric_cli");
+  const std::string out = (dir / "x.png").string();
+  test::CommandResult r = test::run_raster("render --numeric float64 --mode depth --size 32x18 --out " + out);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cpu:float64"), std::string::npos) << r.output;
+  std::filesystem::remove(out);
+  r = test::run_raster("render --numeric fixed9 --mode depth --size 32x18 --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--numeric"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fixed4, fixed8"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  r = test::run_raster("render --backend gpu --numeric exact --mode depth --size 32x18 --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("cpu only"), std::string::npos) << r.output;
+  r = test::run_raster("study --numeric float33 --out " + (dir / "s").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("float33"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace ro
