@@ -159,11 +159,17 @@ std::string study_svg(const StudyScene& scene) {
   std::vector<std::pair<double, double>> labels;  // placed so far: a label near another moves down
   for (const StudyPoint& p : points) {
     const double x = a.px(p.ms), y = a.py(double(p.wrong));
+    // Beside the point, else a line above or below it, alternating, wherever no label is yet.
     double ly = y + 4;
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (const auto& [ox, oy] : labels)
-        if (std::fabs(ox - x) < 70 && std::fabs(oy - ly) < 11) ly = oy + 11, moved = true;
+    for (int k = 0; k < 12; ++k) {
+      const double cand = y + 4 + (k % 2 ? -11.0 : 11.0) * double((k + 1) / 2);
+      if (cand < top + 8 || cand > bottom + 2) continue;
+      bool clear = true;
+      for (const auto& [ox, oy] : labels) clear = clear && !(std::fabs(ox - x) < 70 && std::fabs(oy - cand) < 11);
+      if (clear) {
+        ly = cand;
+        break;
+      }
     }
     labels.push_back({x, ly});
     s += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"" + (p.pareto ? "5" : "3.5") + "\" fill=\"" +
