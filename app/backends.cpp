@@ -20,14 +20,18 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
   if (!variant) input_error("--numeric", "unknown numeric variant '" + numeric + "' (" + numeric_names() + ")");
   if (backend == "cpu") return render_cpu_numeric(scene, mode, angle_deg, *variant, out);
   if (backend == "gpu") {
-    if (!variant->is_contract())
-      input_error("--numeric", "the gpu backend runs only fixed8 so far; " + numeric + " is cpu only (docs/study.md)");
+    if (variant->kind != NumericKind::fixed)
+      input_error("--numeric", "the gpu backend runs the int64 fixed-point variants (fixed4, fixed8, fixed12, fixed16) so far; " +
+                                   numeric + " is cpu only (docs/study.md)");
     if (!gpu_) {
       GpuOptions options;
       options.device = device_;
       gpu_ = std::make_unique<GpuRenderer>(options);
     }
-    return gpu_->render(scene, mode, angle_deg, out);
+    gpu_->set_fixed_point(variant->subpixel_bits, variant->guard_band_pixels());
+    gpu_->render(scene, mode, angle_deg, out);
+    if (!variant->is_contract()) out.stats.backend = "gpu:" + variant->name;
+    return;
   }
   input_error("--backend", "unknown backend '" + backend + "' (cpu or gpu)");
 }

@@ -6,7 +6,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <cmath>
 #include <map>
+#include <stdexcept>
+#include <tuple>
 #include <memory>
 #include <vector>
 
@@ -155,17 +158,11 @@ class Pipelines {
   // The pipeline of a stage, with or without guard-band clipping (specialization constant 1,
   // CLIPPING), created on first use. llvmpipe runs a branch under a mask even when no lane takes
   // it, so frames without clipped triangles use pipelines that have no clipping code at all.
-  VkPipeline stage(Stage s, bool clipping) {
-    VkPipeline& p = pipelines[clipping][s];
-    if (!p) p = create_specialised(modules[s], 0, clipping);
-    return p;
-  }
+  // Also specialised: the subpixel bits (constant 2; 8 is the contract, others are the study's
+  // fixed-point variants).
+  VkPipeline stage(Stage s, bool clipping, int bits) { return specialised(s, 0, clipping, bits); }
   // The resolve pipeline of a mode (specialization constant 0, MODE), likewise.
-  VkPipeline resolve(Mode mode, bool clipping) {
-    VkPipeline& p = resolve_pipelines[clipping][int(mode)];
-    if (!p) p = create_specialised(modules[RESOLVE], std::uint32_t(mode), clipping);
-    return p;
-  }
+  VkPipeline resolve(Mode mode, bool clipping, int bits) { return specialised(RESOLVE, std::uint32_t(mode), clipping, bits); }
 
   void write_descriptors(const Buffers& buffers) {
     std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
@@ -219,8 +216,8 @@ class Pipelines {
     if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
-  void dispatch(Stage s, bool clipping, const GpuParams& params, std::uint64_t n) {
-    dispatch(stage(s, clipping), params, n);
+  void dispatch(Stage s, bool clipping, int bits, const GpuParams& params, std::uint64_t n) {
+    dispatch(stage(s, clipping, bits), params, n);
   }
   void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
@@ -258,11 +255,13 @@ class Pipelines {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
-  VkPipeline create_specialised(VkShaderModule module, std::uint32_t mode, bool clipping) {
-    const std::uint32_t values[2] = {mode, clipping ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[2] = {{0, 0, 4}, {1, 4, 4}};
-    const VkSpecializationInfo spec{2, entries, sizeof values, values};
-    return create_pipeline(module, &spec);
+  VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits) {
+    VkPipeline& p = pipelines[{int(s), mode, clipping, bits}];
+    if (p) return p;
+    const std::uint32_t values[3] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits)};
+    const VkSpecializationMapEntry entries[3] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}};
+    const VkSpecializationInfo spec{3, entries, sizeof values, values};
+    return p = create_pipeline(modules[s], &spec);
   }
   VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
     VkComputePipelineCreateInfo info{};
@@ -276,20 +275,13 @@ class Pipelines {
   }
   void release() {
     VkDevice d = c_.device();
-    for (auto& set : resolve_pipelines)
-      for (VkPipeline& p : set) {
-        if (p) vkDestroyPipeline(d, p, nullptr);
-        p = VK_NULL_HANDLE;
-      }
+    for (auto& [key, p] : pipelines)
+      if (p) vkDestroyPipeline(d, p, nullptr);
+    pipelines.clear();
     if (queries) vkDestroyQueryPool(d, queries, nullptr);
     if (fence) vkDestroyFence(d, fence, nullptr);
     if (command_pool) vkDestroyCommandPool(d, command_pool, nullptr);
     if (descriptor_pool) vkDestroyDescriptorPool(d, descriptor_pool, nullptr);
-    for (auto& set : pipelines)
-      for (VkPipeline& p : set) {
-        if (p) vkDestroyPipeline(d, p, nullptr);
-        p = VK_NULL_HANDLE;
-      }
     for (VkShaderModule m : modules)
       if (m) vkDestroyShaderModule(d, m, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
@@ -303,8 +295,8 @@ class Pipelines {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
-  std::array<std::array<VkPipeline, STAGE_COUNT>, 2> pipelines{};  // [clipping][stage]; RESOLVE: see below
-  std::array<std::array<VkPipeline, MODE_COUNT>, 2> resolve_pipelines{};  // [clipping][mode]
+  // (stage, mode (resolve only), clipping, subpixel bits) -> pipeline, created on first use
+  std::map<std::tuple<int, std::uint32_t, bool, int>, VkPipeline> pipelines;
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -453,6 +445,16 @@ std::uint64_t GpuRenderer::max_clip_parts() const {
   return context_->properties().limits.maxStorageBufferRange / sizeof(GpuClipPart);
 }
 
+void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels) {
+  // Snapped |X| <= 2^30 and samples below 2^(14 + bits) keep every edge product below 2^62.
+  if (subpixel_bits < 1 || subpixel_bits > 16 || !(guard_band_pixels > 0.0f) ||
+      double(guard_band_pixels) * std::ldexp(1.0, subpixel_bits) > std::ldexp(1.0, 30))
+    throw std::invalid_argument("fixed point of " + std::to_string(subpixel_bits) + " bits with a guard band of " +
+                                std::to_string(guard_band_pixels) + " pixels can overflow int64");
+  subpixel_bits_ = subpixel_bits;
+  guard_band_ = guard_band_pixels;
+}
+
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
 
 RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg) {
@@ -496,6 +498,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.triangle_count = std::uint32_t(g.indices.size() / 3);
   params.tiles_x = (params.width + TILE_SIZE - 1) / TILE_SIZE;
   params.background = pack_rgb(scene.background);
+  params.guard_band = guard_band_;
   const std::uint64_t pixels = std::uint64_t(params.width) * params.height;
 
   b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
@@ -537,13 +540,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     }
     p.barrier();
     p.timestamp(0);
-    p.dispatch(VERTEX, clipping, params, params.vertex_count);
+    p.dispatch(VERTEX, clipping, subpixel_bits_, params, params.vertex_count);
     p.barrier();
     p.timestamp(1);
-    p.dispatch(SETUP, clipping, params, params.triangle_count);
+    p.dispatch(SETUP, clipping, subpixel_bits_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, clipping, params, params.triangle_count);
+    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -580,11 +583,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   p.begin();
   p.timestamp(4);
-  if (wireframe) p.dispatch(WIREFRAME, clipping, params, 3ull * params.triangle_count);
-  else p.dispatch(RASTER, clipping, params, params.work_count);
+  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, params, 3ull * params.triangle_count);
+  else p.dispatch(RASTER, clipping, subpixel_bits_, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch_pixels(p.resolve(mode, clipping), params);
+  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_), params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

@@ -39,6 +39,11 @@ class GpuRenderer {
   // The same into `out`, reusing its buffers when the size is unchanged (for animation).
   void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
 
+  // The fixed-point variant of later frames (docs/study.md): N subpixel bits with its guard band
+  // in pixels. The contract, and the default, is 8 bits and GUARD_BAND_PIXELS. Throws
+  // std::invalid_argument when band * 2^bits exceeds 2^30 or bits is outside 1..16.
+  void set_fixed_point(int subpixel_bits, float guard_band_pixels);
+
   std::string device_name() const;
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
   unsigned last_work_regrows() const { return regrows_; }
@@ -59,6 +64,8 @@ class GpuRenderer {
   std::uint32_t work_capacity_;
   std::uint32_t clip_capacity_;
   bool clipping_ = false;
+  int subpixel_bits_ = SUBPIXEL_BITS;
+  float guard_band_ = GUARD_BAND_PIXELS;
   unsigned regrows_ = 0;
 };
 

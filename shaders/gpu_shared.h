@@ -85,7 +85,7 @@ struct GpuParams {
   uint tiles_x;
   uint background;      // pack_rgb(scene background)
   uint clip_capacity;   // GpuClipPart records the clip buffer holds
-  uint pad1;
+  float guard_band;     // pixels: GUARD_BAND_PIXELS in the contract; the fixed variants' own otherwise
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

@@ -44,7 +44,13 @@ float round_even(float x) { return roundEven(x); }
 
 // Subpixel precision: window x,y are snapped to multiples of 2^-SUBPIXEL_BITS pixels
 // (8, as lavapipe reports in subPixelPrecisionBits).
+#ifdef __cplusplus
 RO_CONST int SUBPIXEL_BITS = 8;
+#else
+// The study's fixed-point variants (docs/study.md) specialise the shaders' bits (specialization
+// constant 2, gpu_renderer.cpp); 8 is the contract, which the C++ side always uses here.
+layout(constant_id = 2) const int SUBPIXEL_BITS = 8;
+#endif
 RO_CONST int64_t SUBPIXEL_ONE = int64_t(1) << SUBPIXEL_BITS;
 RO_CONST int64_t SUBPIXEL_HALF = int64_t(1) << (SUBPIXEL_BITS - 1);
 

@@ -11,7 +11,7 @@ void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
 
 // Writes triangle t's parts; false when it is culled (counted).
 bool setup_clipped(uint t, vec3 w[3]) {
-  const ClippedTriangle c = clip_to_guard_band(w[0], w[1], w[2]);
+  const ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
   if (c.n == 0) {  // outside: wholly beyond the guard band
     count(COUNTER_OUTSIDE);
     return false;
@@ -103,7 +103,9 @@ void main() {
   }
   bool kept;
   // clip: beyond the guard band the edge products could overflow int64
-  if (!inside_guard_band(w[0]) || !inside_guard_band(w[1]) || !inside_guard_band(w[2])) {
+  const float band = params.guard_band;
+  if (!(abs(w[0].x) <= band && abs(w[0].y) <= band && abs(w[1].x) <= band && abs(w[1].y) <= band &&
+        abs(w[2].x) <= band && abs(w[2].y) <= band)) {
     count(COUNTER_CLIPPED);
     if (!CLIPPING) return;  // the host runs this again with the clipping pipelines
     kept = setup_clipped(t, w);

@@ -41,5 +41,5 @@ void main() {
   }
   ClipVertex a = clip_vertex(vec3_of(vertices[triangles[t].v[s]].window), vec3(0.0));
   ClipVertex b = clip_vertex(vec3_of(vertices[triangles[t].v[f]].window), vec3(0.0));
-  if (clip_segment(a, b)) draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
+  if (clip_segment_to_band(a, b, params.guard_band)) draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
 }

@@ -74,9 +74,10 @@ TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
   EXPECT_GT(incremental_holes, 0u);
 }
 
-TEST(Study, GpuFixed8ReportsTheCpusNumbers) {
-  // The gpu backend runs fixed8 bit-identical to the cpu on lavapipe, so its row must carry the
-  // same error; the variants it does not run are reported as not run, with the reason.
+TEST(Study, GpuFixedPointReportsTheCpusNumbers) {
+  // The gpu backend runs the int64 fixed-point variants bit-identical to the cpu on lavapipe, so
+  // their rows must carry the same error; the variants it does not run are reported as not run,
+  // with the reason.
   const json r = report();
   size_t compared = 0, skipped = 0;
   for (const json& scene : r["scenes"])
@@ -97,8 +98,8 @@ TEST(Study, GpuFixed8ReportsTheCpusNumbers) {
           ++compared;
         }
       }
-  EXPECT_EQ(compared, 3u);  // fixed8 in each of the 3 cases
-  EXPECT_EQ(skipped, 3u * 8u);
+  EXPECT_EQ(compared, 3u * 4u);  // fixed4, 8, 12, 16 in each of the 3 cases
+  EXPECT_EQ(skipped, 3u * 5u);   // fixed4-i32, the floats and exact
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gpu_test_util.h"
+#include "variant_renderer.h"
 #include "scene.h"
 
 namespace ro::test {
@@ -194,6 +195,32 @@ TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
     EXPECT_TRUE(a.counts_equal);
     EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ, 0u) << a.where;
   }
+}
+
+// The study's int64 fixed-point variants on the device (the subpixel bits a specialization
+// constant, the guard band a push constant): bit for bit the cpu's generic fixed path, ids,
+// depth, colour and counts, in every mode, on hand-made triangles and on the huge ones that are
+// clipped at each variant's own band (2^21, 2^18 and 2^14 pixels).
+TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
+  GpuOptions options;
+  options.validation = true;
+  GpuRenderer renderer(options);
+  std::vector<Tri> tris = huge_triangles();
+  tris.push_back({{2.3f, 2.7f, 0.2f}, {61.1f, 9.9f, -0.4f}, {30.6f, 60.2f, 0.9f}});
+  tris.push_back({{0.5f, 0.5f, 0}, {40.5f, 0.5f, 0}, {40.5f, 40.5f, 0}});
+  tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's band
+  const LoadedScene s = hand_scene(tris);
+  for (const char* name : {"fixed4", "fixed12", "fixed16"}) {
+    const NumericVariant v = *parse_numeric(name);
+    renderer.set_fixed_point(v.subpixel_bits, v.guard_band_pixels());
+    for (int m = 0; m < MODE_COUNT; ++m) {
+      const RenderResult gpu = renderer.render(s, Mode(m), 0.0f);
+      const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
+      EXPECT_TRUE(a.counts_equal) << name << " mode " << m;
+      EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ + a.texel_differ, 0u) << name << " mode " << m << ": " << a.where;
+    }
+  }
+  EXPECT_THROW(renderer.set_fixed_point(16, 2097152.0f), std::invalid_argument);  // 2^37 fixed units: overflow
 }
 
 }  // namespace
