@@ -8,6 +8,7 @@
 #include "test_support.h"
 #include "variant_coverage.h"
 #include "variant_renderer.h"
+#include "watertight.h"
 
 namespace ro {
 namespace {
@@ -156,6 +157,30 @@ TEST(NumericVariants, CommandLineNamesAndErrors) {
   r = test::run_raster("study --numeric float33 --out " + (dir / "s").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("float33"), std::string::npos) << r.output;
+}
+
+TEST(NumericVariants, FixedPointIsWatertightOnClosedMeshesAndFans) {
+  // Every int64 fixed-point variant, at any subpixel precision, leaves no hole and no double hit
+  // along any edge shared by two front-facing neighbours: the closed torus knot and cube at two
+  // angles, the shared spot and ogre, and a 2000-triangle fan with non-dyadic vertices.
+  std::vector<Scene> scenes = {test::one_object_scene(test::asset("meshes/torus_knot.obj"), "", 800, 450),
+                               test::one_object_scene(test::asset("meshes/cube.obj"), "", 800, 450),
+                               test::one_object_scene(test::shared_asset("meshes/spot.obj"), "", 800, 450),
+                               test::one_object_scene(test::shared_asset("meshes/ogre.obj"), "", 800, 450),
+                               test::one_object_scene("procedural:fan:2000", "", 800, 450)};
+  for (const Scene& scene : scenes) {
+    const LoadedScene loaded = load_scene(scene);
+    for (const char* name : {"fixed4", "fixed8", "fixed12", "fixed16"})
+      for (float angle : {17.0f, 71.0f}) {
+        const WatertightCounts c = count_cracks(loaded, angle, *parse_numeric(name));
+        EXPECT_GT(c.shared_edges, 0u) << scene.objects[0].mesh;
+        EXPECT_EQ(c.holes, 0u) << scene.objects[0].mesh << " " << name << " " << angle;
+        EXPECT_EQ(c.double_hits, 0u) << scene.objects[0].mesh << " " << name << " " << angle;
+      }
+  }
+  // The count can fail: the seed's float32 stepping cracks the same fan.
+  const WatertightCounts f = count_cracks(load_scene(scenes.back()), 17.0f, *parse_numeric("float32-incremental"));
+  EXPECT_GT(f.holes + f.double_hits, 0u);
 }
 
 }  // namespace
