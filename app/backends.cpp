@@ -28,6 +28,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
       options.device = device_;
       gpu_ = std::make_unique<GpuRenderer>(options);
     }
+    variant->check_size(scene.scene.width, scene.scene.height);
     gpu_->set_fixed_point(variant->subpixel_bits, variant->guard_band_pixels());
     gpu_->render(scene, mode, angle_deg, out);
     if (!variant->is_contract()) out.stats.backend = "gpu:" + variant->name;

@@ -22,10 +22,13 @@ struct NumericVariant {
   std::string name;
   NumericKind kind = NumericKind::fixed;
   int subpixel_bits = 8;  // fixed kinds
-  // Guard band in pixels for the fixed kinds: snapped |X|, |Y| <= 2^30 fixed units and sample
-  // positions below 2^(14+N) <= 2^30, so differences stay below 2^31, products below 2^62 and
-  // edge functions below 2^63. fixed8 keeps the contract's 2^21.
+  // Guard band in pixels for the fixed kinds: snapped |X|, |Y| <= 2^29 fixed units, as the
+  // contract's, so with sample positions below 2^(14+N) <= 2^30 differences stay below 2^31,
+  // products below 2^62, edge functions below 2^63, and a clipped polygon's twice-area (at most
+  // the band square's, 2 (2^30)^2) at 2^61: 2^21 pixels up to N = 8, then 2^17 and 2^13.
   float guard_band_pixels() const;
+  // Throws InputError when a width x height frame reaches beyond the guard band (fixed16: 8192).
+  void check_size(int width, int height) const;
   bool is_contract() const { return kind == NumericKind::fixed && subpixel_bits == 8; }
 };
 

@@ -446,9 +446,10 @@ std::uint64_t GpuRenderer::max_clip_parts() const {
 }
 
 void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels) {
-  // Snapped |X| <= 2^30 and samples below 2^(14 + bits) keep every edge product below 2^62.
+  // Snapped |X| <= 2^29 and samples below 2^(14 + bits) keep every edge product below 2^62 and
+  // a clipped polygon's twice-area below 2^61 (numerics.md, the range proof).
   if (subpixel_bits < 1 || subpixel_bits > 16 || !(guard_band_pixels > 0.0f) ||
-      double(guard_band_pixels) * std::ldexp(1.0, subpixel_bits) > std::ldexp(1.0, 30))
+      double(guard_band_pixels) * std::ldexp(1.0, subpixel_bits) > std::ldexp(1.0, 29))
     throw std::invalid_argument("fixed point of " + std::to_string(subpixel_bits) + " bits with a guard band of " +
                                 std::to_string(guard_band_pixels) + " pixels can overflow int64");
   subpixel_bits_ = subpixel_bits;

@@ -41,7 +41,7 @@ class GpuRenderer {
 
   // The fixed-point variant of later frames (docs/study.md): N subpixel bits with its guard band
   // in pixels. The contract, and the default, is 8 bits and GUARD_BAND_PIXELS. Throws
-  // std::invalid_argument when band * 2^bits exceeds 2^30 or bits is outside 1..16.
+  // std::invalid_argument when band * 2^bits exceeds 2^29 or bits is outside 1..16.
   void set_fixed_point(int subpixel_bits, float guard_band_pixels);
 
   std::string device_name() const;

@@ -200,7 +200,7 @@ TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
 // The study's int64 fixed-point variants on the device (the subpixel bits a specialization
 // constant, the guard band a push constant): bit for bit the cpu's generic fixed path, ids,
 // depth, colour and counts, in every mode, on hand-made triangles and on the huge ones that are
-// clipped at each variant's own band (2^21, 2^18 and 2^14 pixels).
+// clipped at each variant's own band (2^21, 2^17 and 2^13 pixels).
 TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
   GpuOptions options;
   options.validation = true;
@@ -208,7 +208,7 @@ TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
   std::vector<Tri> tris = huge_triangles();
   tris.push_back({{2.3f, 2.7f, 0.2f}, {61.1f, 9.9f, -0.4f}, {30.6f, 60.2f, 0.9f}});
   tris.push_back({{0.5f, 0.5f, 0}, {40.5f, 0.5f, 0}, {40.5f, 40.5f, 0}});
-  tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's band
+  tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's 2^13 band
   const LoadedScene s = hand_scene(tris);
   for (const char* name : {"fixed4", "fixed12", "fixed16"}) {
     const NumericVariant v = *parse_numeric(name);
