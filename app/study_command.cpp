@@ -129,8 +129,8 @@ class Study {
       for (size_t b = 0; b < backend_names_.size(); ++b) {
         StudyRun& r = v.runs[b];
         r.backend = backend_names_[b];
-        if (r.backend == "gpu" && variants_[i].kind != NumericKind::fixed) {
-          r.skipped = "the gpu backend runs only the int64 fixed-point variants so far";
+        if (r.backend == "gpu" && variants_[i].kind != NumericKind::fixed && variants_[i].kind != NumericKind::fixed_i32) {
+          r.skipped = "the gpu backend runs only the fixed-point variants so far";
           continue;
         }
         jobs.push_back({variants_[i], r.backend, &r, {}, {}});

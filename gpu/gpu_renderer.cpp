@@ -159,10 +159,12 @@ class Pipelines {
   // CLIPPING), created on first use. llvmpipe runs a branch under a mask even when no lane takes
   // it, so frames without clipped triangles use pipelines that have no clipping code at all.
   // Also specialised: the subpixel bits (constant 2; 8 is the contract, others are the study's
-  // fixed-point variants).
-  VkPipeline stage(Stage s, bool clipping, int bits) { return specialised(s, 0, clipping, bits); }
+  // fixed-point variants) and 32-bit wrapping edge functions (constant 3, the fixed4-i32 variant).
+  VkPipeline stage(Stage s, bool clipping, int bits, bool edge32) { return specialised(s, 0, clipping, bits, edge32); }
   // The resolve pipeline of a mode (specialization constant 0, MODE), likewise.
-  VkPipeline resolve(Mode mode, bool clipping, int bits) { return specialised(RESOLVE, std::uint32_t(mode), clipping, bits); }
+  VkPipeline resolve(Mode mode, bool clipping, int bits, bool edge32) {
+    return specialised(RESOLVE, std::uint32_t(mode), clipping, bits, edge32);
+  }
 
   void write_descriptors(const Buffers& buffers) {
     std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
@@ -216,8 +218,8 @@ class Pipelines {
     if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
-  void dispatch(Stage s, bool clipping, int bits, const GpuParams& params, std::uint64_t n) {
-    dispatch(stage(s, clipping, bits), params, n);
+  void dispatch(Stage s, bool clipping, int bits, bool edge32, const GpuParams& params, std::uint64_t n) {
+    dispatch(stage(s, clipping, bits, edge32), params, n);
   }
   void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
@@ -255,12 +257,12 @@ class Pipelines {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
-  VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits) {
-    VkPipeline& p = pipelines[{int(s), mode, clipping, bits}];
+  VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits, bool edge32) {
+    VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32}];
     if (p) return p;
-    const std::uint32_t values[3] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits)};
-    const VkSpecializationMapEntry entries[3] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}};
-    const VkSpecializationInfo spec{3, entries, sizeof values, values};
+    const std::uint32_t values[4] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits), edge32 ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
+    const VkSpecializationInfo spec{4, entries, sizeof values, values};
     return p = create_pipeline(modules[s], &spec);
   }
   VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
@@ -295,8 +297,8 @@ class Pipelines {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
-  // (stage, mode (resolve only), clipping, subpixel bits) -> pipeline, created on first use
-  std::map<std::tuple<int, std::uint32_t, bool, int>, VkPipeline> pipelines;
+  // (stage, mode (resolve only), clipping, subpixel bits, 32-bit edges) -> pipeline, made on first use
+  std::map<std::tuple<int, std::uint32_t, bool, int, bool>, VkPipeline> pipelines;
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -445,7 +447,7 @@ std::uint64_t GpuRenderer::max_clip_parts() const {
   return context_->properties().limits.maxStorageBufferRange / sizeof(GpuClipPart);
 }
 
-void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels) {
+void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels, bool edge32) {
   // Snapped |X| <= 2^29 and samples below 2^(14 + bits) keep every edge product below 2^62 and
   // a clipped polygon's twice-area below 2^61 (numerics.md, the range proof).
   if (subpixel_bits < 1 || subpixel_bits > 16 || !(guard_band_pixels > 0.0f) ||
@@ -454,6 +456,7 @@ void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels) {
                                 std::to_string(guard_band_pixels) + " pixels can overflow int64");
   subpixel_bits_ = subpixel_bits;
   guard_band_ = guard_band_pixels;
+  edge32_ = edge32;
 }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
@@ -541,13 +544,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     }
     p.barrier();
     p.timestamp(0);
-    p.dispatch(VERTEX, clipping, subpixel_bits_, params, params.vertex_count);
+    p.dispatch(VERTEX, clipping, subpixel_bits_, edge32_, params, params.vertex_count);
     p.barrier();
     p.timestamp(1);
-    p.dispatch(SETUP, clipping, subpixel_bits_, params, params.triangle_count);
+    p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, params, params.triangle_count);
+    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -584,11 +587,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   p.begin();
   p.timestamp(4);
-  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, params, 3ull * params.triangle_count);
-  else p.dispatch(RASTER, clipping, subpixel_bits_, params, params.work_count);
+  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, params, 3ull * params.triangle_count);
+  else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_), params);
+  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_, edge32_), params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

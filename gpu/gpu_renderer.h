@@ -42,7 +42,8 @@ class GpuRenderer {
   // The fixed-point variant of later frames (docs/study.md): N subpixel bits with its guard band
   // in pixels. The contract, and the default, is 8 bits and GUARD_BAND_PIXELS. Throws
   // std::invalid_argument when band * 2^bits exceeds 2^29 or bits is outside 1..16.
-  void set_fixed_point(int subpixel_bits, float guard_band_pixels);
+  // edge32: 32-bit edge functions that wrap (the fixed4-i32 variant), exact int64 otherwise.
+  void set_fixed_point(int subpixel_bits, float guard_band_pixels, bool edge32 = false);
 
   std::string device_name() const;
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
@@ -66,6 +67,7 @@ class GpuRenderer {
   bool clipping_ = false;
   int subpixel_bits_ = SUBPIXEL_BITS;
   float guard_band_ = GUARD_BAND_PIXELS;
+  bool edge32_ = false;
   unsigned regrows_ = 0;
 };
 

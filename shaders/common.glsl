@@ -15,6 +15,24 @@ layout(push_constant, std430) uniform Params { GpuParams params; };
 // the clipping code under a mask for every triangle and pixel even when none needs it.
 layout(constant_id = 1) const bool CLIPPING = true;
 
+// The study's fixed4-i32 variant (specialization constant 3; cpu/variant_renderer.cpp Fixed32):
+// edge functions, areas and steps in 32 bits that wrap, read as two's complement. Off in the
+// contract, where every value is the exact int64 one.
+layout(constant_id = 3) const bool EDGE32 = false;
+// The low 32 bits of v as a signed value, written out: the compiler folded int64_t(int(u)) of a
+// uint u into a zero extension (lavapipe), which loses every negative value.
+int64_t low32_signed(int64_t v) {
+  const int64_t low = v & int64_t(0xffffffffu);
+  return low >= (int64_t(1) << 31) ? low - (int64_t(1) << 32) : low;
+}
+int64_t wrap_edge(int64_t v) { return EDGE32 ? low32_signed(v) : v; }
+int64_t edge_value(i64vec2 a, i64vec2 b, i64vec2 p) {
+  if (!EDGE32) return edge_function(a, b, p);
+  // (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x) modulo 2^32: the low bits of the int64
+  // products and difference are those of the 32-bit wrapping ones.
+  return low32_signed(low32_signed(b.x - a.x) * low32_signed(p.y - a.y) - low32_signed(b.y - a.y) * low32_signed(p.x - a.x));
+}
+
 layout(std430, set = 0, binding = 0) readonly buffer Objects { GpuObject objects[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };

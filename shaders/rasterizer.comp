@@ -53,9 +53,9 @@ void main() {
   int64_t row[3], step_x[3], step_y[3];
   for (int k = 0; k < 3; ++k) {
     const i64vec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
-    row[k] = edge_function(a, b, first);
-    step_x[k] = edge_step_x(a, b);
-    step_y[k] = edge_step_y(a, b);
+    row[k] = edge_value(a, b, first);
+    step_x[k] = wrap_edge(edge_step_x(a, b));
+    step_y[k] = wrap_edge(edge_step_y(a, b));
   }
   for (int y = y0; y <= y1; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];
@@ -72,12 +72,12 @@ void main() {
           atomicMin(depth_keys[p], key);
         }
       }
-      e0 += step_x[0];
-      e1 += step_x[1];
-      e2 += step_x[2];
+      e0 = wrap_edge(e0 + step_x[0]);
+      e1 = wrap_edge(e1 + step_x[1]);
+      e2 = wrap_edge(e2 + step_x[2]);
     }
-    row[0] += step_y[0];
-    row[1] += step_y[1];
-    row[2] += step_y[2];
+    row[0] = wrap_edge(row[0] + step_y[0]);
+    row[1] = wrap_edge(row[1] + step_y[1]);
+    row[2] = wrap_edge(row[2] + step_y[2]);
   }
 }

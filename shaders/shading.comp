@@ -42,14 +42,14 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   i64vec2 v[3];
   if (!CLIPPING || (triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
     for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-    return barycentric(edge_function(v[1], v[2], c), edge_function(v[2], v[0], c), edge_function(v[0], v[1], c),
+    return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c),
                        triangles[t].area2);
   }
   const uint first = triangles[t].clip_first, parts = triangles[t].flags >> TRIANGLE_PARTS_SHIFT;
   uint p = first;
   while (p + 1u < first + parts && clip_parts[p].fan_index != fan_index) ++p;
   for (int k = 0; k < 3; ++k) v[k] = i64vec2(clip_parts[p].x[k], clip_parts[p].y[k]);
-  const vec3 w = barycentric(edge_function(v[1], v[2], c), edge_function(v[2], v[0], c), edge_function(v[0], v[1], c),
+  const vec3 w = barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c),
                              clip_parts[p].area2);
   return source_barycentric(part_weights(p, 0), part_weights(p, 1), part_weights(p, 2), w);
 }

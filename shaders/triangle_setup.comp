@@ -11,7 +11,12 @@ void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
 
 // Writes triangle t's parts; false when it is culled (counted).
 bool setup_clipped(uint t, vec3 w[3]) {
-  const ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
+  ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
+  if (EDGE32) {  // the polygon's area in wrapping 32-bit arithmetic, as the cpu's Fixed32
+    c.area2 = int64_t(0);
+    for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]);
+    c.area2 = wrap_edge(c.area2);
+  }
   if (c.n == 0) {  // outside: wholly beyond the guard band
     count(COUNTER_OUTSIDE);
     return false;
@@ -25,7 +30,7 @@ bool setup_clipped(uint t, vec3 w[3]) {
     return false;
   }
   uint parts = 0u;
-  for (int k = 0; k + 2 < c.n; ++k) parts += edge_function(c.p[0], c.p[k + 1], c.p[k + 2]) > 0 ? 1u : 0u;
+  for (int k = 0; k + 2 < c.n; ++k) parts += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]) > 0 ? 1u : 0u;
   const uint64_t first = atomicAdd(counters[COUNTER_CLIP_PARTS], uint64_t(parts));
   triangles[t].clip_first = uint(min(first, uint64_t(0xffffffffu)));
   triangles[t].flags = TRIANGLE_KEPT | TRIANGLE_CLIPPED | (parts << TRIANGLE_PARTS_SHIFT);
@@ -34,7 +39,7 @@ bool setup_clipped(uint t, vec3 w[3]) {
   for (int k = 0; k + 2 < c.n; ++k) {
     i64vec2 v[3];
     for (int corner = 0; corner < 3; ++corner) v[corner] = c.p[fan_vertex(k, corner)];
-    const int64_t area2 = edge_function(v[0], v[1], v[2]);
+    const int64_t area2 = edge_value(v[0], v[1], v[2]);
     // A fan triangle that snapping made empty or inverted is a sliver of under a subpixel: skipped.
     if (area2 <= 0) continue;
     for (int i = 0; i < 3; ++i) {
@@ -62,7 +67,7 @@ bool setup_clipped(uint t, vec3 w[3]) {
 bool setup_unclipped(uint t, vec3 w[3]) {
   i64vec2 v[3];
   for (int i = 0; i < 3; ++i) v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
-  const int64_t area2 = edge_function(v[0], v[1], v[2]);
+  const int64_t area2 = edge_value(v[0], v[1], v[2]);
   if (area2 == 0) {  // degenerate: zero area after snapping
     count(COUNTER_DEGENERATE);
     return false;

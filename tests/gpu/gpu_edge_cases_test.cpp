@@ -197,10 +197,11 @@ TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
   }
 }
 
-// The study's int64 fixed-point variants on the device (the subpixel bits a specialization
-// constant, the guard band a push constant): bit for bit the cpu's generic fixed path, ids,
-// depth, colour and counts, in every mode, on hand-made triangles and on the huge ones that are
-// clipped at each variant's own band (2^21, 2^17 and 2^13 pixels).
+// The study's fixed-point variants on the device (the subpixel bits and 32-bit wrapping edges
+// specialization constants, the guard band a push constant): bit for bit the cpu's generic fixed
+// path, ids, depth, colour and counts, in every mode, on hand-made triangles and on the huge ones
+// that are clipped at each variant's own band (2^21, 2^17 and 2^13 pixels), where fixed4-i32's
+// 32-bit products wrap.
 TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
   GpuOptions options;
   options.validation = true;
@@ -210,9 +211,9 @@ TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
   tris.push_back({{0.5f, 0.5f, 0}, {40.5f, 0.5f, 0}, {40.5f, 40.5f, 0}});
   tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's 2^13 band
   const LoadedScene s = hand_scene(tris);
-  for (const char* name : {"fixed4", "fixed12", "fixed16"}) {
+  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32"}) {
     const NumericVariant v = *parse_numeric(name);
-    renderer.set_fixed_point(v.subpixel_bits, v.guard_band_pixels());
+    renderer.set_fixed_point(v.subpixel_bits, v.guard_band_pixels(), v.kind == NumericKind::fixed_i32);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const RenderResult gpu = renderer.render(s, Mode(m), 0.0f);
       const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
