@@ -142,31 +142,8 @@ TEST(GuardBand, FanOfHugeTrianglesCoversTheScreenOnce) {
     for (int x = 0; x < W; ++x) ASSERT_EQ(n[size_t(y) * W + x], 1) << x << "," << y;
 }
 
-// A hand-made object in window units (camera left=0, right=W, bottom=0, top=H; model z 0 is
-// window depth 0.5, z = +-2 the near/far planes), drawn by the whole renderer.
 LoadedScene window_scene(const std::vector<std::array<vec3, 3>>& tris, int width, int height) {
-  LoadedScene s;
-  s.scene.width = width, s.scene.height = height;
-  s.scene.camera.left = 0.0f, s.scene.camera.right = float(width);
-  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(height);
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "huge";
-  for (const auto& t : tris) {
-    const std::uint32_t base = std::uint32_t(mesh->positions.size());
-    for (const vec3& p : t) {
-      mesh->positions.push_back(p);
-      mesh->normals.push_back(vec3(0, 0, 1));
-      mesh->uvs.push_back(glm::vec2(0.0f));
-    }
-    mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
-  }
-  mesh->file_positions = mesh->positions.size();
-  LoadedObject o;
-  o.desc.scale = vec3(1.0f);
-  o.mesh = mesh;
-  s.objects.push_back(o);
-  s.scene.objects.push_back(o.desc);
-  return s;
+  return test::window_units_scene(tris, width, height);
 }
 
 TEST(GuardBand, ClippedDepthFollowsTheSourcePlane) {

@@ -62,23 +62,7 @@ bool inside(Exact a, Exact b, Exact p) {
 }
 
 // One triangle in a 64x64 frame whose camera maps model units to pixels exactly.
-LoadedScene one_triangle(vec3 a, vec3 b, vec3 c) {
-  LoadedScene s;
-  s.scene.width = SIDE, s.scene.height = SIDE;
-  s.scene.camera.left = 0.0f, s.scene.camera.right = float(SIDE);
-  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(SIDE);
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "t";
-  for (vec3 p : {a, b, c}) mesh->positions.push_back(p), mesh->normals.push_back(vec3(0, 0, 1)), mesh->uvs.push_back({0, 0});
-  mesh->triangles.push_back({0, 1, 2});
-  mesh->file_positions = 3;
-  LoadedObject o;
-  o.desc.scale = vec3(1.0f);
-  o.mesh = mesh;
-  s.objects.push_back(o);
-  s.scene.objects.push_back(o.desc);
-  return s;
-}
+LoadedScene one_triangle(vec3 a, vec3 b, vec3 c) { return test::window_units_scene({{a, b, c}}, SIDE, SIDE); }
 
 TEST(NumericVariants, ExactEqualsAnIndependentExactRasterizer) {
   // Random triangles, and adversarial ones: vertices on pixel centres, edges through them (half

@@ -1,6 +1,8 @@
 // Helpers shared by the tests: building small scenes, running the `raster` binary.
 #pragma once
 #include <array>
+#include <memory>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +22,34 @@ inline Scene one_object_scene(const std::string& mesh, const std::string& textur
   o.mesh = mesh;
   o.texture = texture;
   s.objects.push_back(o);
+  return s;
+}
+
+// One object of the given triangles in window units: the camera maps model (x, y) to pixels
+// exactly (left=0, right=width, bottom=0, top=height) and model z 0 to window depth 0.5, z = +-2
+// to the near and far planes; normals +z, texture coordinates 0, scale 1.
+inline LoadedScene window_units_scene(const std::vector<std::array<glm::vec3, 3>>& tris, int width, int height) {
+  LoadedScene s;
+  s.scene.width = width, s.scene.height = height;
+  s.scene.camera.left = 0.0f, s.scene.camera.right = float(width);
+  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(height);
+  auto mesh = std::make_shared<Mesh>();
+  mesh->name = "window-units";
+  for (const auto& t : tris) {
+    const std::uint32_t base = std::uint32_t(mesh->positions.size());
+    for (const glm::vec3& p : t) {
+      mesh->positions.push_back(p);
+      mesh->normals.push_back(glm::vec3(0, 0, 1));
+      mesh->uvs.push_back(glm::vec2(0.0f));
+    }
+    mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
+  }
+  mesh->file_positions = mesh->positions.size();
+  LoadedObject o;
+  o.desc.scale = glm::vec3(1.0f);
+  o.mesh = mesh;
+  s.objects.push_back(o);
+  s.scene.objects.push_back(o.desc);
   return s;
 }
 
