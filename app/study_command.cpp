@@ -180,7 +180,11 @@ class Study {
   }
 
   void render(Job& j) {
-    backends_.render(j.backend + ":" + j.variant.name, *current_scene_, current_mode_, current_angle_, j.result);
+    try {
+      backends_.render(j.backend + ":" + j.variant.name, *current_scene_, current_mode_, current_angle_, j.result);
+    } catch (const DeviceError& e) {
+      throw DeviceError(std::string(e.what()) + " (raster study --backends cpu runs without a device)");
+    }
   }
 
   // The worst case (most wrong pixels) of each variant and backend in a scene gets its heatmap.
@@ -256,7 +260,7 @@ void add_study_command(CLI::App& app, int& exit_status) {
   CLI::App* c = app.add_subcommand("study", "Error against run time for each numeric variant, against the exact one");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/study.json");
   c->add_option("--numeric", o->numeric, "comma-separated variants (default: all: " + numeric_names() + ")");
-  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs fixed4/8/12/16 only so far)")->capture_default_str();
+  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs the fixed-point variants only so far)")->capture_default_str();
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
