@@ -5,6 +5,7 @@
 
 #include "exact_orient.h"
 #include "raster_shared.h"
+#include "variant_renderer.h"
 
 namespace ro {
 namespace {
@@ -70,10 +71,8 @@ bool float_covers(const glm::vec3 w[3], bool incremental, int width, int height,
   };
   if (!(edge(2, x[2], y[2]) > T(0))) return false;
   // The renderer's box (variant_renderer.cpp draw_float), and its stepping order from its corner.
-  const int x0 = int(std::max(0.0, std::floor(double(std::min({x[0], x[1], x[2]})) - 0.5)));
-  const int x1 = int(std::min(double(width - 1), std::floor(double(std::max({x[0], x[1], x[2]})) - 0.5 + 1.0)));
-  const int y0 = int(std::max(0.0, std::floor(double(std::min({y[0], y[1], y[2]})) - 0.5)));
-  const int y1 = int(std::min(double(height - 1), std::floor(double(std::max({y[0], y[1], y[2]})) - 0.5 + 1.0)));
+  int x0, x1, y0, y1;
+  float_variant_box(x, y, width, height, x0, x1, y0, y1);
   if (px < x0 || px > x1 || py < y0 || py > y1) return false;
   for (int k = 0; k < 3; ++k) {
     const int a = (k + 1) % 3, b = (k + 2) % 3;

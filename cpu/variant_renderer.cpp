@@ -190,6 +190,25 @@ void draw_fixed(const Frame& f, const Triangle& t, int bits, float band) {
 
 // ---- floating point: edge functions on the unsnapped window coordinates ---------------------
 
+}  // namespace
+
+// Pixel centres (i + 0.5) inside [min, max] of the coordinates: for float32 the shared
+// float_box_first/last (the gpu's), for float64 the same in double.
+template <class T>
+void float_variant_box(const T x[3], const T y[3], int width, int height, int& x0, int& x1, int& y0, int& y1) {
+  if constexpr (sizeof(T) == 4) {
+    x0 = float_box_first(std::min({x[0], x[1], x[2]})), x1 = float_box_last(std::max({x[0], x[1], x[2]}), width);
+    y0 = float_box_first(std::min({y[0], y[1], y[2]})), y1 = float_box_last(std::max({y[0], y[1], y[2]}), height);
+  } else {
+    x0 = first_pixel(std::min({x[0], x[1], x[2]}) - 0.5), x1 = last_pixel(std::max({x[0], x[1], x[2]}) + 0.5, width);
+    y0 = first_pixel(std::min({y[0], y[1], y[2]}) - 0.5), y1 = last_pixel(std::max({y[0], y[1], y[2]}) + 0.5, height);
+  }
+}
+template void float_variant_box<float>(const float*, const float*, int, int, int&, int&, int&, int&);
+template void float_variant_box<double>(const double*, const double*, int, int, int&, int&, int&, int&);
+
+namespace {
+
 // Top-left rule on unsnapped coordinates, as raster_shared.h's is_top_left.
 template <class T>
 bool top_left(T ax, T ay, T bx, T by) { return by < ay || (by == ay && bx < ax); }
@@ -215,11 +234,8 @@ void draw_float(const Frame& f, const Triangle& t) {
     }
     return;
   }
-  // Pixel centres (i + 0.5) inside [min, max] of the coordinates.
-  const int x0 = first_pixel(double(std::min({x[0], x[1], x[2]})) - 0.5);
-  const int x1 = last_pixel(double(std::max({x[0], x[1], x[2]})) - 0.5 + 1.0, f.fb.width);
-  const int y0 = first_pixel(double(std::min({y[0], y[1], y[2]})) - 0.5);
-  const int y1 = last_pixel(double(std::max({y[0], y[1], y[2]})) - 0.5 + 1.0, f.fb.height);
+  int x0, x1, y0, y1;
+  float_variant_box(x, y, f.fb.width, f.fb.height, x0, x1, y0, y1);
   if (x0 > x1 || y0 > y1) return;
   bool tl[3];
   T step_x[3], step_y[3], row[3];

@@ -159,11 +159,14 @@ class Pipelines {
   // CLIPPING), created on first use. llvmpipe runs a branch under a mask even when no lane takes
   // it, so frames without clipped triangles use pipelines that have no clipping code at all.
   // Also specialised: the subpixel bits (constant 2; 8 is the contract, others are the study's
-  // fixed-point variants) and 32-bit wrapping edge functions (constant 3, the fixed4-i32 variant).
-  VkPipeline stage(Stage s, bool clipping, int bits, bool edge32) { return specialised(s, 0, clipping, bits, edge32); }
+  // fixed-point variants), 32-bit wrapping edge functions (constant 3, the fixed4-i32 variant) and
+  // float32 edge functions (constant 4, the float32 variants).
+  VkPipeline stage(Stage s, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
+    return specialised(s, 0, clipping, bits, edge32, float_edges);
+  }
   // The resolve pipeline of a mode (specialization constant 0, MODE), likewise.
-  VkPipeline resolve(Mode mode, bool clipping, int bits, bool edge32) {
-    return specialised(RESOLVE, std::uint32_t(mode), clipping, bits, edge32);
+  VkPipeline resolve(Mode mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
+    return specialised(RESOLVE, std::uint32_t(mode), clipping, bits, edge32, float_edges);
   }
 
   void write_descriptors(const Buffers& buffers) {
@@ -218,8 +221,9 @@ class Pipelines {
     if (queries) vkCmdResetQueryPool(cmd, queries, 0, TIMESTAMPS);
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
-  void dispatch(Stage s, bool clipping, int bits, bool edge32, const GpuParams& params, std::uint64_t n) {
-    dispatch(stage(s, clipping, bits, edge32), params, n);
+  void dispatch(Stage s, bool clipping, int bits, bool edge32, std::uint32_t float_edges, const GpuParams& params,
+                std::uint64_t n) {
+    dispatch(stage(s, clipping, bits, edge32, float_edges), params, n);
   }
   void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
@@ -257,12 +261,13 @@ class Pipelines {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
-  VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits, bool edge32) {
-    VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32}];
+  VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
+    VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges}];
     if (p) return p;
-    const std::uint32_t values[4] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits), edge32 ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
-    const VkSpecializationInfo spec{4, entries, sizeof values, values};
+    const std::uint32_t values[5] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits), edge32 ? VK_TRUE : VK_FALSE,
+                                     float_edges};
+    const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
+    const VkSpecializationInfo spec{5, entries, sizeof values, values};
     return p = create_pipeline(modules[s], &spec);
   }
   VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
@@ -297,8 +302,9 @@ class Pipelines {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
-  // (stage, mode (resolve only), clipping, subpixel bits, 32-bit edges) -> pipeline, made on first use
-  std::map<std::tuple<int, std::uint32_t, bool, int, bool>, VkPipeline> pipelines;
+  // (stage, mode (resolve only), clipping, subpixel bits, 32-bit edges, float edges) -> pipeline,
+  // made on first use
+  std::map<std::tuple<int, std::uint32_t, bool, int, bool, std::uint32_t>, VkPipeline> pipelines;
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -447,7 +453,7 @@ std::uint64_t GpuRenderer::max_clip_parts() const {
   return context_->properties().limits.maxStorageBufferRange / sizeof(GpuClipPart);
 }
 
-void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels, bool edge32) {
+void GpuRenderer::set_numeric(int subpixel_bits, float guard_band_pixels, bool edge32, std::uint32_t float_edges) {
   // Snapped |X| <= 2^29 and samples below 2^(14 + bits) keep every edge product below 2^62 and
   // a clipped polygon's twice-area below 2^61 (numerics.md, the range proof).
   if (subpixel_bits < 1 || subpixel_bits > 16 || !(guard_band_pixels > 0.0f) ||
@@ -457,6 +463,7 @@ void GpuRenderer::set_fixed_point(int subpixel_bits, float guard_band_pixels, bo
   subpixel_bits_ = subpixel_bits;
   guard_band_ = guard_band_pixels;
   edge32_ = edge32;
+  float_edges_ = float_edges > 2 ? 0 : float_edges;
 }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
@@ -544,13 +551,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     }
     p.barrier();
     p.timestamp(0);
-    p.dispatch(VERTEX, clipping, subpixel_bits_, edge32_, params, params.vertex_count);
+    p.dispatch(VERTEX, clipping, subpixel_bits_, edge32_, float_edges_, params, params.vertex_count);
     p.barrier();
     p.timestamp(1);
-    p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, params, params.triangle_count);
+    p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, params, params.triangle_count);
+    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -587,11 +594,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   p.begin();
   p.timestamp(4);
-  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, params, 3ull * params.triangle_count);
-  else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, params, params.work_count);
+  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
+  else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_, edge32_), params);
+  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_), params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

@@ -39,11 +39,12 @@ class GpuRenderer {
   // The same into `out`, reusing its buffers when the size is unchanged (for animation).
   void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
 
-  // The fixed-point variant of later frames (docs/study.md): N subpixel bits with its guard band
-  // in pixels. The contract, and the default, is 8 bits and GUARD_BAND_PIXELS. Throws
+  // The numeric variant of later frames (docs/study.md): N subpixel bits with its guard band in
+  // pixels; edge32: 32-bit edge functions that wrap (fixed4-i32), exact int64 otherwise;
+  // float_edges: 1 float32 edge functions evaluated directly, 2 stepped (float32-incremental),
+  // 0 fixed point. The contract, and the default, is 8 bits, GUARD_BAND_PIXELS, int64. Throws
   // std::invalid_argument when band * 2^bits exceeds 2^29 or bits is outside 1..16.
-  // edge32: 32-bit edge functions that wrap (the fixed4-i32 variant), exact int64 otherwise.
-  void set_fixed_point(int subpixel_bits, float guard_band_pixels, bool edge32 = false);
+  void set_numeric(int subpixel_bits, float guard_band_pixels, bool edge32 = false, std::uint32_t float_edges = 0);
 
   std::string device_name() const;
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
@@ -68,6 +69,7 @@ class GpuRenderer {
   int subpixel_bits_ = SUBPIXEL_BITS;
   float guard_band_ = GUARD_BAND_PIXELS;
   bool edge32_ = false;
+  std::uint32_t float_edges_ = 0;
   unsigned regrows_ = 0;
 };
 

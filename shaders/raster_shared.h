@@ -167,6 +167,12 @@ RO_FN int box_last(int64_t a, int64_t b, int64_t c, int size) {
   return int(min(max(max(a, b), c) >> SUBPIXEL_BITS, int64_t(size) - int64_t(1)));
 }
 
+// The float numeric variants' pixel box (docs/study.md): the centres i + 1/2 within [lo, hi] of
+// the unsnapped coordinates, one pixel to spare, clamped in float before converting (the
+// coordinates may lie far beyond any int).
+RO_FN int float_box_first(float lo) { return int(max(floor(lo - 0.5f), 0.0f)); }
+RO_FN int float_box_last(float hi, int size) { return int(min(floor(hi + 0.5f), float(size - 1))); }
+
 // Top-left rule for counter-clockwise triangles in the y-up window frame, as seen on screen:
 // a left edge runs downwards (b.y < a.y); a top edge is horizontal and runs right-to-left.
 RO_FN bool is_top_left(i64vec2 a, i64vec2 b) {

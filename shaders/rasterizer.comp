@@ -12,6 +12,45 @@
 // not depend on the order the threads run in.
 #include "common.glsl"
 
+// A float variant's work item (FLOAT_EDGES): float32 edge values at the pixel centres, directly
+// or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
+// unsnapped coordinates.
+void raster_float(uint t, int x0, int x1, int y0, int y1) {
+  vec2 v[3];
+  bool tl[3];
+  for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);
+  for (int k = 0; k < 3; ++k) tl[k] = float_top_left(v[(k + 1) % 3], v[(k + 2) % 3]);
+  const float area2 = record_float(triangles[t].area2);
+  const int bx0 = triangles[t].min_x, by0 = triangles[t].min_y;
+  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  for (int y = y0; y <= y1; ++y) {
+    float e[3];
+    for (int k = 0; k < 3; ++k) e[k] = float_edge_at(v, k, bx0, by0, x0, y);
+    for (int x = x0; x <= x1; ++x) {
+      if (x > x0) {
+        for (int k = 0; k < 3; ++k) {
+          if (FLOAT_EDGES == 1u) {
+            e[k] = float_edge_at(v, k, bx0, by0, x, y);
+          } else {
+            precise float sx = -(v[(k + 2) % 3].y - v[(k + 1) % 3].y);
+            precise float next = e[k] + sx;
+            e[k] = next;
+          }
+        }
+      }
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) inside = inside && (e[k] > 0.0 || (e[k] == 0.0 && tl[k]));
+      if (!inside) continue;
+      const vec3 w = vec3(e[0] / area2, e[1] / area2, e[2] / area2);
+      const float z = interpolate(z0, z1, z2, w);
+      if (z >= 0.0 && z < 1.0) {
+        const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
+        atomicMin(depth_keys[uint(y) * params.width + uint(x)], (uint64_t(bits) << 32) | uint64_t(t << KEY_PART_BITS));
+      }
+    }
+  }
+}
+
 void main() {
   const uint i = linear_id();
   if (i >= params.work_count) return;
@@ -48,6 +87,10 @@ void main() {
   const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
   const int y0 = max(box[2], ty << TILE_SHIFT);
   const int y1 = min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
+  if (FLOAT_EDGES != 0u) {
+    raster_float(t, x0, x1, y0, y1);
+    return;
+  }
   const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
   const i64vec2 first = i64vec2(pixel_centre(x0), pixel_centre(y0));
   int64_t row[3], step_x[3], step_y[3];

@@ -63,6 +63,31 @@ bool setup_clipped(uint t, vec3 w[3]) {
   return true;
 }
 
+// A float variant's triangle t (FLOAT_EDGES): culled on its float32 area, no snapping, no
+// clipping (floats do not overflow), the box in float (raster_shared.h's float_box_first/last).
+bool setup_float(uint t, vec3 w[3]) {
+  const float area2 = edge_f(w[0].xy, w[1].xy, w[2].xy);
+  if (area2 == 0.0) {  // degenerate
+    count(COUNTER_DEGENERATE);
+    return false;
+  }
+  if (!(area2 > 0.0)) {  // back-facing (or NaN)
+    count(COUNTER_BACK_FACING);
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    triangles[t].x[i] = float_record(w[i].x);
+    triangles[t].y[i] = float_record(w[i].y);
+  }
+  triangles[t].area2 = float_record(area2);
+  triangles[t].min_x = float_box_first(min(min(w[0].x, w[1].x), w[2].x));
+  triangles[t].min_y = float_box_first(min(min(w[0].y, w[1].y), w[2].y));
+  triangles[t].max_x = float_box_last(max(max(w[0].x, w[1].x), w[2].x), int(params.width));
+  triangles[t].max_y = float_box_last(max(max(w[0].y, w[1].y), w[2].y), int(params.height));
+  triangles[t].flags = TRIANGLE_KEPT;
+  return true;
+}
+
 // Triangle t inside the guard band; false when it is culled (counted).
 bool setup_unclipped(uint t, vec3 w[3]) {
   i64vec2 v[3];
@@ -107,10 +132,12 @@ void main() {
     return;
   }
   bool kept;
-  // clip: beyond the guard band the edge products could overflow int64
   const float band = params.guard_band;
-  if (!(abs(w[0].x) <= band && abs(w[0].y) <= band && abs(w[1].x) <= band && abs(w[1].y) <= band &&
-        abs(w[2].x) <= band && abs(w[2].y) <= band)) {
+  if (FLOAT_EDGES != 0u) {
+    kept = setup_float(t, w);
+  } else if (!(abs(w[0].x) <= band && abs(w[0].y) <= band && abs(w[1].x) <= band && abs(w[1].y) <= band &&
+               abs(w[2].x) <= band && abs(w[2].y) <= band)) {
+    // clip: beyond the guard band the edge products could overflow int64
     count(COUNTER_CLIPPED);
     if (!CLIPPING) return;  // the host runs this again with the clipping pipelines
     kept = setup_clipped(t, w);

@@ -17,14 +17,17 @@ void plot(int x, int y, uint t) {
 
 // cpu/wireframe.h's bresenham_on_target: raster_shared.h's LineWalk, from the end with the
 // smaller major coordinate, so a shared edge gives the same pixels from both triangles.
-void draw_line(i64vec2 a, i64vec2 b, uint t) {
-  LineWalk l = line_begin(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS),
-                          int(b.y >> SUBPIXEL_BITS));
+void draw_pixels(int x0, int y0, int x1, int y1, uint t) {
+  LineWalk l = line_begin(x0, y0, x1, y1);
   line_clip_major(l, int(params.width), int(params.height));
   for (int k = 0; k < l.steps; ++k) {
     plot(l.x, l.y, t);
     line_advance(l);
   }
+}
+
+void draw_line(i64vec2 a, i64vec2 b, uint t) {
+  draw_pixels(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS), int(b.y >> SUBPIXEL_BITS), t);
 }
 
 void main() {
@@ -35,6 +38,13 @@ void main() {
   const uint flags = triangles[t].flags;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
+  if (FLOAT_EDGES != 0u) {  // a float variant: the unsnapped ends, clipped to the band, floored
+    ClipVertex a = clip_vertex(vec3_of(vertices[triangles[t].v[s]].window), vec3(0.0));
+    ClipVertex b = clip_vertex(vec3_of(vertices[triangles[t].v[f]].window), vec3(0.0));
+    if (clip_segment_to_band(a, b, GUARD_BAND_PIXELS))
+      draw_pixels(int(floor(a.x)), int(floor(a.y)), int(floor(b.x)), int(floor(b.y)), t);
+    return;
+  }
   if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
     draw_line(i64vec2(triangles[t].x[s], triangles[t].y[s]), i64vec2(triangles[t].x[f], triangles[t].y[f]), t);
     return;

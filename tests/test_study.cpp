@@ -74,8 +74,8 @@ TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
   EXPECT_GT(incremental_holes, 0u);
 }
 
-TEST(Study, GpuFixedPointReportsTheCpusNumbers) {
-  // The gpu backend runs the fixed-point variants bit-identical to the cpu on lavapipe, so
+TEST(Study, GpuReportsTheCpusNumbers) {
+  // The gpu backend runs its variants bit-identical to the cpu on lavapipe, so
   // their rows must carry the same error; the variants it does not run are reported as not run,
   // with the reason.
   const json r = report();
@@ -98,8 +98,8 @@ TEST(Study, GpuFixedPointReportsTheCpusNumbers) {
           ++compared;
         }
       }
-  EXPECT_EQ(compared, 3u * 5u);  // fixed4, 8, 12, 16 and fixed4-i32 in each of the 3 cases
-  EXPECT_EQ(skipped, 3u * 4u);   // the floats and exact
+  EXPECT_EQ(compared, 3u * 7u);  // every variant but float64 and exact, in each of the 3 cases
+  EXPECT_EQ(skipped, 3u * 2u);   // float64 and exact
 }
 
 }  // namespace

@@ -197,12 +197,12 @@ TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
   }
 }
 
-// The study's fixed-point variants on the device (the subpixel bits and 32-bit wrapping edges
-// specialization constants, the guard band a push constant): bit for bit the cpu's generic fixed
-// path, ids, depth, colour and counts, in every mode, on hand-made triangles and on the huge ones
-// that are clipped at each variant's own band (2^21, 2^17 and 2^13 pixels), where fixed4-i32's
-// 32-bit products wrap.
-TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
+// The study's numeric variants on the device (subpixel bits, 32-bit wrapping edges and float32
+// edges are specialization constants, the guard band a push constant): bit for bit the cpu's
+// variant renderer, ids, depth, colour and counts, in every mode, on hand-made triangles and on
+// the huge ones, which the fixed variants clip at their own bands (2^21, 2^17 and 2^13 pixels),
+// where fixed4-i32's 32-bit products wrap, and the float ones step across millions of pixels.
+TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   GpuOptions options;
   options.validation = true;
   GpuRenderer renderer(options);
@@ -211,9 +211,12 @@ TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
   tris.push_back({{0.5f, 0.5f, 0}, {40.5f, 0.5f, 0}, {40.5f, 40.5f, 0}});
   tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's 2^13 band
   const LoadedScene s = hand_scene(tris);
-  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32"}) {
+  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental"}) {
     const NumericVariant v = *parse_numeric(name);
-    renderer.set_fixed_point(v.subpixel_bits, v.guard_band_pixels(), v.kind == NumericKind::fixed_i32);
+    const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
+    renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
+                         v.kind == NumericKind::fixed_i32,
+                         v.kind == NumericKind::float32 ? 1u : v.kind == NumericKind::float32_incremental ? 2u : 0u);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const RenderResult gpu = renderer.render(s, Mode(m), 0.0f);
       const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
@@ -221,7 +224,7 @@ TEST(EdgeCases, FixedPointVariantsMatchTheCpu) {
       EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ + a.texel_differ, 0u) << name << " mode " << m << ": " << a.where;
     }
   }
-  EXPECT_THROW(renderer.set_fixed_point(16, 2097152.0f), std::invalid_argument);  // 2^37 fixed units: overflow
+  EXPECT_THROW(renderer.set_numeric(16, 2097152.0f), std::invalid_argument);  // 2^37 fixed units: overflow
 }
 
 }  // namespace
