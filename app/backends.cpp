@@ -20,9 +20,8 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
   if (!variant) input_error("--numeric", "unknown numeric variant '" + numeric + "' (" + numeric_names() + ")");
   if (backend == "cpu") return render_cpu_numeric(scene, mode, angle_deg, *variant, out);
   if (backend == "gpu") {
-    if (variant->kind == NumericKind::float64 || variant->kind == NumericKind::exact)
-      input_error("--numeric", "the gpu backend runs every variant but float64 and exact so far; " + numeric +
-                                   " is cpu only (docs/study.md)");
+    if (variant->kind == NumericKind::exact)
+      input_error("--numeric", "exact is cpu only: it is the reference the others are measured against (docs/study.md)");
     if (!gpu_) {
       GpuOptions options;
       options.device = device_;
@@ -32,7 +31,10 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
     const bool fixed = variant->kind == NumericKind::fixed || variant->kind == NumericKind::fixed_i32;
     gpu_->set_numeric(fixed ? variant->subpixel_bits : SUBPIXEL_BITS, fixed ? variant->guard_band_pixels() : GUARD_BAND_PIXELS,
                       variant->kind == NumericKind::fixed_i32,
-                      variant->kind == NumericKind::float32 ? 1u : variant->kind == NumericKind::float32_incremental ? 2u : 0u);
+                      variant->kind == NumericKind::float32               ? 1u
+                      : variant->kind == NumericKind::float32_incremental ? 2u
+                      : variant->kind == NumericKind::float64             ? 3u
+                                                                          : 0u);
     gpu_->render(scene, mode, angle_deg, out);
     if (!variant->is_contract()) out.stats.backend = "gpu:" + variant->name;
     return;

@@ -90,7 +90,7 @@ void add_render_command(CLI::App& app, int& exit_status) {
   CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (and depth, id, stats)");
   render->add_option("--backend", o->backend, "cpu or gpu")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
   render->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() +
-                                                 " (docs/study.md; the gpu backend runs all but float64 and exact)")->capture_default_str();
+                                                 " (docs/study.md; the gpu backend runs all but exact)")->capture_default_str();
   render->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices` (default: RASTER_DEVICE, else the first suitable)");
   render->add_option("--mode", o->mode, "wireframe, depth, faceted, smooth, texture, texture-faceted, "
                                          "texture-smooth, multi-object, or all")->capture_default_str();

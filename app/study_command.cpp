@@ -129,9 +129,8 @@ class Study {
       for (size_t b = 0; b < backend_names_.size(); ++b) {
         StudyRun& r = v.runs[b];
         r.backend = backend_names_[b];
-        if (r.backend == "gpu" && (variants_[i].kind == NumericKind::float64 || variants_[i].kind == NumericKind::exact)) {
-          r.skipped = variants_[i].kind == NumericKind::exact ? "exact is the cpu's reference"
-                                                               : "the gpu backend has no float64 variant yet";
+        if (r.backend == "gpu" && variants_[i].kind == NumericKind::exact) {
+          r.skipped = "exact is the cpu's reference";
           continue;
         }
         jobs.push_back({variants_[i], r.backend, &r, {}, {}});
@@ -261,7 +260,7 @@ void add_study_command(CLI::App& app, int& exit_status) {
   CLI::App* c = app.add_subcommand("study", "Error against run time for each numeric variant, against the exact one");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/study.json");
   c->add_option("--numeric", o->numeric, "comma-separated variants (default: all: " + numeric_names() + ")");
-  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs every variant but float64 and exact)")->capture_default_str();
+  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs every variant but exact)")->capture_default_str();
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");

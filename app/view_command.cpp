@@ -187,7 +187,7 @@ void add_view_command(CLI::App& app, int& exit_status) {
   view->add_option("--mesh", o->sources.mesh, "OBJ for the model (default: ../shared/assets/meshes/ogre.obj if present, else the scene's)");
   view->add_option("--texture", o->sources.texture, "texture (.tex or PNG) for the model");
   view->add_option("--size", o->size, "initial window size WIDTHxHEIGHT (frames follow the window's size)")->capture_default_str();
-  view->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() + " (the gpu backend runs all but float64 and exact)")
+  view->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() + " (the gpu backend runs all but exact)")
       ->capture_default_str();
   view->add_option("--device", o->device, "Vulkan device index from `raster devices` (presentation and gpu backend)");
   view->add_option("--save-dir", o->save_dir, "folder for S (raster-view-NNN.png)")->capture_default_str();

@@ -21,6 +21,20 @@ foreach(stage vertex_stage triangle_setup binning rasterizer wireframe shading)
     VERBATIM)
   list(APPEND RASTER_SPIRV_FILES ${spv})
 endforeach()
+# The float64 numeric variant's stages, compiled apart so that only they declare the Float64
+# capability (loaded only on devices with shaderFloat64; docs/study.md).
+foreach(stage triangle_setup rasterizer shading)
+  set(spv ${RASTER_SPIRV_DIR}/${stage}_f64.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RASTER_SPIRV_DIR}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -DFLOAT64_EDGES -I${RASTER_SHADER_DIR}
+            -o ${spv} ${RASTER_SHADER_DIR}/${stage}.comp
+    DEPENDS ${RASTER_SHADER_DIR}/${stage}.comp ${RASTER_SHADER_HEADERS}
+    COMMENT "glslangValidator ${stage}.comp (float64)"
+    VERBATIM)
+  list(APPEND RASTER_SPIRV_FILES ${spv})
+endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp

@@ -91,6 +91,9 @@ GpuContext::GpuContext(int device_index, bool validation) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     queue_family_ = compute_family(physical_, &timestamp_bits_);
 
+    VkPhysicalDeviceFeatures available{};
+    vkGetPhysicalDeviceFeatures(physical_, &available);
+    float64_ = available.shaderFloat64 == VK_TRUE;  // optional: only the float64 study variant needs it
     VkPhysicalDeviceVulkan12Features f12{};
     f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
     f12.shaderBufferInt64Atomics = VK_TRUE;
@@ -98,6 +101,7 @@ GpuContext::GpuContext(int device_index, bool validation) {
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
     features.pNext = &f12;
     features.features.shaderInt64 = VK_TRUE;
+    features.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
     device_ = create_device(physical_, queue_family_, {}, &features);
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
   } catch (...) {

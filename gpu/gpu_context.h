@@ -48,6 +48,8 @@ class GpuContext {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
   std::uint32_t timestamp_valid_bits() const { return timestamp_bits_; }
+  // shaderFloat64 is there (and enabled): the float64 numeric variant can run.
+  bool has_float64() const { return float64_; }
   bool validation() const { return messenger_ != nullptr; }
   // Validation warnings and errors received so far, and the first one's text.
   std::size_t validation_messages() const { return messenger_ ? messenger_->messages() : 0; }
@@ -62,6 +64,7 @@ class GpuContext {
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queue_family_ = 0;
   std::uint32_t timestamp_bits_ = 0;
+  bool float64_ = false;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
 };

@@ -114,6 +114,16 @@ class Pipelines {
         module_info.pCode = code.data();
         VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules[s]));
       }
+      // The float64 variant's stages, only where the device can run them.
+      if (c.has_float64())
+        for (Stage s : {SETUP, RASTER, RESOLVE}) {
+          const std::vector<std::uint32_t> code = read_spirv(std::string(SHADER_NAMES[s]) + "_f64");
+          VkShaderModuleCreateInfo module_info{};
+          module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+          module_info.codeSize = code.size() * 4;
+          module_info.pCode = code.data();
+          VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules_f64[s]));
+        }
       VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
       VkDescriptorPoolCreateInfo pool_info{};
       pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
@@ -268,7 +278,9 @@ class Pipelines {
                                      float_edges};
     const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
     const VkSpecializationInfo spec{5, entries, sizeof values, values};
-    return p = create_pipeline(modules[s], &spec);
+    // float_edges 3 (float64) is only in the FLOAT64_EDGES modules; the others are the same there.
+    const VkShaderModule module = float_edges == 3 && modules_f64[s] ? modules_f64[s] : modules[s];
+    return p = create_pipeline(module, &spec);
   }
   VkPipeline create_pipeline(VkShaderModule module, const VkSpecializationInfo* spec) {
     VkComputePipelineCreateInfo info{};
@@ -291,6 +303,9 @@ class Pipelines {
     if (descriptor_pool) vkDestroyDescriptorPool(d, descriptor_pool, nullptr);
     for (VkShaderModule m : modules)
       if (m) vkDestroyShaderModule(d, m, nullptr);
+    for (VkShaderModule m : modules_f64)
+      if (m) vkDestroyShaderModule(d, m, nullptr);
+    modules_f64.fill(VK_NULL_HANDLE);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (set_layout) vkDestroyDescriptorSetLayout(d, set_layout, nullptr);
     queries = VK_NULL_HANDLE, fence = VK_NULL_HANDLE, command_pool = VK_NULL_HANDLE;
@@ -302,6 +317,7 @@ class Pipelines {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::array<VkShaderModule, STAGE_COUNT> modules{};
+  std::array<VkShaderModule, STAGE_COUNT> modules_f64{};  // SETUP, RASTER, RESOLVE: FLOAT64_EDGES builds
   // (stage, mode (resolve only), clipping, subpixel bits, 32-bit edges, float edges) -> pipeline,
   // made on first use
   std::map<std::tuple<int, std::uint32_t, bool, int, bool, std::uint32_t>, VkPipeline> pipelines;
@@ -463,8 +479,12 @@ void GpuRenderer::set_numeric(int subpixel_bits, float guard_band_pixels, bool e
   subpixel_bits_ = subpixel_bits;
   guard_band_ = guard_band_pixels;
   edge32_ = edge32;
-  float_edges_ = float_edges > 2 ? 0 : float_edges;
+  if (float_edges == 3 && !context_->has_float64())
+    throw DeviceError("the float64 variant needs shaderFloat64, which " + device_name() + " does not have");
+  float_edges_ = float_edges > 3 ? 0 : float_edges;
 }
+
+bool GpuRenderer::has_float64() const { return context_->has_float64(); }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
 

@@ -29,34 +29,61 @@ int64_t wrap_edge(int64_t v) { return EDGE32 ? low32_signed(v) : v; }
 
 // The study's float variants (specialization constant 4; cpu/variant_renderer.cpp draw_float):
 // 1 float32 edge functions evaluated directly on the unsnapped window coordinates, 2 the same
-// stepped by additions from the pixel box's first centre (the seed's method). Their setup
-// records hold the coordinates' float bits in x[] and y[] and the area's in area2.
+// stepped by additions from the pixel box's first centre (the seed's method), 3 float64
+// evaluated directly, in the modules compiled with FLOAT64_EDGES (gpu/CMakeLists.txt) only, so
+// the others never declare the Float64 capability. Their setup records hold the coordinates'
+// bits in x[] and y[] and the area's in area2.
 layout(constant_id = 4) const uint FLOAT_EDGES = 0u;
-
+#ifdef FLOAT64_EDGES
+#define EDGE_T double
+#define EDGE_V2 dvec2
+int64_t float_record(double v) { return doubleBitsToInt64(v); }
+double record_float(int64_t v) { return int64BitsToDouble(v); }
+#else
+#define EDGE_T float
+#define EDGE_V2 vec2
 int64_t float_record(float v) { return int64_t(floatBitsToUint(v)); }
 float record_float(int64_t v) { return uintBitsToFloat(uint(v & int64_t(0xffffffffu))); }
+#endif
 
-float edge_f(vec2 a, vec2 b, vec2 p) {
-  precise float l = (b.x - a.x) * (p.y - a.y);
-  precise float r = (b.y - a.y) * (p.x - a.x);
-  precise float e = l - r;
+EDGE_T edge_f(EDGE_V2 a, EDGE_V2 b, EDGE_V2 p) {
+  precise EDGE_T l = (b.x - a.x) * (p.y - a.y);
+  precise EDGE_T r = (b.y - a.y) * (p.x - a.x);
+  precise EDGE_T e = l - r;
   return e;
 }
 
-bool float_top_left(vec2 a, vec2 b) { return b.y < a.y || (b.y == a.y && b.x < a.x); }
+bool float_top_left(EDGE_V2 a, EDGE_V2 b) { return b.y < a.y || (b.y == a.y && b.x < a.x); }
 
 // Edge k (from vertex k+1 to k+2) at pixel (x, y)'s centre, as the cpu's loop computes it: directly,
 // or stepped row by row and then pixel by pixel from the box's first centre (bx0, by0).
-float float_edge_at(vec2 v[3], int k, int bx0, int by0, int x, int y) {
-  const vec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
-  if (FLOAT_EDGES == 1u) return edge_f(a, b, vec2(float(x) + 0.5, float(y) + 0.5));
-  precise float sx = -(b.y - a.y);
-  precise float sy = b.x - a.x;
-  precise float row = edge_f(a, b, vec2(float(bx0) + 0.5, float(by0) + 0.5));
+EDGE_T float_edge_at(EDGE_V2 v[3], int k, int bx0, int by0, int x, int y) {
+  const EDGE_V2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+  if (FLOAT_EDGES != 2u) return edge_f(a, b, EDGE_V2(EDGE_T(x) + EDGE_T(0.5), EDGE_T(y) + EDGE_T(0.5)));
+  precise EDGE_T sx = -(b.y - a.y);
+  precise EDGE_T sy = b.x - a.x;
+  precise EDGE_T row = edge_f(a, b, EDGE_V2(EDGE_T(bx0) + EDGE_T(0.5), EDGE_T(by0) + EDGE_T(0.5)));
   for (int r = by0; r < y; ++r) row += sy;
-  precise float e = row;
+  precise EDGE_T e = row;
   for (int c = bx0; c < x; ++c) e += sx;
   return e;
+}
+
+// The float variants' pixel box: raster_shared.h's float_box_first/last in float32, the cpu's
+// double formula (variant_renderer.cpp float_variant_box) in float64.
+int edge_box_first(EDGE_T lo) {
+#ifdef FLOAT64_EDGES
+  return int(max(floor(lo - 0.5lf), 0.0lf));
+#else
+  return float_box_first(lo);
+#endif
+}
+int edge_box_last(EDGE_T hi, int size) {
+#ifdef FLOAT64_EDGES
+  return int(min(floor(hi + 0.5lf), double(size - 1)));
+#else
+  return float_box_last(hi, size);
+#endif
 }
 int64_t edge_value(i64vec2 a, i64vec2 b, i64vec2 p) {
   if (!EDGE32) return edge_function(a, b, p);
@@ -91,7 +118,7 @@ uint linear_id() {
 vec3 vec3_of(float a[3]) { return vec3(a[0], a[1], a[2]); }
 
 // A float variant's triangle record's vertex k (window x, y).
-vec2 record_vertex(uint t, int k) { return vec2(record_float(triangles[t].x[k]), record_float(triangles[t].y[k])); }
+EDGE_V2 record_vertex(uint t, int k) { return EDGE_V2(record_float(triangles[t].x[k]), record_float(triangles[t].y[k])); }
 
 // A clipped part's source weights at its vertex i.
 vec3 part_weights(uint part, int i) {

@@ -16,24 +16,24 @@
 // or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
 // unsnapped coordinates.
 void raster_float(uint t, int x0, int x1, int y0, int y1) {
-  vec2 v[3];
+  EDGE_V2 v[3];
   bool tl[3];
   for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);
   for (int k = 0; k < 3; ++k) tl[k] = float_top_left(v[(k + 1) % 3], v[(k + 2) % 3]);
-  const float area2 = record_float(triangles[t].area2);
+  const EDGE_T area2 = record_float(triangles[t].area2);
   const int bx0 = triangles[t].min_x, by0 = triangles[t].min_y;
   const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
   for (int y = y0; y <= y1; ++y) {
-    float e[3];
+    EDGE_T e[3];
     for (int k = 0; k < 3; ++k) e[k] = float_edge_at(v, k, bx0, by0, x0, y);
     for (int x = x0; x <= x1; ++x) {
       if (x > x0) {
         for (int k = 0; k < 3; ++k) {
-          if (FLOAT_EDGES == 1u) {
+          if (FLOAT_EDGES != 2u) {
             e[k] = float_edge_at(v, k, bx0, by0, x, y);
           } else {
-            precise float sx = -(v[(k + 2) % 3].y - v[(k + 1) % 3].y);
-            precise float next = e[k] + sx;
+            precise EDGE_T sx = -(v[(k + 2) % 3].y - v[(k + 1) % 3].y);
+            precise EDGE_T next = e[k] + sx;
             e[k] = next;
           }
         }
@@ -41,7 +41,7 @@ void raster_float(uint t, int x0, int x1, int y0, int y1) {
       bool inside = true;
       for (int k = 0; k < 3; ++k) inside = inside && (e[k] > 0.0 || (e[k] == 0.0 && tl[k]));
       if (!inside) continue;
-      const vec3 w = vec3(e[0] / area2, e[1] / area2, e[2] / area2);
+      const vec3 w = vec3(float(e[0] / area2), float(e[1] / area2), float(e[2] / area2));
       const float z = interpolate(z0, z1, z2, w);
       if (z >= 0.0 && z < 1.0) {
         const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);

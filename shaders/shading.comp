@@ -39,12 +39,12 @@ vec3 gouraud_at(uint t, vec3 w) {
 // values, being exact integers).
 vec3 weights_at(uint t, uint fan_index, int x, int y) {
   if (FLOAT_EDGES != 0u) {  // a float variant: the rasterizer's float32 edge values again
-    vec2 v[3];
+    EDGE_V2 v[3];
     for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);
-    const float area2 = record_float(triangles[t].area2);
+    const EDGE_T area2 = record_float(triangles[t].area2);
     const int bx0 = triangles[t].min_x, by0 = triangles[t].min_y;
-    return vec3(float_edge_at(v, 0, bx0, by0, x, y) / area2, float_edge_at(v, 1, bx0, by0, x, y) / area2,
-                float_edge_at(v, 2, bx0, by0, x, y) / area2);
+    return vec3(float(float_edge_at(v, 0, bx0, by0, x, y) / area2), float(float_edge_at(v, 1, bx0, by0, x, y) / area2),
+                float(float_edge_at(v, 2, bx0, by0, x, y) / area2));
   }
   const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
   i64vec2 v[3];

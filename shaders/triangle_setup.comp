@@ -66,7 +66,9 @@ bool setup_clipped(uint t, vec3 w[3]) {
 // A float variant's triangle t (FLOAT_EDGES): culled on its float32 area, no snapping, no
 // clipping (floats do not overflow), the box in float (raster_shared.h's float_box_first/last).
 bool setup_float(uint t, vec3 w[3]) {
-  const float area2 = edge_f(w[0].xy, w[1].xy, w[2].xy);
+  EDGE_V2 p[3];
+  for (int i = 0; i < 3; ++i) p[i] = EDGE_V2(w[i].xy);
+  const EDGE_T area2 = edge_f(p[0], p[1], p[2]);
   if (area2 == 0.0) {  // degenerate
     count(COUNTER_DEGENERATE);
     return false;
@@ -76,14 +78,14 @@ bool setup_float(uint t, vec3 w[3]) {
     return false;
   }
   for (int i = 0; i < 3; ++i) {
-    triangles[t].x[i] = float_record(w[i].x);
-    triangles[t].y[i] = float_record(w[i].y);
+    triangles[t].x[i] = float_record(p[i].x);
+    triangles[t].y[i] = float_record(p[i].y);
   }
   triangles[t].area2 = float_record(area2);
-  triangles[t].min_x = float_box_first(min(min(w[0].x, w[1].x), w[2].x));
-  triangles[t].min_y = float_box_first(min(min(w[0].y, w[1].y), w[2].y));
-  triangles[t].max_x = float_box_last(max(max(w[0].x, w[1].x), w[2].x), int(params.width));
-  triangles[t].max_y = float_box_last(max(max(w[0].y, w[1].y), w[2].y), int(params.height));
+  triangles[t].min_x = edge_box_first(min(min(p[0].x, p[1].x), p[2].x));
+  triangles[t].min_y = edge_box_first(min(min(p[0].y, p[1].y), p[2].y));
+  triangles[t].max_x = edge_box_last(max(max(p[0].x, p[1].x), p[2].x), int(params.width));
+  triangles[t].max_y = edge_box_last(max(max(p[0].y, p[1].y), p[2].y), int(params.height));
   triangles[t].flags = TRIANGLE_KEPT;
   return true;
 }

@@ -98,8 +98,8 @@ TEST(Study, GpuReportsTheCpusNumbers) {
           ++compared;
         }
       }
-  EXPECT_EQ(compared, 3u * 7u);  // every variant but float64 and exact, in each of the 3 cases
-  EXPECT_EQ(skipped, 3u * 2u);   // float64 and exact
+  EXPECT_EQ(compared, 3u * 8u);  // every variant but exact, in each of the 3 cases
+  EXPECT_EQ(skipped, 3u);        // exact
 }
 
 }  // namespace

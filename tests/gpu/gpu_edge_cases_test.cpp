@@ -211,12 +211,17 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   tris.push_back({{0.5f, 0.5f, 0}, {40.5f, 0.5f, 0}, {40.5f, 40.5f, 0}});
   tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's 2^13 band
   const LoadedScene s = hand_scene(tris);
-  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental"}) {
+  EXPECT_TRUE(renderer.has_float64()) << "lavapipe has shaderFloat64; without it the float64 variant is refused";
+  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64"}) {
+    if (std::string(name) == "float64" && !renderer.has_float64()) continue;
     const NumericVariant v = *parse_numeric(name);
     const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
     renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
                          v.kind == NumericKind::fixed_i32,
-                         v.kind == NumericKind::float32 ? 1u : v.kind == NumericKind::float32_incremental ? 2u : 0u);
+                         v.kind == NumericKind::float32               ? 1u
+                         : v.kind == NumericKind::float32_incremental ? 2u
+                         : v.kind == NumericKind::float64             ? 3u
+                                                                      : 0u);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const RenderResult gpu = renderer.render(s, Mode(m), 0.0f);
       const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
