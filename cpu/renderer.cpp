@@ -68,6 +68,26 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
 
 }  // namespace
 
+void begin_frame(Mode mode, RenderResult& r) {
+  r.stats = RenderStats{};
+  r.stats.mode = std::string(mode_name(mode));
+  r.objects.clear();
+}
+
+void add_object(const LoadedObject& object, std::uint32_t first_triangle, RenderResult& r) {
+  const Mesh& mesh = *object.mesh;
+  RenderStats& s = r.stats;
+  s.model += (s.model.empty() ? "" : "+") + mesh.name;
+  s.vertices += mesh.file_positions;
+  s.triangles += mesh.triangles.size();
+  r.objects.push_back({object.id, first_triangle, std::uint32_t(mesh.triangles.size())});
+}
+
+void clear_framebuffer(const Scene& scene, Framebuffer& fb) {
+  if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
+  fb.clear(pack_rgb(scene.background));
+}
+
 RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
   RenderResult r;
   render_cpu(loaded, mode, angle_deg, r);
@@ -77,23 +97,17 @@ RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
 void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
-  r.stats = RenderStats{};
-  r.objects.clear();
+  begin_frame(mode, r);
   RenderStats& s = r.stats;
-  s.mode = std::string(mode_name(mode));
   Framebuffer& fb = r.framebuffer;
-  if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
-  fb.clear(pack_rgb(scene.background));
+  clear_framebuffer(scene, fb);
 
   const FrameTransforms frame = frame_transforms(scene);
   std::uint32_t global = 0;
   ClippedSetup clipped_setup;
   for (const LoadedObject& object : loaded.objects) {
     const Mesh& mesh = *object.mesh;
-    s.model += (s.model.empty() ? "" : "+") + mesh.name;
-    s.vertices += mesh.file_positions;
-    s.triangles += mesh.triangles.size();
-    r.objects.push_back({object.id, global, std::uint32_t(mesh.triangles.size())});
+    add_object(object, global, r);
 
     const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
     const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, t, object.desc.diffuse, scene.light);

@@ -58,6 +58,13 @@ struct RenderResult {
   std::vector<ObjectRange> objects;
 };
 
+// The bookkeeping every backend shares: a frame's stats and object ranges reset, then one call
+// per object in draw order (its name, counts and range of global triangle indices).
+void begin_frame(Mode mode, RenderResult& r);
+void add_object(const LoadedObject& object, std::uint32_t first_triangle, RenderResult& r);
+// The cpu renderers' framebuffer at the scene's size (buffers kept when it matches), cleared.
+void clear_framebuffer(const Scene& scene, Framebuffer& fb);
+
 // Renders at angle_deg (added to every object's own angle). Scene size gives the framebuffer.
 RenderResult render_cpu(const LoadedScene& scene, Mode mode, float angle_deg);
 // The same into `out`, reusing its buffers when the size matches (for animation and benchmarks).

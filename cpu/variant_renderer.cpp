@@ -305,14 +305,11 @@ void draw_exact(const Frame& f, const Triangle& t) {
 void render(const LoadedScene& loaded, Mode mode, float angle_deg, const NumericVariant& variant, RenderResult& r) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
-  r.stats = RenderStats{};
-  r.objects.clear();
+  begin_frame(mode, r);
   RenderStats& s = r.stats;
-  s.mode = std::string(mode_name(mode));
   s.backend = "cpu:" + variant.name;
   Framebuffer& fb = r.framebuffer;
-  if (fb.width != scene.width || fb.height != scene.height) fb.resize(scene.width, scene.height);
-  fb.clear(pack_rgb(scene.background));
+  clear_framebuffer(scene, fb);
   std::vector<double> depth64;
   if (variant.kind == NumericKind::exact) depth64.assign(fb.depth.size(), 1.0);
   const Frame f{mode, fb, s, &depth64};
@@ -321,16 +318,14 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
   std::uint32_t global = 0;
   for (const LoadedObject& object : loaded.objects) {
     const Mesh& mesh = *object.mesh;
-    s.model += (s.model.empty() ? "" : "+") + mesh.name;
-    s.vertices += mesh.file_positions;
-    s.triangles += mesh.triangles.size();
-    r.objects.push_back({object.id, global, std::uint32_t(mesh.triangles.size())});
+    add_object(object, global, r);
+    const std::uint32_t wire_colour = pack_rgb(object.desc.diffuse);  // per object, not per triangle
     const ObjectTransforms ot = object_transforms(object.desc, angle_deg, frame, scene.light);
     const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, ot, object.desc.diffuse, scene.light);
     const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;
     for (const glm::uvec3& tri : mesh.triangles) {
       const WindowVertex &v0 = vertices[tri.x], &v1 = vertices[tri.y], &v2 = vertices[tri.z];
-      Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, pack_rgb(object.desc.diffuse),
+      Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, wire_colour,
                  {v0.window, v1.window, v2.window}};
       // non-finite: a window coordinate is NaN or infinite; nothing to draw
       if (!finite_xy(v0.window) || !finite_xy(v1.window) || !finite_xy(v2.window)) {

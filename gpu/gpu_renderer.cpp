@@ -414,13 +414,8 @@ std::vector<GpuObject> frame_objects(const LoadedScene& loaded, const SceneGeome
   std::vector<GpuObject> objects;
   for (std::size_t i = 0; i < loaded.objects.size(); ++i) {
     const LoadedObject& object = loaded.objects[i];
-    const Mesh& mesh = *object.mesh;
     const Placement& p = g.placements[i];
-    RenderStats& s = r.stats;
-    s.model += (s.model.empty() ? "" : "+") + mesh.name;
-    s.vertices += mesh.file_positions;
-    s.triangles += mesh.triangles.size();
-    r.objects.push_back({object.id, p.first_triangle, p.triangle_count});
+    add_object(object, p.first_triangle, r);
 
     const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
     GpuObject o{};
@@ -496,12 +491,10 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
 
 void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
   const Scene& scene = loaded.scene;
-  r.stats = RenderStats{};
-  r.objects.clear();
+  begin_frame(mode, r);
   if (r.framebuffer.width != scene.width || r.framebuffer.height != scene.height)
     r.framebuffer.resize(scene.width, scene.height);  // every pixel is overwritten below
   RenderStats& s = r.stats;
-  s.mode = std::string(mode_name(mode));
   s.backend = "gpu";
   const auto start = std::chrono::steady_clock::now();
   Buffers& b = *buffers_;
