@@ -32,6 +32,7 @@ set(RASTER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 include(cmake/shared_assets.cmake)
 
 add_subdirectory(scene)
+add_subdirectory(frame)
 add_subdirectory(cpu)
 add_subdirectory(gpu)
 add_subdirectory(compare)

@@ -21,6 +21,7 @@
 #include "scene_choice.h"
 #include "scene_set.h"
 #include "study_report.h"
+#include "watertight.h"
 #include "variant_renderer.h"
 
 namespace ro {

@@ -4,4 +4,4 @@ target_link_libraries(bench_cpu PRIVATE raster_cpu benchmark::benchmark)
 
 # GPU backend on the device (lavapipe in CI) beside the CPU backend, in the same run.
 add_executable(bench_gpu bench_gpu.cpp)
-target_link_libraries(bench_gpu PRIVATE raster_gpu benchmark::benchmark)
+target_link_libraries(bench_gpu PRIVATE raster_gpu raster_cpu benchmark::benchmark)

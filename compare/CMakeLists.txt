@@ -7,4 +7,4 @@ add_library(raster_compare STATIC
   report_html.cpp
   study_report.cpp)
 target_include_directories(raster_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_compare PUBLIC raster_cpu PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(raster_compare PUBLIC raster_frame PRIVATE nlohmann_json::nlohmann_json)

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer.h"
+#include "frame_result.h"
 #include "report.h"
 
 namespace ro {

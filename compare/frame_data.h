@@ -3,7 +3,7 @@
 #include <string>
 
 #include "diff.h"
-#include "renderer.h"
+#include "frame_result.h"
 
 namespace ro {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "diff.h"
-#include "watertight.h"
+#include "watertight_counts.h"
 
 namespace ro {
 

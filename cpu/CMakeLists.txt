@@ -7,4 +7,4 @@ add_library(raster_cpu STATIC
   variant_coverage.cpp
   watertight.cpp)
 target_include_directories(raster_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_cpu PUBLIC raster_scene PRIVATE PkgConfig::GMPXX)
+target_link_libraries(raster_cpu PUBLIC raster_frame PRIVATE PkgConfig::GMPXX)

@@ -7,15 +7,9 @@
 
 #include "numeric_variant.h"
 #include "scene.h"
+#include "watertight_counts.h"
 
 namespace ro {
-
-struct WatertightCounts {
-  std::size_t shared_edges = 0;  // pairs checked: both face the camera, exactly, and keep a
-                                 // positive area in the variant's own (snapped) geometry
-  std::size_t holes = 0;
-  std::size_t double_hits = 0;
-};
 
 // Neighbours share an edge when they have two vertices at the same model positions (so seams of
 // texture coordinates or normals still count). Edges of more than two triangles are skipped.

@@ -40,6 +40,6 @@ add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)
 target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_gpu PUBLIC raster_cpu Vulkan::Vulkan)
+target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)
 target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
 add_dependencies(raster_gpu raster_shaders)

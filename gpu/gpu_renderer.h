@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "mode.h"
-#include "renderer.h"
+#include "frame_result.h"
 #include "scene.h"
 
 namespace ro {

@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_test_util.cpp)
-target_link_libraries(raster_gpu_tests PRIVATE raster_gpu GTest::gtest_main)
+target_link_libraries(raster_gpu_tests PRIVATE raster_gpu raster_cpu GTest::gtest_main)
 # Under the asan preset these run with LeakSanitizer on: Mesa 22.3's lavapipe and the validation
 # layer leak nothing here. (Should a driver leak, add ASAN_OPTIONS=detect_leaks=0 below.)
 gtest_discover_tests(raster_gpu_tests
