@@ -5,20 +5,27 @@
 
 namespace ro {
 
-RenderResult Backends::render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg) {
+RenderResult Backends::render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg,
+                              const FrameOutputs& outputs) {
   RenderResult r;
-  render(backend, scene, mode, angle_deg, r);
+  render(backend, scene, mode, angle_deg, r, outputs);
   return r;
 }
 
 void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mode, float angle_deg,
-                      RenderResult& out) {
+                      RenderResult& out, const FrameOutputs& outputs) {
   const size_t colon = spec.find(':');
-  const std::string backend = spec.substr(0, colon);
+  std::string backend = spec.substr(0, colon);
+  FrameRequest request{outputs, full_};
+  if (backend.size() > 5 && backend.ends_with("-full")) backend.resize(backend.size() - 5), request.full = true;
   const std::string numeric = colon == std::string::npos ? numeric_ : spec.substr(colon + 1);
   const std::optional<NumericVariant> variant = parse_numeric(numeric);
   if (!variant) input_error("--numeric", "unknown numeric variant '" + numeric + "' (" + numeric_names() + ")");
-  if (backend == "cpu") return render_cpu_numeric(scene, mode, angle_deg, *variant, out);
+  if (backend == "cpu") {
+    render_cpu_numeric(scene, mode, angle_deg, *variant, out, request);
+    if (request.full && !full_) out.stats.backend = "cpu-full";
+    return;
+  }
   if (backend == "gpu") {
     if (variant->kind == NumericKind::exact)
       input_error("--numeric", "exact is cpu only: it is the reference the others are measured against (docs/study.md)");
@@ -35,11 +42,12 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
                       : variant->kind == NumericKind::float32_incremental ? 2u
                       : variant->kind == NumericKind::float64             ? 3u
                                                                           : 0u);
-    gpu_->render(scene, mode, angle_deg, out);
-    if (!variant->is_contract()) out.stats.backend = "gpu:" + variant->name;
+    gpu_->render(scene, mode, angle_deg, out, request);
+    if (request.full && !full_) out.stats.backend = "gpu-full";
+    if (!variant->is_contract()) out.stats.backend += ":" + variant->name;
     return;
   }
-  input_error("--backend", "unknown backend '" + backend + "' (cpu or gpu)");
+  input_error("--backend", "unknown backend '" + backend + "' (cpu, gpu, cpu-full or gpu-full)");
 }
 
 }  // namespace ro

@@ -11,20 +11,27 @@ namespace ro {
 
 class Backends {
  public:
-  explicit Backends(int device = -1, std::string numeric = "fixed8") : device_(device), numeric_(std::move(numeric)) {}
+  // `full`: every backend runs the whole pipeline, leaving nothing out (--full).
+  explicit Backends(int device = -1, std::string numeric = "fixed8", bool full = false)
+      : device_(device), numeric_(std::move(numeric)), full_(full) {}
 
-  // "cpu" or "gpu", optionally with a numeric variant, "cpu:float32" (numeric_variant.h; the
-  // default is the contract, fixed8; the gpu backend runs only that so far). Throws InputError
-  // for an unknown name and DeviceError when the backend cannot run here.
-  RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg);
+  // "cpu" or "gpu", optionally with "-full" (the whole pipeline, whatever --full says) and a
+  // numeric variant, "cpu:float32" or "gpu-full:fixed4" (numeric_variant.h; the default is the
+  // contract, fixed8). `outputs`: the buffers the caller reads besides colour; the others come
+  // back empty. Throws InputError for an unknown name and DeviceError when the backend cannot
+  // run here.
+  RenderResult render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg,
+                      const FrameOutputs& outputs = FrameOutputs::all());
   // The same into `out`, reusing its buffers (for animation).
-  void render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
+  void render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out,
+              const FrameOutputs& outputs = FrameOutputs::all());
   // The gpu backend's device, "" until it has rendered.
   std::string gpu_device_name() const { return gpu_ ? gpu_->device_name() : ""; }
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable
   std::string numeric_;  // the variant of a backend named without one (--numeric)
+  bool full_;
   std::unique_ptr<GpuRenderer> gpu_;
 };
 

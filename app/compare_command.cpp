@@ -33,6 +33,7 @@ struct CompareOptions {
   std::string out = "compare-report";
   std::vector<std::string> thresholds;  // CLASS=LIMIT
   bool strict = false;
+  bool full = false;  // every backend runs the whole pipeline
   int device = -1;
 };
 
@@ -129,7 +130,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
 }
 
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
-  Backends backends(o.device, o.numeric);
+  Backends backends(o.device, o.numeric, o.full);
   const size_t comma = o.backends.find(',');
   if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
@@ -194,13 +195,15 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--id-b", o->id_b, "id PFM of image B");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
   c->add_option("--backends", o->backends, "REFERENCE,TEST; a backend may name a numeric variant, "
-                                           "cpu:exact,cpu:float32 (docs/study.md)")->capture_default_str();
+                                           "cpu:exact,cpu:float32 (docs/study.md); cpu-full and gpu-full run the whole pipeline "
+                                           "(docs/numerics.md, \"Leaving out\")")->capture_default_str();
   c->add_option("--numeric", o->numeric, "numeric variant of the backends named without one: " + numeric_names())
       ->capture_default_str();
   c->add_option("--out", o->out, "report folder")->capture_default_str();
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
   c->add_flag("--strict", o->strict, "fail on any differing pixel");
+  c->add_flag("--full", o->full, "every backend runs the whole pipeline, leaving nothing out");
   c->callback([o, &exit_status] { exit_status = run_compare(*o); });
 }
 

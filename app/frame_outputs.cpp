@@ -41,6 +41,9 @@ std::string stats_json(const RenderStats& s, int width, int height, float angle_
                       {"width", width},
                       {"height", height},
                       {"angle_deg", angle_deg}};
+  nlohmann::json left_out = nlohmann::json::array();
+  for (const LeftOut& l : s.left_out) left_out.push_back({{"item", l.item}, {"reason", l.reason}});
+  j["left_out"] = left_out;
   if (!s.stage_ms.empty()) {
     nlohmann::json stages = nlohmann::json::object();
     for (const auto& [stage, ms] : s.stage_ms) stages[stage] = ms;

@@ -25,6 +25,8 @@ struct RenderOptions {
   SceneChoice scene;
   float angle_deg = 0.0f;
   int device = -1;  // gpu: physical device index (-1: RASTER_DEVICE, else the first suitable)
+  bool full = false;     // the whole pipeline, nothing left out
+  bool explain = false;  // print the frame plan's left-out items
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
 };
 
@@ -34,7 +36,11 @@ using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>
 std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const RenderOptions& o,
                        const std::string& png_path, bool single, OutputFiles& files) {
   const LoadedScene& loaded = scenes.get(mode, o.scene);
-  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg);
+  // Only the buffers this run writes: the id file holds the texel indices too.
+  FrameOutputs outputs = FrameOutputs::colour_only();
+  outputs.depth = single && !o.depth_out.empty();
+  outputs.ids = outputs.texels = single && !o.id_out.empty();
+  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg, outputs);
   if (r.stats.rejected_non_finite)
     std::cerr << "warning: " << r.stats.rejected_non_finite
               << " triangles with a NaN or infinite window coordinate (an overflowing transform) were not drawn\n";
@@ -46,12 +52,16 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
     std::string j = stats_json(r.stats, fb.width, fb.height, o.angle_deg);
     files.emplace_back(o.stats_out, std::vector<std::uint8_t>(j.begin(), j.end()));
   }
-  return summary_line(r.stats) + " -> " + png_path;
+  std::string plan;
+  if (o.explain)
+    for (const LeftOut& l : r.stats.left_out) plan += std::string(mode_name(mode)) + ": left out: " + l.item + ": " + l.reason + "\n";
+  if (o.explain && r.stats.left_out.empty()) plan = std::string(mode_name(mode)) + ": left out: nothing (the whole pipeline runs)\n";
+  return plan + summary_line(r.stats) + " -> " + png_path;
 }
 
 int run_render(const RenderOptions& o) {
   if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
-  Backends backends(o.device, o.numeric);  // one device for every mode of the run
+  Backends backends(o.device, o.numeric, o.full);  // one device for every mode of the run
   SceneCache scenes;
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
@@ -103,7 +113,9 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();
   render->add_option("--depth-out", o->depth_out, "depth buffer as PFM (one channel, window z)");
   render->add_option("--id-out", o->id_out, "triangle ids as PFM (object id, triangle index, texel index; -1 for none)");
-  render->add_option("--stats-json", o->stats_out, "counts and time as JSON");
+  render->add_option("--stats-json", o->stats_out, "counts, time and what was left out, as JSON");
+  render->add_flag("--full", o->full, "run the whole pipeline, leaving out nothing the scene does not need (docs/numerics.md, \"Leaving out\")");
+  render->add_flag("--explain", o->explain, "print what the frame plan left out and why, one line each");
   render->callback([o, &exit_status] { exit_status = run_render(*o); });
 }
 

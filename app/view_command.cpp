@@ -32,6 +32,7 @@ using Clock = std::chrono::steady_clock;
 struct ViewOptions {
   std::string backend = "cpu";
   std::string numeric = "fixed8";  // the cpu backend's numeric variant
+  bool full = false;               // the whole pipeline, nothing left out
   std::string mode = "texture-smooth";
   ViewSources sources;
   std::string size = "1600x900";
@@ -98,7 +99,7 @@ int run_view(const ViewOptions& o) {
     std::cerr << "raster view: no Vulkan device can show the window: " << e.what() << NO_WINDOW_HINT << "\n";
     return 2;
   }
-  Backends backends(o.device, o.numeric);
+  Backends backends(o.device, o.numeric, o.full);
   AnimationClock clock;
   Timing timing;
   bool print_pending = true, backend_failed = false;
@@ -193,6 +194,7 @@ void add_view_command(CLI::App& app, int& exit_status) {
   view->add_option("--save-dir", o->save_dir, "folder for S (raster-view-NNN.png)")->capture_default_str();
   view->add_flag("--print-state", o->print_state, "print a state line after the first frame, each key and each save (for scripts and tests)");
   view->add_flag("--print-timing", o->print_timing, "print mean render and frame times once a second");
+  view->add_flag("--full", o->full, "run the whole pipeline, leaving out nothing the frame does not need");
   view->add_option("--frames", o->frames, "exit (status 0) after this many presented frames");
   view->add_option("--exit-after-seconds", o->exit_after_s, "exit (status 0) after this many seconds");
   view->callback([o, &exit_status] { exit_status = run_view(*o); });

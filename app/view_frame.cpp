@@ -21,7 +21,7 @@ void draw_view_frame(Backends& backends, const LoadedScene& scene, const ViewerS
   out.rgba = nullptr;
   if (!s.diff) {
     RenderResult& r = s.backend == "gpu" ? out.gpu : out.cpu;
-    backends.render(s.backend, scene, s.mode, 0.0f, r);  // angles are in the scene
+    backends.render(s.backend, scene, s.mode, 0.0f, r, FrameOutputs::colour_only());  // angles are in the scene
     out.facts = facts_of(r);
     out.width = r.framebuffer.width, out.height = r.framebuffer.height;
     out.rgba = &r.framebuffer.colour;

@@ -10,10 +10,12 @@ namespace ro {
 FrameData frame_from_render(const RenderResult& r) {
   const Framebuffer& fb = r.framebuffer;
   FrameData f{fb.width, fb.height, fb.colour, fb.depth, {}, {}};
+  // A buffer the frame plan left out stays empty here too (compare asks for every buffer).
   f.winner.assign(fb.id.size(), -1);
-  f.texel.assign(fb.id.size(), -1);
-  for (size_t i = 0; i < fb.id.size(); ++i) {
+  f.texel.assign(fb.texel.size(), -1);
+  for (size_t i = 0; i < fb.texel.size(); ++i)
     if (fb.texel[i] != ID_NONE) f.texel[i] = fb.texel[i];
+  for (size_t i = 0; i < fb.id.size(); ++i) {
     const std::uint32_t g = fb.id[i];
     if (const ObjectRange* o = object_of(r.objects, g)) f.winner[i] = std::int64_t(o->object_id) << 32 | (g - o->first);
   }

@@ -22,11 +22,12 @@ void count_cull(Cull c, RenderStats& s) {
 // the id buffer keeps the smallest global index, so the result does not depend on order.
 // A line between snapped points, plotted where it is on the target.
 void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std::uint32_t colour) {
+  const bool ids = fb.has_ids();
   auto plot = [&](int x, int y) {
     if (x < 0 || y < 0 || x >= fb.width || y >= fb.height) return;
     const size_t i = fb.index(x, y);
     fb.colour[i] = colour;
-    fb.id[i] = std::min(fb.id[i], global);
+    if (ids) fb.id[i] = std::min(fb.id[i], global);
   };
   bresenham_on_target(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS),
                       int(b.y >> SUBPIXEL_BITS), fb.width, fb.height, plot);
@@ -48,39 +49,57 @@ void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffe
 
 // Fills a triangle, or one fan triangle of a clipped one; `source_weights` (clipped only) maps
 // the fan triangle's weights to the source triangle's, whose vertices hold the attributes.
+// What the plan leaves out is not done; what it keeps is done exactly as the full pipeline does.
 template <bool Clipped>
-void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mode, std::uint32_t global,
-                   Framebuffer& fb, const glm::vec3* source_weights = nullptr) {
+void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mode, const FramePlan& plan,
+                   std::uint32_t global, Framebuffer& fb, const glm::vec3* source_weights = nullptr) {
+  const bool depth_test = plan.depth_test, near_far = plan.near_far_test, write_depth = plan.write_depth;
+  const bool ids = plan.write_ids, texels = plan.write_texels;
+  if (!plan.barycentrics) {  // faceted, one colour: only coverage is needed
+    const std::uint32_t colour = pack_rgb(a.faceted);
+    rasterize(t, [&](int x, int y, int64_t, int64_t, int64_t) {
+      const size_t i = fb.index(x, y);
+      fb.colour[i] = colour;
+      if (ids) fb.id[i] = global;
+      if (texels) fb.texel[i] = ID_NONE;
+    });
+    return;
+  }
   const float z0 = a.v[0]->window.z, z1 = a.v[1]->window.z, z2 = a.v[2]->window.z;
   rasterize(t, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
     glm::vec3 w = barycentric(e0, e1, e2, t.area2);
     if constexpr (Clipped) w = source_barycentric(source_weights[0], source_weights[1], source_weights[2], w);
     const float z = interpolate(z0, z1, z2, w);
-    if (!(z >= 0.0f && z <= 1.0f)) return;  // near/far clipping, per fragment
+    // near/far clipping, per fragment; without the depth test z == 1.0 must fail here, as it
+    // fails the test against the cleared 1.0
+    if (near_far && !(z >= 0.0f && (depth_test ? z <= 1.0f : z < 1.0f))) return;
     const size_t i = fb.index(x, y);
-    if (!(z < fb.depth[i])) return;  // strictly less: the earlier triangle wins a tie
-    fb.depth[i] = z;
-    fb.id[i] = global;
-    fb.texel[i] = ID_NONE;
-    fb.colour[i] = pack_rgb(shade(mode, a, w, z, fb.texel[i]));
+    if (depth_test && !(z < fb.depth[i])) return;  // strictly less: the earlier triangle wins a tie
+    if (depth_test || write_depth) fb.depth[i] = z;
+    if (ids) fb.id[i] = global;
+    std::uint32_t texel = ID_NONE;
+    fb.colour[i] = pack_rgb(shade(mode, a, w, z, texel));
+    if (texels) fb.texel[i] = texel;
   });
 }
 
 }  // namespace
 
-RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg) {
+RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, const FrameRequest& request) {
   RenderResult r;
-  render_cpu(loaded, mode, angle_deg, r);
+  render_cpu(loaded, mode, angle_deg, r, request);
   return r;
 }
 
-void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
+void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
+  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full);
   begin_frame(mode, r);
   RenderStats& s = r.stats;
+  s.left_out = plan.left_out;
   Framebuffer& fb = r.framebuffer;
-  clear_framebuffer(scene, fb);
+  clear_framebuffer(scene, fb, plan);
 
   const FrameTransforms frame = frame_transforms(scene);
   std::uint32_t global = 0;
@@ -90,8 +109,9 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
     add_object(object, global, r);
 
     const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
-    const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, t, object.desc.diffuse, scene.light);
-    const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;
+    const std::vector<WindowVertex> vertices =
+        run_vertex_stage(mesh, t, object.desc.diffuse, scene.light, plan.vertex_lighting, plan.texture);
+    const Texture* texture = mesh.has_uvs && plan.texture ? object.texture.get() : nullptr;
     for (const glm::uvec3& tri : mesh.triangles) {
       const std::uint32_t id = global++;
       const WindowVertex& v0 = vertices[tri.x];
@@ -114,18 +134,18 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
         continue;
       }
       TriangleAttributes a{{&v0, &v1, &v2}, glm::vec3(0.0f), texture};
-      if (mode == Mode::faceted || mode == Mode::texture_faceted)
+      if (plan.face_lighting && (mode == Mode::faceted || mode == Mode::texture_faceted))
         a.faceted = faceted_lambert(t.to_light_frame, t.light_position, object.desc.diffuse,
                                     scene.light.intensity, mesh.positions[tri.x], mesh.positions[tri.y],
                                     mesh.positions[tri.z]);
       if (!clipped) {
-        fill_triangle<false>(setup, a, mode, id, fb);
+        fill_triangle<false>(setup, a, mode, plan, id, fb);
         continue;
       }
       // The fan in order, so where two parts touch a pixel (only slivers can) the first wins a
       // depth tie, as the GPU's key (z, triangle, part) decides.
       for (int k = 0; k < clipped_setup.count; ++k)
-        fill_triangle<true>(clipped_setup.part[k], a, mode, id, fb, clipped_setup.source_weights[k]);
+        fill_triangle<true>(clipped_setup.part[k], a, mode, plan, id, fb, clipped_setup.source_weights[k]);
     }
   }
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

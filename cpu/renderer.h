@@ -5,8 +5,10 @@
 namespace ro {
 
 // Renders at angle_deg (added to every object's own angle). Scene size gives the framebuffer.
-RenderResult render_cpu(const LoadedScene& scene, Mode mode, float angle_deg);
+// The frame plan (frame/frame_plan.h) decides what is left out: nothing with request.full, and
+// buffers the request does not ask for are left empty.
+RenderResult render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, const FrameRequest& request = {});
 // The same into `out`, reusing its buffers when the size matches (for animation and benchmarks).
-void render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
+void render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out, const FrameRequest& request = {});
 
 }  // namespace ro

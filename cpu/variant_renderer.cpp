@@ -351,8 +351,8 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
 }  // namespace
 
 void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
-                        RenderResult& out) {
-  if (variant.is_contract()) return render_cpu(scene, mode, angle_deg, out);
+                        RenderResult& out, const FrameRequest& request) {
+  if (variant.is_contract()) return render_cpu(scene, mode, angle_deg, out, request);
   variant.check_size(scene.scene.width, scene.scene.height);
   render(scene, mode, angle_deg, variant, out);
 }

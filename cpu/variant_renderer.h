@@ -7,8 +7,9 @@
 
 namespace ro {
 
+// `request` applies to fixed8 (render_cpu and its frame plan); the other variants run whole.
 void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
-                        RenderResult& out);
+                        RenderResult& out, const FrameRequest& request = {});
 RenderResult render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant);
 
 // The generic fixed-point path at any N, also at N = 8 (render_cpu_numeric sends fixed8 to

@@ -13,7 +13,9 @@ struct WindowVertex {
   glm::vec2 uv;
 };
 
+// `lighting` false: colours are left zero (no mode reads them); `uvs` false: likewise.
 std::vector<WindowVertex> run_vertex_stage(const Mesh& mesh, const ObjectTransforms& transforms,
-                                           const glm::vec3& diffuse, const Light& light);
+                                           const glm::vec3& diffuse, const Light& light, bool lighting = true,
+                                           bool uvs = true);
 
 }  // namespace ro

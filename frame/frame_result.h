@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "frame_plan.h"
 #include "framebuffer.h"
 #include "mode.h"
 #include "scene.h"
@@ -39,6 +40,7 @@ struct RenderStats {
   size_t rejected_non_finite = 0;  // a NaN or infinite window coordinate (an overflowing transform)
   double ms = 0.0;          // the frame, from clear to last fragment
   std::vector<std::pair<std::string, double>> stage_ms;  // gpu: device time per stage (timestamps)
+  std::vector<LeftOut> left_out;  // what the frame plan left out (empty with --full)
   size_t culled() const { return culled_back_facing + culled_degenerate + culled_outside; }
   // Every count two backends must agree on.
   bool same_counts(const RenderStats& o) const {
@@ -64,7 +66,14 @@ struct RenderResult {
 // per object in draw order (its name, counts and range of global triangle indices).
 void begin_frame(Mode mode, RenderResult& r);
 void add_object(const LoadedObject& object, std::uint32_t first_triangle, RenderResult& r);
-// The cpu renderers' framebuffer at the scene's size (buffers kept when it matches), cleared.
-void clear_framebuffer(const Scene& scene, Framebuffer& fb);
+// The cpu renderers' framebuffer at the scene's size (buffers kept when it matches), cleared;
+// with a plan, only the buffers it keeps (depth where it tests or returns depth).
+void clear_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan = FramePlan{});
+
+// What a caller asks of a frame: the outputs it reads, and whether to run the whole pipeline.
+struct FrameRequest {
+  FrameOutputs outputs;
+  bool full = false;
+};
 
 }  // namespace ro

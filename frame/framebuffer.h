@@ -20,11 +20,21 @@ struct Framebuffer {
   Framebuffer() = default;
   Framebuffer(int w, int h) { resize(w, h); }
 
-  void resize(int w, int h) {
+  // Colour always; depth, id and texel only where kept (a frame plan may leave them out, and
+  // then they are empty: has_depth() and the others say which are there).
+  void resize(int w, int h, bool keep_depth = true, bool keep_ids = true, bool keep_texels = true) {
     width = w, height = h;
     const size_t n = size_t(w) * size_t(h);
-    colour.resize(n), depth.resize(n), id.resize(n), texel.resize(n);
+    auto fit = [n](auto& v, bool keep) {
+      if (!keep) v = {};
+      else v.resize(n);
+    };
+    colour.resize(n);
+    fit(depth, keep_depth), fit(id, keep_ids), fit(texel, keep_texels);
   }
+  bool has_depth() const { return !depth.empty() || size_t(width) * size_t(height) == 0; }
+  bool has_ids() const { return !id.empty() || size_t(width) * size_t(height) == 0; }
+  bool has_texels() const { return !texel.empty() || size_t(width) * size_t(height) == 0; }
 
   void clear(std::uint32_t background) {
     std::fill(colour.begin(), colour.end(), background);

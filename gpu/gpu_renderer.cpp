@@ -22,6 +22,16 @@ namespace ro {
 namespace gpu {
 namespace {
 
+// The frame plan's bits (common.glsl's PLAN_*, specialization constant 5).
+constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
+                        PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_ALL = 0x7f;
+std::uint32_t plan_bits(const FramePlan& p) {
+  return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
+         (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
+         (p.write_ids ? PLAN_WRITE_IDS : 0) | (p.write_texels ? PLAN_WRITE_TEXELS : 0) |
+         (p.barycentrics ? PLAN_BARYCENTRICS : 0);
+}
+
 // The compute pipelines, in the order they run (wireframe replaces binning and raster).
 enum Stage { VERTEX, SETUP, BINNING, RASTER, WIREFRAME, RESOLVE, STAGE_COUNT };
 constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex_stage", "triangle_setup", "binning",
@@ -268,16 +278,26 @@ class Pipelines {
     return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"binning", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
   }
 
+  // The frame plan of the pipelines that later calls return (specialization constant 5).
+  void set_plan(std::uint32_t plan_bits) { plan_ = plan_bits; }
+
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 
  private:
   VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
-    VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges}];
+    // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
+    // than the stages it changes.
+    const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
+                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS
+                               : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS
+                                              : 0u;
+    const std::uint32_t plan = (plan_ & mask) | (PLAN_ALL & ~mask);
+    VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges, plan}];
     if (p) return p;
-    const std::uint32_t values[5] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits), edge32 ? VK_TRUE : VK_FALSE,
-                                     float_edges};
-    const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
-    const VkSpecializationInfo spec{5, entries, sizeof values, values};
+    const std::uint32_t values[6] = {mode, clipping ? VK_TRUE : VK_FALSE, std::uint32_t(bits), edge32 ? VK_TRUE : VK_FALSE,
+                                     float_edges, plan};
+    const VkSpecializationMapEntry entries[6] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}, {5, 20, 4}};
+    const VkSpecializationInfo spec{6, entries, sizeof values, values};
     // float_edges 3 (float64) is only in the FLOAT64_EDGES modules; the others are the same there.
     const VkShaderModule module = float_edges == 3 && modules_f64[s] ? modules_f64[s] : modules[s];
     return p = create_pipeline(module, &spec);
@@ -320,7 +340,9 @@ class Pipelines {
   std::array<VkShaderModule, STAGE_COUNT> modules_f64{};  // SETUP, RASTER, RESOLVE: FLOAT64_EDGES builds
   // (stage, mode (resolve only), clipping, subpixel bits, 32-bit edges, float edges) -> pipeline,
   // made on first use
-  std::map<std::tuple<int, std::uint32_t, bool, int, bool, std::uint32_t>, VkPipeline> pipelines;
+  // and the frame plan's bits) -> pipeline, made on first use
+  std::map<std::tuple<int, std::uint32_t, bool, int, bool, std::uint32_t, std::uint32_t>, VkPipeline> pipelines;
+  std::uint32_t plan_ = PLAN_ALL;
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkCommandPool command_pool = VK_NULL_HANDLE;
@@ -483,19 +505,25 @@ bool GpuRenderer::has_float64() const { return context_->has_float64(); }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
 
-RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg) {
+RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, const FrameRequest& request) {
   RenderResult r;
-  render(loaded, mode, angle_deg, r);
+  render(loaded, mode, angle_deg, r, request);
   return r;
 }
 
-void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r) {
+void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
   const Scene& scene = loaded.scene;
+  // The plan applies to the contract's arithmetic; the study's variants run whole.
+  const bool contract = subpixel_bits_ == SUBPIXEL_BITS && !edge32_ && float_edges_ == 0;
+  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full || !contract);
   begin_frame(mode, r);
-  if (r.framebuffer.width != scene.width || r.framebuffer.height != scene.height)
-    r.framebuffer.resize(scene.width, scene.height);  // every pixel is overwritten below
+  Framebuffer& fb = r.framebuffer;
+  if (fb.width != scene.width || fb.height != scene.height || fb.has_depth() != plan.write_depth ||
+      fb.has_ids() != plan.write_ids || fb.has_texels() != plan.write_texels)
+    fb.resize(scene.width, scene.height, plan.write_depth, plan.write_ids, plan.write_texels);  // overwritten below
   RenderStats& s = r.stats;
   s.backend = "gpu";
+  s.left_out = plan.left_out;
   const auto start = std::chrono::steady_clock::now();
   Buffers& b = *buffers_;
   if (!geometry_ || !geometry_->holds(loaded)) {
@@ -535,6 +563,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
   Pipelines& p = *pipelines_;
+  p.set_plan(plan_bits(plan));
   const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
@@ -616,11 +645,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   p.timestamp(6);
   p.submit_and_wait();
 
-  Framebuffer& fb = r.framebuffer;
   std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
-  std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
-  std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
-  std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);  // for compare's texel class
+  if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
+  if (plan.write_ids) std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
+  if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);
   s.stage_ms = p.stage_ms(wireframe);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (context_->validation_messages() > 0)

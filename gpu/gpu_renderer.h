@@ -35,9 +35,11 @@ class GpuRenderer {
   GpuRenderer(const GpuRenderer&) = delete;
   GpuRenderer& operator=(const GpuRenderer&) = delete;
 
-  RenderResult render(const LoadedScene& scene, Mode mode, float angle_deg);
+  // The frame plan (frame/frame_plan.h) decides what is left out, as on the cpu: nothing with
+  // request.full or under a numeric variant other than the contract.
+  RenderResult render(const LoadedScene& scene, Mode mode, float angle_deg, const FrameRequest& request = {});
   // The same into `out`, reusing its buffers when the size is unchanged (for animation).
-  void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
+  void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out, const FrameRequest& request = {});
 
   // The numeric variant of later frames (docs/study.md): N subpixel bits with its guard band in
   // pixels; edge32: 32-bit edge functions that wrap (fixed4-i32), exact int64 otherwise;

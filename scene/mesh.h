@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh_shape.h"
+
 namespace ro {
 
 // Meshes are normalised at load so their bounding box's largest side is this long, centred
@@ -25,6 +27,7 @@ struct Mesh {
   bool normals_computed = false; // the file had no (or incomplete) normals
   bool has_uvs = false;
   std::string material_texture;  // map_Kd of its .mtl, resolved to a path, "" if none
+  MeshShape shape;               // filled by load_scene (analyse_shape); empty: nothing is assumed
 };
 
 // Loads an OBJ (quads and polygons fan-triangulated). Throws InputError naming the file and

@@ -132,6 +132,7 @@ LoadedScene load_scene(const Scene& scene) {
     o.desc = scene.objects[i];
     auto mesh = std::make_shared<Mesh>(is_procedural_mesh(o.desc.mesh) ? make_procedural_mesh(o.desc.mesh)
                                                                        : load_obj(o.desc.mesh));
+    analyse_shape(*mesh);
     std::string texture = o.desc.texture.empty() ? mesh->material_texture : o.desc.texture;
     if (!texture.empty()) o.texture = std::make_shared<Texture>(load_texture(texture));
     o.mesh = mesh;

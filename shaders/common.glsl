@@ -34,6 +34,13 @@ int64_t wrap_edge(int64_t v) { return EDGE32 ? low32_signed(v) : v; }
 // the others never declare the Float64 capability. Their setup records hold the coordinates'
 // bits in x[] and y[] and the area's in area2.
 layout(constant_id = 4) const uint FLOAT_EDGES = 0u;
+
+// The frame plan (frame/frame_plan.h; specialization constant 5): what this frame leaves out,
+// one bit each, kept where set. One pipeline per plan, so nothing left out costs a branch.
+layout(constant_id = 5) const uint PLAN = 0x7fu;
+const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, PLAN_WRITE_DEPTH = 8u,
+           PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u;
+bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
 #define EDGE_V2 dvec2

@@ -104,15 +104,22 @@ void main() {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];
     for (int x = x0; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
-        vec3 w = barycentric(e0, e1, e2, area2);
-        if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
-        const float z = interpolate(z0, z1, z2, w);
-        // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0
-        if (z >= 0.0 && z < 1.0) {
-          const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
-          const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
-          const uint p = uint(y) * params.width + uint(x);
-          atomicMin(depth_keys[p], key);
+        const uint p = uint(y) * params.width + uint(x);
+        if (!planned(PLAN_BARYCENTRICS)) {
+          depth_keys[p] = uint64_t(key_low);  // one constant colour a triangle, no depth: the id is all
+        } else {
+          vec3 w = barycentric(e0, e1, e2, area2);
+          if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
+          const float z = interpolate(z0, z1, z2, w);
+          // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0 (left out
+          // where the plan proved every z in [0, 1))
+          if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+            const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
+            const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
+            // Without the depth test the plan proved one fragment a pixel: a plain store.
+            if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
+            else depth_keys[p] = key;
+          }
         }
       }
       e0 = wrap_edge(e0 + step_x[0]);

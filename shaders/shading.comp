@@ -67,20 +67,23 @@ void main() {
   const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
   if (x >= int(params.width)) return;
   const uint p = uint(y) * params.width + uint(x);
+  // Buffers the plan does not return are not written (nor read back).
+  const bool depth_wanted = planned(PLAN_WRITE_DEPTH), ids_wanted = planned(PLAN_WRITE_IDS);
+  const bool texels_wanted = planned(PLAN_WRITE_TEXELS);
   if (MODE == 0u) {  // wireframe
     const uint id = id_out[p];
     colour_out[p] = id == ID_NONE ? params.background : objects[object_of_triangle(wire_last[p])].wire_colour;
-    depth_out[p] = 1.0;
-    texel_out[p] = ID_NONE;
+    if (depth_wanted) depth_out[p] = 1.0;
+    if (texels_wanted) texel_out[p] = ID_NONE;
     return;
   }
   const uint64_t key = depth_keys[p];
   const uint key_low = uint(key & uint64_t(0xffffffffu));
   if (key_low == ID_NONE) {
     colour_out[p] = params.background;
-    depth_out[p] = 1.0;
-    id_out[p] = ID_NONE;
-    texel_out[p] = ID_NONE;
+    if (depth_wanted) depth_out[p] = 1.0;
+    if (ids_wanted) id_out[p] = ID_NONE;
+    if (texels_wanted) texel_out[p] = ID_NONE;
     return;
   }
   // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
@@ -90,7 +93,7 @@ void main() {
   const uint z_bits = uint(key >> 32);
   float z = uintBitsToFloat(z_bits);
   vec3 w = vec3(0.0);
-  if (MODE >= 3u || z_bits == 0u) {
+  if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || z_bits == 0u)) {
     w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
     z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
   }
@@ -107,7 +110,7 @@ void main() {
     case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w), texel), gouraud_at(t, w)); break;
   }
   colour_out[p] = pack_rgb(colour);
-  depth_out[p] = z;
-  id_out[p] = t;
-  texel_out[p] = texel;
+  if (depth_wanted) depth_out[p] = z;
+  if (ids_wanted) id_out[p] = t;
+  if (texels_wanted) texel_out[p] = texel;
 }

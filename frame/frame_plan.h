@@ -1,0 +1,51 @@
+// The frame plan: what a frame may leave out, derived once before the frame from the scene, the
+// mode, the angle and the outputs asked for, and used by every backend (docs/numerics.md,
+// "Leaving out", has each proof). A plan made with `full` leaves nothing out; the tests render
+// every bundled scene both ways and get the same bits.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mode.h"
+#include "scene.h"
+
+namespace ro {
+
+// The buffers a caller reads besides colour. Compare, the study and the viewer's diff view ask
+// for everything; `raster render` for what its options write.
+struct FrameOutputs {
+  bool depth = true;
+  bool ids = true;
+  bool texels = true;
+  static FrameOutputs all() { return {}; }
+  static FrameOutputs colour_only() { return {false, false, false}; }
+};
+
+struct LeftOut {
+  std::string item;    // a short name, e.g. "depth test"
+  std::string reason;  // why this frame does not need it
+};
+
+struct FramePlan {
+  bool depth_test = true;       // depth buffer and the strictly-less test
+  bool near_far_test = true;    // per-fragment z in [0,1]
+  bool vertex_lighting = true;  // Lambert at each vertex (Gouraud)
+  bool face_lighting = true;    // Lambert at each centroid (faceted)
+  bool texture = true;          // texture coordinates, texel fetch, the texture upload
+  bool barycentrics = true;     // weights at each fragment (anything interpolated)
+  bool write_depth = true;      // the depth buffer is returned
+  bool write_ids = true;        // the triangle-id buffer is returned
+  bool write_texels = true;     // the texel-index buffer is returned
+  std::vector<LeftOut> left_out;
+};
+
+// Modes that sample texels.
+bool has_texture_pass(Mode mode);
+
+// `full`: the whole pipeline, nothing left out (--full).
+FramePlan plan_frame(const LoadedScene& scene, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full);
+
+// The plan's left-out items, one line each: "left out: ITEM: REASON".
+std::string explain(const FramePlan& plan);
+
+}  // namespace ro
