@@ -18,7 +18,8 @@ set(RASTER_TESTS
   test_stiff_coverage
   test_stiff_depth
   test_stiff_numbers
-  test_numeric_variants)
+  test_numeric_variants
+  test_frame_plan)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
@@ -40,6 +41,18 @@ add_test(NAME compare.ci_scene_set
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
 # The stiff set (docs/numerics.md, "Stiff and extreme cases"): CPU and GPU must agree on every pixel of every case.
+# Leaving out (docs/numerics.md, "Leaving out"): each backend with and without its frame plan,
+# every pixel, buffer and count equal, over the CI and the stiff sets.
+foreach(set ci stiff)
+  add_test(NAME compare.leave_out_cpu_${set}
+    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json --backends cpu-full,cpu --strict
+            --out ${PROJECT_BINARY_DIR}/compare-report-leave-out-cpu-${set})
+  add_test(NAME compare.leave_out_gpu_${set}
+    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json --backends gpu-full,gpu --strict
+            --out ${PROJECT_BINARY_DIR}/compare-report-leave-out-gpu-${set})
+  set_tests_properties(compare.leave_out_gpu_${set} PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 900 LABELS gpu)
+endforeach()
+
 add_test(NAME compare.stiff_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
           --out ${PROJECT_BINARY_DIR}/compare-report-stiff)

@@ -1,0 +1,33 @@
+// The scenes the leave-out sweeps render with and without the frame plan: every bundled scene,
+// the cube, every stiff case and the shared meshes (docs/numerics.md, "Leaving out").
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+#include "test_support.h"
+
+namespace ro::test {
+
+struct PlanCase {
+  std::string name;
+  Scene scene;
+};
+
+inline std::vector<PlanCase> plan_cases(bool with_shared = true) {
+  std::vector<PlanCase> cases;
+  cases.push_back({"default", default_scene()});
+  cases.back().scene.width = 320, cases.back().scene.height = 180;
+  cases.push_back({"multi_object", load_scene_file(multi_object_scene_path())});
+  cases.back().scene.width = 320, cases.back().scene.height = 180;
+  cases.push_back({"cube", one_object_scene(asset("meshes/cube.obj"), asset("textures/checker.tex"))});
+  for (const auto& entry : std::filesystem::directory_iterator(asset("scenes/stiff")))
+    if (entry.path().extension() == ".json") cases.push_back({"stiff/" + entry.path().stem().string(), load_scene_file(entry.path().string())});
+  if (with_shared)
+    for (const char* mesh : {"spot.obj", "ogre.obj", "blub.obj", "nefertiti.obj", "table_long_decorated_C.obj"})
+      cases.push_back({mesh, one_object_scene(shared_asset("meshes/" + std::string(mesh)))});
+  return cases;
+}
+
+}  // namespace ro::test
