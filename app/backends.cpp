@@ -39,7 +39,18 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
     if (!variant->is_contract()) out.stats.backend = "gpu:" + variant->name;
     return;
   }
-  input_error("--backend", "unknown backend '" + backend + "' (cpu or gpu)");
+  if (backend == "vk-raster") {
+    if (!variant->is_contract())
+      input_error("--numeric", "vk-raster is the driver's own rasterizer: it has no numeric variants (give it fixed8)");
+    if (!vk_raster_) {
+      VkRasterOptions options;
+      options.device = device_;
+      vk_raster_ = std::make_unique<VkRasterRenderer>(options);
+    }
+    vk_raster_->render(scene, mode, angle_deg, out);
+    return;
+  }
+  input_error("--backend", "unknown backend '" + backend + "' (cpu, gpu or vk-raster)");
 }
 
 }  // namespace ro

@@ -154,6 +154,7 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
       }
     }
   }
+  if (const std::string vk = backends.vk_raster_description(); !vk.empty()) std::printf("vk-raster: %s\n", vk.c_str());
 }
 
 int run_compare(const CompareOptions& o) {
@@ -193,7 +194,7 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--depth-b", o->depth_b, "depth PFM of image B");
   c->add_option("--id-b", o->id_b, "id PFM of image B");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
-  c->add_option("--backends", o->backends, "REFERENCE,TEST; a backend may name a numeric variant, "
+  c->add_option("--backends", o->backends, "REFERENCE,TEST of cpu, gpu, vk-raster; a backend may name a numeric variant, "
                                            "cpu:exact,cpu:float32 (docs/study.md)")->capture_default_str();
   c->add_option("--numeric", o->numeric, "numeric variant of the backends named without one: " + numeric_names())
       ->capture_default_str();

@@ -67,6 +67,7 @@ int run_render(const RenderOptions& o) {
     std::filesystem::create_directories(o.out_dir);
     write_files_atomically(files);
     for (const std::string& line : lines) std::cout << line << "\n";
+    if (o.backend == "vk-raster") std::cout << "vk-raster: " << backends.vk_raster_description() << "\n";
     std::cout << "wrote " << MODE_COUNT << " images to " << std::filesystem::absolute(o.out_dir).lexically_normal().string() << "\n";
     return 0;
   }
@@ -80,6 +81,7 @@ int run_render(const RenderOptions& o) {
   const std::string line = render_one(backends, scenes, *mode, o, o.out.empty() ? std::string(mode_name(*mode)) + ".png" : o.out, true, files);
   write_files_atomically(files);
   std::cout << line << "\n";
+  if (o.backend == "vk-raster") std::cout << "vk-raster: " << backends.vk_raster_description() << "\n";
   return 0;
 }
 
@@ -88,7 +90,7 @@ int run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (and depth, id, stats)");
-  render->add_option("--backend", o->backend, "cpu or gpu")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
+  render->add_option("--backend", o->backend, "cpu, gpu or vk-raster")->check(CLI::IsMember({"cpu", "gpu", "vk-raster"}))->capture_default_str();
   render->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() +
                                                  " (docs/study.md; the gpu backend runs all but exact)")->capture_default_str();
   render->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices` (default: RASTER_DEVICE, else the first suitable)");

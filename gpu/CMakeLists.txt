@@ -35,9 +35,24 @@ foreach(stage triangle_setup rasterizer shading)
     VERBATIM)
   list(APPEND RASTER_SPIRV_FILES ${spv})
 endforeach()
+# vk-raster's graphics shaders (the driver's own rasterizer; docs/vk-raster.md), as NAME.vert.spv
+# and NAME.frag.spv.
+foreach(shader vk_raster.vert vk_raster.frag vk_raster_wire.vert vk_raster_wire.frag)
+  set(spv ${RASTER_SPIRV_DIR}/${shader}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RASTER_SPIRV_DIR}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${RASTER_SHADER_DIR}
+            -o ${spv} ${RASTER_SHADER_DIR}/${shader}
+    DEPENDS ${RASTER_SHADER_DIR}/${shader} ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/vk_raster_shared.h
+    COMMENT "glslangValidator ${shader}"
+    VERBATIM)
+  list(APPEND RASTER_SPIRV_FILES ${spv})
+endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp
+  vk_raster.cpp vk_raster_pipeline.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)
 target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_gpu PUBLIC raster_cpu Vulkan::Vulkan)

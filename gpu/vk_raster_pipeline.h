@@ -1,0 +1,103 @@
+// vk-raster's Vulkan objects: the device (graphics queue, geometryShader for gl_PrimitiveID in
+// the fragment shader, independentBlend for the wireframe's per-attachment write masks, VK_EXT_line_rasterization's Bresenham lines where the device has them),
+// the render pass with its colour, id, texel and depth attachments, and the graphics pipelines.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "mapped_buffer.h"
+#include "validation_messenger.h"
+#include "vk_raster_shared.h"
+
+namespace ro::gpu {
+
+// The instance, the chosen physical device (as the gpu backend: --device, RASTER_DEVICE, else
+// the first suitable) and a logical device with one graphics queue.
+class VkRasterDevice {
+ public:
+  VkRasterDevice(int device_index, bool validation);
+  ~VkRasterDevice();
+  VkRasterDevice(const VkRasterDevice&) = delete;
+  VkRasterDevice& operator=(const VkRasterDevice&) = delete;
+
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  std::uint32_t queue_family() const { return queue_family_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
+  std::uint32_t timestamp_valid_bits() const { return timestamp_bits_; }
+  bool bresenham_lines() const { return bresenham_; }  // VK_EXT_line_rasterization's, enabled
+  std::size_t validation_messages() const { return messenger_ ? messenger_->messages() : 0; }
+  std::string first_validation_message() const { return messenger_ ? messenger_->first_message() : ""; }
+
+ private:
+  void release();
+  VkInstance instance_ = VK_NULL_HANDLE;
+  std::unique_ptr<ValidationMessenger> messenger_;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queue_family_ = 0;
+  std::uint32_t timestamp_bits_ = 0;
+  bool bresenham_ = false;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+};
+
+// Attachment order in the render pass and the fragment shaders' outputs.
+enum VkRasterAttachment { ATT_COLOUR, ATT_ID, ATT_TEXEL, ATT_DEPTH, ATT_COUNT };
+
+// One image and its view, in device memory.
+struct VkRasterImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+};
+
+// Which pipeline: the triangles of one mode, or one of the wireframe's two passes.
+enum class VkRasterPass { triangles, wire_colour, wire_id };
+
+class VkRasterPipelines {
+ public:
+  // no_flip: the test-only wrong mapping (vk_raster.h), whose front face is clockwise.
+  VkRasterPipelines(const VkRasterDevice& d, bool no_flip);
+  ~VkRasterPipelines();
+  VkRasterPipelines(const VkRasterPipelines&) = delete;
+  VkRasterPipelines& operator=(const VkRasterPipelines&) = delete;
+
+  // Made on first use; `mode` is scene/mode.h's (triangles only).
+  VkPipeline pipeline(VkRasterPass pass, std::uint32_t mode);
+  // The attachments and framebuffer at width x height, recreated when the size changes.
+  void ensure_size(int width, int height);
+  // The descriptor set reads these two storage buffers (rewritten when they change).
+  void bind_storage(const MappedBuffer& texels, const MappedBuffer& faceted);
+
+  VkRenderPass render_pass = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  std::array<VkRasterImage, ATT_COUNT> images{};
+  int width = 0, height = 0;
+
+ private:
+  void create_attachments(int w, int h);
+  void destroy_attachments();
+  void release();
+  VkShaderModule module(const char* name);
+  const VkRasterDevice& d_;
+  bool no_flip_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::map<std::string, VkShaderModule> modules_;
+  std::map<std::pair<int, std::uint32_t>, VkPipeline> pipelines_;
+  VkBuffer bound_texels_ = VK_NULL_HANDLE, bound_faceted_ = VK_NULL_HANDLE;
+};
+
+inline constexpr VkFormat VKR_ID_FORMAT = VK_FORMAT_R32_UINT;  // colour, id and texel attachments
+inline constexpr VkFormat VKR_DEPTH_FORMAT = VK_FORMAT_D32_SFLOAT;
+
+}  // namespace ro::gpu
