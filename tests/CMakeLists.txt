@@ -40,6 +40,18 @@ add_test(NAME compare.ci_scene_set
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
 # The stiff set (docs/numerics.md, "Stiff and extreme cases"): CPU and GPU must agree on every pixel of every case.
+# The driver's own rasterizer against the reference (docs/vk-raster.md): the CI scenes with the
+# thresholds measured on lavapipe (coverage 0 for filled triangles), and the wireframe apart,
+# whose Bresenham lines differ at exact midpoint ties.
+add_test(NAME compare.vk_raster_ci_scene_set
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-ci.json --backends cpu,vk-raster
+          --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster)
+add_test(NAME compare.vk_raster_wire_ci_scene_set
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-wire-ci.json --backends cpu,vk-raster
+          --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-wire)
+set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set PROPERTIES
+  ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 900 LABELS gpu)
+
 add_test(NAME compare.stiff_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
           --out ${PROJECT_BINARY_DIR}/compare-report-stiff)

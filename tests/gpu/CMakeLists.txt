@@ -4,8 +4,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_test_util.cpp)
-target_link_libraries(raster_gpu_tests PRIVATE raster_gpu GTest::gtest_main)
+add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_test_util.cpp vk_raster_test.cpp)
+target_link_libraries(raster_gpu_tests PRIVATE raster_gpu raster_compare GTest::gtest_main)
 # Under the asan preset these run with LeakSanitizer on: Mesa 22.3's lavapipe and the validation
 # layer leak nothing here. (Should a driver leak, add ASAN_OPTIONS=detect_leaks=0 below.)
 gtest_discover_tests(raster_gpu_tests
@@ -24,5 +24,17 @@ add_test(NAME gpu.cli.no_driver_exits_2
 add_test(NAME gpu.cli.stats_json_has_stage_times
   COMMAND sh -c "\"$0\" render --backend gpu --mode texture-smooth --size 96x54 --out \"$1.png\" --stats-json \"$1.json\" && grep -q gpu_stage_ms \"$1.json\" && grep -q '\"backend\": \"gpu\"' \"$1.json\""
           $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/stats_check)
+# vk-raster from the command line: it renders and says its device, subPixelPrecisionBits and line
+# mode; without a driver, or with a numeric variant it does not have, exit status 2.
+add_test(NAME gpu.cli.vk_raster_renders_and_reports
+  COMMAND raster render --backend vk-raster --mode wireframe --size 96x54 --out ${CMAKE_CURRENT_BINARY_DIR}/vk_raster.png)
+set_tests_properties(gpu.cli.vk_raster_renders_and_reports PROPERTIES PASS_REGULAR_EXPRESSION "vk-raster: .*subPixelPrecisionBits [0-9]+, wireframe: ")
+add_test(NAME gpu.cli.vk_raster_no_driver_exits_2
+  COMMAND sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" render --backend vk-raster --mode depth --size 32x32 --out \"$1\"; test $? -eq 2"
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/no_driver_vk.png)
+add_test(NAME gpu.cli.vk_raster_numeric_variant_exits_2
+  COMMAND sh -c "\"$0\" render --backend vk-raster --numeric float32 --mode depth --size 32x32 --out \"$1\"; test $? -eq 2"
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/numeric_vk.png)
 set_tests_properties(gpu.cli.devices_lists_a_device gpu.cli.no_driver_exits_2 gpu.cli.stats_json_has_stage_times
+  gpu.cli.vk_raster_renders_and_reports gpu.cli.vk_raster_no_driver_exits_2 gpu.cli.vk_raster_numeric_variant_exits_2
   PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" LABELS gpu)
