@@ -142,7 +142,7 @@ int run_view(const ViewOptions& o) {
       draw_view_frame(backends, scene, state, frame);
     } catch (const DeviceError& e) {
       if (state.backend == "cpu" && !state.diff) throw;
-      std::cerr << "raster view: the gpu backend failed: " << e.what() << "; showing the cpu backend\n";
+      std::cerr << "raster view: the " << state.backend << " backend failed: " << e.what() << "; showing the cpu backend\n";
       state.backend = "cpu", state.diff = false, backend_failed = true, print_pending = true;
       continue;
     }
@@ -180,7 +180,7 @@ int run_view(const ViewOptions& o) {
 void add_view_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand("view", "Show either backend animated in a window (keys: W R X Y Z L M B D S Esc)");
-  view->add_option("--backend", o->backend, "cpu or gpu (B switches)")->check(CLI::IsMember({"cpu", "gpu"}))->capture_default_str();
+  view->add_option("--backend", o->backend, "cpu, gpu or vk-raster (B cycles them)")->check(CLI::IsMember({"cpu", "gpu", "vk-raster"}))->capture_default_str();
   view->add_option("--mode", o->mode, "first mode (W cycles): wireframe, depth, faceted, smooth, texture, "
                                       "texture-faceted, texture-smooth, multi-object")->capture_default_str();
   view->add_option("--scene", o->sources.scene, "scene file (JSON); default: the built-in default scene");

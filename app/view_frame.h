@@ -1,5 +1,5 @@
-// One frame of `raster view`: the chosen backend's render, or in the diff view both backends'
-// renders of the same frame and the heatmap of their difference (compare/images.h), with what
+// One frame of `raster view`: the chosen backend's render, or in the diff view the cpu's and the
+// other backend's (gpu, or vk-raster when it is shown) renders of the same frame and the heatmap of their difference (compare/images.h), with what
 // the title shows.
 #pragma once
 #include <cstdint>
@@ -16,7 +16,7 @@ struct ViewFrame {
   int width = 0, height = 0;
   const std::vector<std::uint32_t>* rgba = nullptr;  // RGBA8, R in the low byte, rows bottom first
   FrameFacts facts;
-  RenderResult cpu, gpu;  // the backends' last renders; `rgba` points into one, or into
+  RenderResult cpu, gpu, vk;  // the backends' last renders; `rgba` points into one, or into
   Image heatmap;          // the heatmap in the diff view
 };
 

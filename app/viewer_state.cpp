@@ -45,7 +45,10 @@ KeyEffect apply_key(ViewerState& s, ViewKey key) {
       s.model = s.model == ViewModel::primary ? ViewModel::cube : ViewModel::primary;
       e.changed = true;
       break;
-    case ViewKey::toggle_backend: s.backend = s.backend == "cpu" ? "gpu" : "cpu", e.changed = true; break;
+    case ViewKey::toggle_backend:  // cpu -> gpu -> vk-raster -> cpu
+      s.backend = s.backend == "cpu" ? "gpu" : s.backend == "gpu" ? "vk-raster" : "cpu";
+      e.changed = true;
+      break;
     case ViewKey::toggle_diff: s.diff = !s.diff, e.changed = true; break;
     case ViewKey::save: e.save = true; break;
     case ViewKey::quit: e.quit = true; break;

@@ -19,7 +19,7 @@ enum class ViewModel { primary, cube };
 
 struct ViewerState {
   Mode mode = Mode::texture_smooth;
-  std::string backend = "cpu";  // "cpu" or "gpu"
+  std::string backend = "cpu";  // "cpu", "gpu" or "vk-raster" (B cycles them)
   ViewModel model = ViewModel::primary;
   bool rotating = true;
   Axis axis = Axis::y;
@@ -46,7 +46,7 @@ struct FrameFacts {
   std::size_t vertices = 0, triangles = 0, culled = 0;
   double ms = 0.0;    // the shown backend's render time
   int width = 0, height = 0;
-  std::optional<std::size_t> diff_pixels;  // diff view: pixels where cpu and gpu disagree
+  std::optional<std::size_t> diff_pixels;  // diff view: pixels where cpu and the other backend disagree
 };
 
 // "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | cpu | 12.3 ms", then

@@ -1,8 +1,10 @@
-// ms per frame of every mode on the ogre (and the cube) at 1600x900: the gpu backend (Vulkan compute, one
-// device reused frame after frame) beside the cpu reference, in the same run. Wall-clock time
+// ms per frame of every mode on the ogre at 1600x900 and 3840x2160 (and the cube at 1600x900): the gpu
+// backend (Vulkan compute, one device reused frame after frame) and vk-raster (the driver's own
+// rasterizer, the in-run anchor for speed targets; docs/vk-raster.md) beside the cpu reference, in
+// the same run. Wall-clock time
 // (the device's work runs on other threads on lavapipe). The gpu rows also report the device
 // time per stage from the timestamp queries (ms per frame, averaged).
-//   build/release/bench/bench_gpu [--benchmark_filter=gpu]
+//   build/release/bench/bench_gpu [--benchmark_filter=ogre]
 // and the stiff set's million-triangle and huge-knot cases: --benchmark_filter=stiff
 #include <benchmark/benchmark.h>
 
@@ -14,11 +16,13 @@
 #include "gpu_renderer.h"
 #include "renderer.h"
 #include "scene.h"
+#include "vk_raster.h"
 
 namespace {
 
-ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture) {
+ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture, int width = 1600, int height = 900) {
   ro::Scene s = ro::default_scene();  // 1600x900, the seed camera and light
+  s.width = width, s.height = height;
   s.objects[0].mesh = mesh;
   s.objects[0].texture = texture;
   return ro::load_scene(s);
@@ -28,6 +32,12 @@ ro::LoadedScene load_mesh(const std::string& mesh, const std::string& texture) {
 const ro::LoadedScene& ogre() {
   static const ro::LoadedScene scene =
       load_mesh(ro::shared_asset_dir() + "/meshes/ogre.obj", ro::shared_asset_dir() + "/textures/ogre.png");
+  return scene;
+}
+
+const ro::LoadedScene& ogre_4k() {
+  static const ro::LoadedScene scene = load_mesh(ro::shared_asset_dir() + "/meshes/ogre.obj",
+                                                 ro::shared_asset_dir() + "/textures/ogre.png", 3840, 2160);
   return scene;
 }
 
@@ -53,6 +63,11 @@ ro::GpuRenderer& gpu() {
   return renderer;
 }
 
+ro::VkRasterRenderer& vk_raster() {
+  static ro::VkRasterRenderer renderer{ro::VkRasterOptions{}};
+  return renderer;
+}
+
 // Buffers reused frame after frame, as in bench_cpu (the gpu rows also include allocating the
 // returned framebuffer and the read-back copy).
 void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle) {
@@ -75,19 +90,36 @@ void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode m
     state.counters[stage + "_ms"] = benchmark::Counter(ms / double(state.iterations()));
 }
 
+// The host's vertex stage and setup (counts, outlines), the draw and the read-back, as the stats say.
+void bench_vk_raster(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle) {
+  std::map<std::string, double> stage_sum;
+  ro::RenderResult r;
+  vk_raster().render(*scene, mode, angle, r);  // warm-up: llvmpipe compiles the pipeline at first use
+  for (auto _ : state) {
+    vk_raster().render(*scene, mode, angle, r);
+    for (const auto& [stage, ms] : r.stats.stage_ms) stage_sum[stage] += ms;
+    benchmark::DoNotOptimize(r.framebuffer.colour.data());
+  }
+  for (const auto& [stage, ms] : stage_sum)
+    state.counters[stage + "_ms"] = benchmark::Counter(ms / double(state.iterations()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::pair<const char*, const ro::LoadedScene* (*)()> scenes[] = {{"ogre", [] { return &ogre(); }},
-                                                                         {"cube", [] { return &cube(); }}};
+  const std::pair<const char*, const ro::LoadedScene* (*)()> scenes[] = {{"ogre_1600x900", [] { return &ogre(); }},
+                                                                         {"ogre_3840x2160", [] { return &ogre_4k(); }},
+                                                                         {"cube_1600x900", [] { return &cube(); }}};
   for (const auto& [scene_name, scene] : scenes)
     for (int m = 0; m < ro::MODE_COUNT; ++m) {
       const ro::Mode mode = static_cast<ro::Mode>(m);
-      const std::string prefix = std::string(scene_name) + "_1600x900/", mode_part = "/" + std::string(ro::mode_name(mode));
+      const std::string prefix = std::string(scene_name) + "/", mode_part = "/" + std::string(ro::mode_name(mode));
       const ro::LoadedScene* loaded = scene();
       benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
       benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 30.0f)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark((prefix + "vk-raster" + mode_part).c_str(), bench_vk_raster, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
     }
   for (const char* file : {"million.json", "huge_knot.json"})

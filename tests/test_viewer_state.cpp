@@ -65,6 +65,8 @@ TEST(ViewerKeys, TogglesAndActions) {
   apply_key(s, ViewKey::toggle_backend);
   EXPECT_EQ(s.backend, "gpu");
   apply_key(s, ViewKey::toggle_backend);
+  EXPECT_EQ(s.backend, "vk-raster");
+  apply_key(s, ViewKey::toggle_backend);
   EXPECT_EQ(s.backend, "cpu");
   apply_key(s, ViewKey::toggle_diff);
   EXPECT_TRUE(s.diff);

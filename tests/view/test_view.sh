@@ -155,6 +155,9 @@ size="$(identify -format '%wx%h' "$saved")"
 ok "S in the diff view: wrote $saved ($size, the heatmap with its legend)"
 
 key d; expect_state $((++states)) 'diff=0'
+key b; expect_state $((++states)) 'backend=vk-raster'
+title_has "| smooth | vk-raster |"
+ok "B: gpu -> vk-raster (the driver's own rasterizer) in the title"
 key b; expect_state $((++states)) 'backend=cpu'
 xdotool windowsize "$win" 480 270 || fail "xdotool windowsize"
 expect_state $((++states)) 'size=480x270'
