@@ -9,7 +9,7 @@
 #include <string>
 
 #include "mode.h"
-#include "renderer.h"
+#include "frame_result.h"
 #include "scene.h"
 
 namespace ro {
