@@ -10,7 +10,7 @@ add_executable(raster
   view_command.cpp
   view_window.cpp
   view_frame.cpp)
-target_link_libraries(raster PRIVATE raster_cpu raster_gpu raster_compare raster_view_logic CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
+target_link_libraries(raster PRIVATE raster_cpu raster_gpu raster_vk_raster raster_compare raster_view_logic CLI11::CLI11 nlohmann_json::nlohmann_json glfw)
 
 # The window's pure logic (keys, title, animation, scene choice), also linked by its unit tests.
 add_library(raster_view_logic STATIC viewer_state.cpp view_animation.cpp view_scenes.cpp scene_choice.cpp)

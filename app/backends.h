@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gpu_renderer.h"
+#include "vk_raster.h"
 #include "renderer.h"
 
 namespace ro {
@@ -15,7 +16,8 @@ class Backends {
   explicit Backends(int device = -1, std::string numeric = "fixed8", bool full = false)
       : device_(device), numeric_(std::move(numeric)), full_(full) {}
 
-  // "cpu" or "gpu", optionally with "-full" (the whole pipeline, whatever --full says) and a
+  // "cpu", "gpu" or "vk-raster" (the driver's own rasterizer, docs/vk-raster.md; it leaves
+  // nothing out and has no variants); cpu and gpu optionally with "-full" (the whole pipeline, whatever --full says) and a
   // numeric variant, "cpu:float32" or "gpu-full:fixed4" (numeric_variant.h; the default is the
   // contract, fixed8). `outputs`: the buffers the caller reads besides colour; the others come
   // back empty. Throws InputError for an unknown name and DeviceError when the backend cannot
@@ -27,12 +29,15 @@ class Backends {
               const FrameOutputs& outputs = FrameOutputs::all());
   // The gpu backend's device, "" until it has rendered.
   std::string gpu_device_name() const { return gpu_ ? gpu_->device_name() : ""; }
+  // The vk-raster device, its subPixelPrecisionBits and line mode; "" until it has rendered.
+  std::string vk_raster_description() const { return vk_raster_ ? vk_raster_->describe() : ""; }
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable
   std::string numeric_;  // the variant of a backend named without one (--numeric)
   bool full_;
   std::unique_ptr<GpuRenderer> gpu_;
+  std::unique_ptr<VkRasterRenderer> vk_raster_;
 };
 
 }  // namespace ro

@@ -35,6 +35,20 @@ foreach(stage triangle_setup rasterizer shading)
     VERBATIM)
   list(APPEND RASTER_SPIRV_FILES ${spv})
 endforeach()
+# vk-raster's graphics shaders (the driver's own rasterizer; docs/vk-raster.md), as NAME.vert.spv
+# and NAME.frag.spv.
+foreach(shader vk_raster.vert vk_raster.frag vk_raster_wire.vert vk_raster_wire.frag)
+  set(spv ${RASTER_SPIRV_DIR}/${shader}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RASTER_SPIRV_DIR}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${RASTER_SHADER_DIR}
+            -o ${spv} ${RASTER_SHADER_DIR}/${shader}
+    DEPENDS ${RASTER_SHADER_DIR}/${shader} ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/vk_raster_shared.h
+    COMMENT "glslangValidator ${shader}"
+    VERBATIM)
+  list(APPEND RASTER_SPIRV_FILES ${spv})
+endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp
@@ -43,3 +57,12 @@ target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)
 target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
 add_dependencies(raster_gpu raster_shaders)
+
+# vk-raster (docs/vk-raster.md) apart from raster_gpu: it runs the contract's vertex stage and
+# triangle setup on the host from cpu/ (for the window coordinates, the cull counts and the
+# wireframe's outlines), so it links raster_cpu, which raster_gpu does not.
+add_library(raster_vk_raster STATIC vk_raster.cpp vk_raster_pipeline.cpp)
+target_include_directories(raster_vk_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raster_vk_raster PUBLIC raster_gpu raster_cpu)
+target_compile_definitions(raster_vk_raster PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
+add_dependencies(raster_vk_raster raster_shaders)
