@@ -24,12 +24,13 @@ namespace {
 
 // The frame plan's bits (common.glsl's PLAN_*, specialization constant 5).
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
-                        PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_ALL = 0x7f;
+                        PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
+                        PLAN_ALL = 0xff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
          (p.write_ids ? PLAN_WRITE_IDS : 0) | (p.write_texels ? PLAN_WRITE_TEXELS : 0) |
-         (p.barycentrics ? PLAN_BARYCENTRICS : 0);
+         (p.barycentrics ? PLAN_BARYCENTRICS : 0) | PLAN_EDGES64;
 }
 
 // The compute pipelines, in the order they run (wireframe replaces binning and raster).
@@ -288,8 +289,8 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
-                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS
-                               : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS
+                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
+                               : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS | PLAN_EDGES64
                                               : 0u;
     const std::uint32_t plan = (plan_ & mask) | (PLAN_ALL & ~mask);
     VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges, plan}];
@@ -632,6 +633,15 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   s.clipped_guard_band = counters[COUNTER_CLIPPED];
   s.rejected_non_finite = counters[COUNTER_NON_FINITE];
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
+  // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
+  // clipped), decided here since only setup knows the extents.
+  const std::uint32_t bits = plan_bits(plan);
+  const bool small_edges = !request.full && contract && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
+  if (small_edges) {
+    p.set_plan(bits & ~PLAN_EDGES64);
+    s.left_out.push_back({"64-bit edge functions",
+                          "every kept triangle spans at most 126 pixels, so every edge value fits in 31 bits"});
+  }
 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   p.begin();

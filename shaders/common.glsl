@@ -39,7 +39,8 @@ layout(constant_id = 4) const uint FLOAT_EDGES = 0u;
 // one bit each, kept where set. One pipeline per plan, so nothing left out costs a branch.
 layout(constant_id = 5) const uint PLAN = 0x7fu;
 const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, PLAN_WRITE_DEPTH = 8u,
-           PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u;
+           PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u,
+           PLAN_EDGES64 = 128u;  // cleared when every kept triangle is small (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

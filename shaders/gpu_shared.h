@@ -58,7 +58,15 @@ RO_CONST uint COUNTER_WORK_ITEMS = 3u;
 RO_CONST uint COUNTER_CLIPPED = 4u;      // triangles clipped to the guard band
 RO_CONST uint COUNTER_NON_FINITE = 5u;
 RO_CONST uint COUNTER_CLIP_PARTS = 6u;   // GpuClipPart records wanted
-RO_CONST uint COUNTER_COUNT = 7u;
+RO_CONST uint COUNTER_LARGE_EDGES = 7u;  // kept triangles wider or taller than SMALL_EDGE_EXTENT
+RO_CONST uint COUNTER_COUNT = 8u;
+
+// A kept triangle whose snapped vertices span at most this many fixed-point units in x and in y
+// (126 pixels at 8 bits) has every edge value the rasterizer and the resolve compute inside 31
+// bits: with E this extent, the sample within E + 2 pixels of a vertex, |e| <= 2 E (E + 512)
+// < 2^31. A frame where every kept triangle is this small can use 32-bit edge arithmetic, the
+// same integers (docs/numerics.md, "Leaving out").
+RO_CONST int SMALL_EDGE_EXTENT = 32256;
 
 // Triangle setup flags.
 RO_CONST uint TRIANGLE_KEPT = 1u;      // front-facing and non-degenerate

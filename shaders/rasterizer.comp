@@ -51,6 +51,49 @@ void raster_float(uint t, int x0, int x1, int y0, int y1) {
   }
 }
 
+// A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
+// same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
+void raster_small(uint t, uint key_low, int x0, int x1, int y0, int y1) {
+  ivec2 v[3];
+  int bias[3];
+  for (int k = 0; k < 3; ++k) {
+    v[k] = ivec2(int(triangles[t].x[k]), int(triangles[t].y[k]));
+    bias[k] = triangles[t].bias[k];
+  }
+  const float area = float(int(triangles[t].area2));
+  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  const ivec2 first = ivec2(int(pixel_centre(x0)), int(pixel_centre(y0)));
+  int row[3], step_x[3], step_y[3];
+  for (int k = 0; k < 3; ++k) {
+    const ivec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+    row[k] = (b.x - a.x) * (first.y - a.y) - (b.y - a.y) * (first.x - a.x);
+    step_x[k] = -(b.y - a.y) * int(SUBPIXEL_ONE);
+    step_y[k] = (b.x - a.x) * int(SUBPIXEL_ONE);
+  }
+  for (int y = y0; y <= y1; ++y) {
+    int e0 = row[0], e1 = row[1], e2 = row[2];
+    for (int x = x0; x <= x1; ++x) {
+      if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
+        const uint p = uint(y) * params.width + uint(x);
+        if (!planned(PLAN_BARYCENTRICS)) {
+          depth_keys[p] = uint64_t(key_low);
+        } else {
+          const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
+          const float z = interpolate(z0, z1, z2, w);
+          if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+            const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
+            const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
+            if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
+            else depth_keys[p] = key;
+          }
+        }
+      }
+      e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
+    }
+    row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
+  }
+}
+
 void main() {
   const uint i = linear_id();
   if (i >= params.work_count) return;
@@ -89,6 +132,10 @@ void main() {
   const int y1 = min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
   if (FLOAT_EDGES != 0u) {
     raster_float(t, x0, x1, y0, y1);
+    return;
+  }
+  if (!planned(PLAN_EDGES64)) {
+    raster_small(t, key_low, x0, x1, y0, y1);
     return;
   }
   const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];

@@ -115,6 +115,9 @@ bool setup_unclipped(uint t, vec3 w[3]) {
   triangles[t].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
   triangles[t].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
   triangles[t].flags = TRIANGLE_KEPT;
+  const int64_t extent_x = max(v[0].x, max(v[1].x, v[2].x)) - min(v[0].x, min(v[1].x, v[2].x));
+  const int64_t extent_y = max(v[0].y, max(v[1].y, v[2].y)) - min(v[0].y, min(v[1].y, v[2].y));
+  if (extent_x > int64_t(SMALL_EDGE_EXTENT) || extent_y > int64_t(SMALL_EDGE_EXTENT)) count(COUNTER_LARGE_EDGES);
   return true;
 }
 

@@ -4,8 +4,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_test_util.cpp vk_raster_test.cpp)
+add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_leave_out_test.cpp gpu_test_util.cpp vk_raster_test.cpp)
 target_link_libraries(raster_gpu_tests PRIVATE raster_gpu raster_vk_raster raster_cpu raster_compare GTest::gtest_main)
+# For ../test_support.h (the leave-out sweep shares the cpu tests' scene list).
+target_compile_definitions(raster_gpu_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
 # Under the asan preset these run with LeakSanitizer on: Mesa 22.3's lavapipe and the validation
 # layer leak nothing here. (Should a driver leak, add ASAN_OPTIONS=detect_leaks=0 below.)
 gtest_discover_tests(raster_gpu_tests

@@ -1,0 +1,65 @@
+// The gpu backend's frame plan (frame/frame_plan.h, plus its 32-bit edge arithmetic for frames of
+// small triangles): with and without leaving out, every buffer and count equal to the cpu's
+// whole pipeline, on every bundled scene, the cube, the stiff set and the shared meshes.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "../frame_plan_scenes.h"
+#include "gpu_test_util.h"
+
+namespace ro {
+namespace {
+
+template <class T>
+size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) return std::max(a.size(), b.size()) + 1;
+  size_t n = 0;
+  for (size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(T)) != 0;
+  return n;
+}
+
+bool has(const RenderStats& s, const std::string& item) {
+  for (const LeftOut& l : s.left_out)
+    if (l.item == item) return true;
+  return false;
+}
+
+TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
+  GpuRenderer& gpu = test::gpu_renderer();
+  size_t small_edge_frames = 0, depth_tests_left_out = 0;
+  for (const test::PlanCase& c : test::plan_cases()) {
+    const LoadedScene loaded = load_scene(c.scene);
+    if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
+    for (int m = 0; m < MODE_COUNT; ++m) {
+      const Mode mode = Mode(m);
+      for (float angle : {0.0f, 37.0f}) {
+        const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
+        const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
+        const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
+        const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
+        EXPECT_EQ(differing(a.colour, b.colour), 0u) << what << ": colour";
+        EXPECT_EQ(differing(a.depth, b.depth), 0u) << what << ": depth";
+        EXPECT_EQ(differing(a.id, b.id), 0u) << what << ": ids";
+        EXPECT_EQ(differing(a.texel, b.texel), 0u) << what << ": texels";
+        EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
+        const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
+        EXPECT_EQ(differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+        EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
+        small_edge_frames += has(planned.stats, "64-bit edge functions");
+        depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
+      }
+    }
+  }
+  EXPECT_GT(small_edge_frames, 100u);  // the 32-bit path ran, and was checked
+  EXPECT_GE(depth_tests_left_out, 14u);  // the cube, every filled mode, both angles
+}
+
+TEST(GpuLeaveOut, FullLeavesNothingOut) {
+  const LoadedScene loaded = load_scene(test::one_object_scene(test::asset("meshes/cube.obj")));
+  const RenderResult r = test::gpu_renderer().render(loaded, Mode::faceted, 30.0f, {FrameOutputs::all(), true});
+  EXPECT_TRUE(r.stats.left_out.empty());
+}
+
+}  // namespace
+}  // namespace ro
