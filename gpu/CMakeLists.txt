@@ -57,12 +57,3 @@ target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)
 target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
 add_dependencies(raster_gpu raster_shaders)
-
-# vk-raster (docs/vk-raster.md) apart from raster_gpu: it runs the contract's vertex stage and
-# triangle setup on the host from cpu/ (for the window coordinates, the cull counts and the
-# wireframe's outlines), so it links raster_cpu, which raster_gpu does not.
-add_library(raster_vk_raster STATIC vk_raster.cpp vk_raster_pipeline.cpp)
-target_include_directories(raster_vk_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_vk_raster PUBLIC raster_gpu raster_cpu)
-target_compile_definitions(raster_vk_raster PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
-add_dependencies(raster_vk_raster raster_shaders)
