@@ -49,11 +49,14 @@ void BM_Frame(benchmark::State& state, bool on_gpu) {
   const bool full = state.range(3) != 0;
   const ro::FrameRequest request{full ? ro::FrameOutputs::all() : ro::FrameOutputs::colour_only(), full};
   ro::RenderResult r;
+  std::map<std::string, double> stage_ms;  // gpu: device time per stage, summed
   for (auto _ : state) {
     if (on_gpu) gpu().render(s, mode, 30.0f, r, request);
     else ro::render_cpu(s, mode, 30.0f, r, request);
     benchmark::DoNotOptimize(r.framebuffer.colour.data());
+    for (const auto& [stage, ms] : r.stats.stage_ms) stage_ms[stage] += ms;
   }
+  for (const auto& [stage, ms] : stage_ms) state.counters[stage] = ms / double(state.iterations());
   const Size& size = SIZES[state.range(1)];
   state.SetLabel(std::string(SCENES[state.range(0)]) + " " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                  " " + std::string(ro::mode_name(mode)) + (full ? " full" : " plan"));
