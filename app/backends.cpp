@@ -16,7 +16,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
                       RenderResult& out, const FrameOutputs& outputs) {
   const size_t colon = spec.find(':');
   std::string backend = spec.substr(0, colon);
-  FrameRequest request{outputs, full_};
+  FrameRequest request{outputs, full_, threads_};
   if (backend.size() > 5 && backend.ends_with("-full")) backend.resize(backend.size() - 5), request.full = true;
   const std::string numeric = colon == std::string::npos ? numeric_ : spec.substr(colon + 1);
   const std::optional<NumericVariant> variant = parse_numeric(numeric);

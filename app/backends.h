@@ -11,9 +11,10 @@ namespace ro {
 
 class Backends {
  public:
-  // `full`: every backend runs the whole pipeline, leaving nothing out (--full).
-  explicit Backends(int device = -1, std::string numeric = "fixed8", bool full = false)
-      : device_(device), numeric_(std::move(numeric)), full_(full) {}
+  // `full`: every backend runs the whole pipeline, leaving nothing out (--full). `threads`: the
+  // cpu reference's render threads (--threads; 0: every core); the other backends ignore it.
+  explicit Backends(int device = -1, std::string numeric = "fixed8", bool full = false, int threads = 0)
+      : device_(device), numeric_(std::move(numeric)), full_(full), threads_(threads) {}
 
   // "cpu" or "gpu", optionally with "-full" (the whole pipeline, whatever --full says) and a
   // numeric variant, "cpu:float32" or "gpu-full:fixed4" (numeric_variant.h; the default is the
@@ -32,6 +33,7 @@ class Backends {
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable
   std::string numeric_;  // the variant of a backend named without one (--numeric)
   bool full_;
+  int threads_;
   std::unique_ptr<GpuRenderer> gpu_;
 };
 

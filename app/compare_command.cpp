@@ -34,6 +34,7 @@ struct CompareOptions {
   std::vector<std::string> thresholds;  // CLASS=LIMIT
   bool strict = false;
   bool full = false;  // every backend runs the whole pipeline
+  int threads = 0;    // cpu: render threads, 0 for every core
   int device = -1;
 };
 
@@ -130,7 +131,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
 }
 
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
-  Backends backends(o.device, o.numeric, o.full);
+  Backends backends(o.device, o.numeric, o.full, o.threads);
   const size_t comma = o.backends.find(',');
   if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
@@ -202,6 +203,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--out", o->out, "report folder")->capture_default_str();
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
+  c->add_option("--threads", o->threads, "cpu: render threads (default 0: every core; the images are the same for any count)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   c->add_flag("--strict", o->strict, "fail on any differing pixel");
   c->add_flag("--full", o->full, "every backend runs the whole pipeline, leaving nothing out");
   c->callback([o, &exit_status] { exit_status = run_compare(*o); });

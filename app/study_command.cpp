@@ -36,6 +36,9 @@ struct StudyOptions {
   int frames = 5;
   std::string out = "study";
   int device = -1;
+  // cpu: render threads. Default 1: only the contract (fixed8) path is threaded, so timing it
+  // on every core would flatter it against the other variants; 0 for every core.
+  int threads = 1;
   bool keep_images = false;  // every run's PNG and id PFM, so the report can be recounted
 };
 
@@ -69,7 +72,7 @@ struct Job {
 
 class Study {
  public:
-  Study(const StudyOptions& o, const SceneSet& set) : o_(o), set_(set), backends_(o.device) {
+  Study(const StudyOptions& o, const SceneSet& set) : o_(o), set_(set), backends_(o.device, "fixed8", false, o.threads) {
     for (const std::string& name : o.numeric.empty() ? std::vector<std::string>{} : split(o.numeric)) {
       const auto v = parse_numeric(name);
       if (!v) input_error("--numeric", "unknown numeric variant '" + name + "' (" + numeric_names() + ")");
@@ -265,6 +268,8 @@ void add_study_command(CLI::App& app, int& exit_status) {
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
+  c->add_option("--threads", o->threads, "cpu: render threads for the contract variant (0: every core; default 1, "
+                                         "as the other variants run on one)")->check(CLI::NonNegativeNumber)->capture_default_str();
   c->add_flag("--keep-images", o->keep_images, "write every run's PNG and id PFM beside the report (for recounting)");
   c->callback([o, &exit_status] { exit_status = run_study(*o); });
 }

@@ -33,6 +33,7 @@ struct ViewOptions {
   std::string backend = "cpu";
   std::string numeric = "fixed8";  // the cpu backend's numeric variant
   bool full = false;               // the whole pipeline, nothing left out
+  int threads = 0;                 // cpu: render threads, 0 for every core
   std::string mode = "texture-smooth";
   ViewSources sources;
   std::string size = "1600x900";
@@ -99,7 +100,7 @@ int run_view(const ViewOptions& o) {
     std::cerr << "raster view: no Vulkan device can show the window: " << e.what() << NO_WINDOW_HINT << "\n";
     return 2;
   }
-  Backends backends(o.device, o.numeric, o.full);
+  Backends backends(o.device, o.numeric, o.full, o.threads);
   AnimationClock clock;
   Timing timing;
   bool print_pending = true, backend_failed = false;
@@ -194,6 +195,8 @@ void add_view_command(CLI::App& app, int& exit_status) {
   view->add_option("--save-dir", o->save_dir, "folder for S (raster-view-NNN.png)")->capture_default_str();
   view->add_flag("--print-state", o->print_state, "print a state line after the first frame, each key and each save (for scripts and tests)");
   view->add_flag("--print-timing", o->print_timing, "print mean render and frame times once a second");
+  view->add_option("--threads", o->threads, "cpu: render threads (default 0: every core; the frame is the same for any count)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   view->add_flag("--full", o->full, "run the whole pipeline, leaving out nothing the frame does not need");
   view->add_option("--frames", o->frames, "exit (status 0) after this many presented frames");
   view->add_option("--exit-after-seconds", o->exit_after_s, "exit (status 0) after this many seconds");

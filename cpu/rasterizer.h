@@ -2,15 +2,20 @@
 // is evaluated once at the box's first pixel centre and then stepped by integer constants.
 // In int64 the stepping is exact, so it equals direct evaluation bit for bit.
 #pragma once
+#include <algorithm>
+
 #include "triangle_setup.h"
 
 namespace ro {
 
-// Calls fragment(x, y, e0, e1, e2) for every covered pixel, in row order (bottom row first).
+// Calls fragment(x, y, e0, e1, e2) for every covered pixel of rows [y_first, y_last] (clamped to
+// the box), in row order (bottom row first). A thread drawing one band of rows starts mid-box:
+// the first row's values are evaluated directly there, so they equal the stepped ones exactly.
 template <class Fragment>
-void rasterize(const TriangleSetup& t, Fragment&& fragment) {
-  if (t.offscreen()) return;
-  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(t.min_y));
+void rasterize_rows(const TriangleSetup& t, int y_first, int y_last, Fragment&& fragment) {
+  const int min_y = std::max(t.min_y, y_first), max_y = std::min(t.max_y, y_last);
+  if (t.offscreen() || min_y > max_y) return;
+  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(min_y));
   int64_t row[3], step_x[3], step_y[3];
   for (int i = 0; i < 3; ++i) {
     const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
@@ -18,7 +23,7 @@ void rasterize(const TriangleSetup& t, Fragment&& fragment) {
     step_x[i] = edge_step_x(a, b);
     step_y[i] = edge_step_y(a, b);
   }
-  for (int y = t.min_y; y <= t.max_y; ++y) {
+  for (int y = min_y; y <= max_y; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];
     for (int x = t.min_x; x <= t.max_x; ++x) {
       if (e0 >= t.bias[0] && e1 >= t.bias[1] && e2 >= t.bias[2]) fragment(x, y, e0, e1, e2);
@@ -26,6 +31,12 @@ void rasterize(const TriangleSetup& t, Fragment&& fragment) {
     }
     row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
   }
+}
+
+// Every covered pixel of the box.
+template <class Fragment>
+void rasterize(const TriangleSetup& t, Fragment&& fragment) {
+  rasterize_rows(t, t.min_y, t.max_y, fragment);
 }
 
 }  // namespace ro

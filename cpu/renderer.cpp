@@ -1,15 +1,72 @@
 #include "renderer.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 
+#include "parallel.h"
 #include "rasterizer.h"
 #include "shading.h"
 #include "triangle_setup.h"
 #include "vertex_stage.h"
 #include "wireframe.h"
 
+// The frame in three phases, each split over threads (parallel.h):
+//   1. vertex stage, by ranges of each object's vertices;
+//   2. triangle setup, by chunks of triangles in draw order: each chunk keeps its triangles'
+//      setups (fan parts for a clipped one) and, per band of rows, the indices of those touching it;
+//   3. raster, by bands of rows: a band is cleared and then every setup touching it is drawn,
+//      chunk after chunk, so in draw order, clipped to the band's rows.
+// Each pixel belongs to one band, and so is written by one thread, in the serial order: the
+// result is the same bits for any thread count and any scheduling. Counts come from phase 2.
 namespace ro {
 namespace {
+
+constexpr size_t VERTEX_CHUNK = 16384;   // vertices per job of phase 1
+constexpr size_t TRIANGLE_CHUNK = 8192;  // triangles per job of phase 2
+constexpr int BANDS_PER_THREAD = 6;      // more bands than threads: the busy rows get shared
+
+struct ObjectFrame {
+  const LoadedObject* object;
+  ObjectTransforms transforms;
+  std::vector<WindowVertex> vertices;
+  const Texture* texture;
+  std::uint32_t wire_colour;
+  std::uint32_t first;  // global index of its triangle 0
+};
+
+// A kept triangle, or one fan part of a clipped one, ready to draw.
+struct Item {
+  TriangleSetup setup;  // wireframe: the outline's snapped vertices
+  glm::vec3 faceted{0.0f};
+  std::uint32_t global;
+  std::uint32_t local;   // index in its object's mesh
+  int object;
+  int weights = -1;      // clipped: index of the fan part's source weights in its chunk
+};
+
+struct Chunk {
+  int object = 0;
+  size_t first = 0, last = 0;  // triangles [first, last) of the object's mesh
+  std::vector<Item> items;
+  std::vector<std::array<glm::vec3, 3>> weights;
+  std::vector<std::vector<std::uint32_t>> bins;  // per band, the items touching it, in draw order
+  RenderStats counts;
+};
+
+struct Bands {
+  int rows = 1, count = 1;
+  int first_row(int b) const { return b * rows; }
+  int last_row(int b, int height) const { return std::min(height, (b + 1) * rows) - 1; }
+};
+
+Bands make_bands(int threads, int height) {
+  Bands b;
+  const int wanted = threads <= 1 ? 1 : std::min(height, threads * BANDS_PER_THREAD);
+  b.rows = std::max(1, (height + wanted - 1) / std::max(wanted, 1));
+  b.count = std::max(1, (height + b.rows - 1) / b.rows);
+  return b;
+}
 
 void count_cull(Cull c, RenderStats& s) {
   if (c == Cull::back_facing) ++s.culled_back_facing;
@@ -18,13 +75,24 @@ void count_cull(Cull c, RenderStats& s) {
   if (c == Cull::non_finite) ++s.rejected_non_finite;
 }
 
+void add_counts(const RenderStats& c, RenderStats& s) {
+  s.culled_back_facing += c.culled_back_facing, s.culled_degenerate += c.culled_degenerate;
+  s.culled_outside += c.culled_outside, s.clipped_guard_band += c.clipped_guard_band;
+  s.rejected_non_finite += c.rejected_non_finite;
+}
+
+// The rows [y0, y1] of the target a band thread may write.
+struct Rows {
+  int y0, y1;
+};
+
 // Wireframe: the outline of every front-facing triangle, no depth test. Where outlines cross,
 // the id buffer keeps the smallest global index, so the result does not depend on order.
-// A line between snapped points, plotted where it is on the target.
-void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std::uint32_t colour) {
+// A line between snapped points, plotted where it is on the target and in the band's rows.
+void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
   const bool ids = fb.has_ids();
   auto plot = [&](int x, int y) {
-    if (x < 0 || y < 0 || x >= fb.width || y >= fb.height) return;
+    if (x < 0 || y < rows.y0 || x >= fb.width || y > rows.y1) return;
     const size_t i = fb.index(x, y);
     fb.colour[i] = colour;
     if (ids) fb.id[i] = std::min(fb.id[i], global);
@@ -33,31 +101,32 @@ void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std:
                       int(b.y >> SUBPIXEL_BITS), fb.width, fb.height, plot);
 }
 
-void draw_outline(const TriangleSetup& t, std::uint32_t global, Framebuffer& fb, std::uint32_t colour) {
-  for (int e = 0; e < 3; ++e) draw_line(t.edge_start(e), t.edge_end(e), global, fb, colour);
+void draw_outline(const TriangleSetup& t, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
+  for (int e = 0; e < 3; ++e) draw_line(t.edge_start(e), t.edge_end(e), global, fb, colour, rows);
 }
 
 // A clipped triangle's outline: its own three edges, each clipped to the guard band (not the
 // edges of its fan, nor the band's).
-void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffer& fb, std::uint32_t colour) {
+void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
   for (int e = 0; e < 3; ++e) {
     ClipVertex a = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
     if (!clip_segment(a, b)) continue;
-    draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), global, fb, colour);
+    draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), global, fb, colour, rows);
   }
 }
 
-// Fills a triangle, or one fan triangle of a clipped one; `source_weights` (clipped only) maps
-// the fan triangle's weights to the source triangle's, whose vertices hold the attributes.
-// What the plan leaves out is not done; what it keeps is done exactly as the full pipeline does.
+// Fills a triangle, or one fan triangle of a clipped one, in the band's rows; `source_weights`
+// (clipped only) maps the fan triangle's weights to the source triangle's, whose vertices hold
+// the attributes. What the plan leaves out is not done; what it keeps is done exactly as the
+// full pipeline does.
 template <bool Clipped>
 void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mode, const FramePlan& plan,
-                   std::uint32_t global, Framebuffer& fb, const glm::vec3* source_weights = nullptr) {
+                   std::uint32_t global, Framebuffer& fb, Rows rows, const glm::vec3* source_weights = nullptr) {
   const bool depth_test = plan.depth_test, near_far = plan.near_far_test, write_depth = plan.write_depth;
   const bool ids = plan.write_ids, texels = plan.write_texels;
   if (!plan.barycentrics) {  // faceted, one colour: only coverage is needed
     const std::uint32_t colour = pack_rgb(a.faceted);
-    rasterize(t, [&](int x, int y, int64_t, int64_t, int64_t) {
+    rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t, int64_t, int64_t) {
       const size_t i = fb.index(x, y);
       fb.colour[i] = colour;
       if (ids) fb.id[i] = global;
@@ -66,7 +135,7 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     return;
   }
   const float z0 = a.v[0]->window.z, z1 = a.v[1]->window.z, z2 = a.v[2]->window.z;
-  rasterize(t, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
+  rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
     glm::vec3 w = barycentric(e0, e1, e2, t.area2);
     if constexpr (Clipped) w = source_barycentric(source_weights[0], source_weights[1], source_weights[2], w);
     const float z = interpolate(z0, z1, z2, w);
@@ -83,6 +152,100 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
   });
 }
 
+// Rows an item draws into: a fill its box's; an outline the rows between its snapped vertices
+// (a Bresenham line never leaves its ends' rows); a clipped outline every row.
+Rows item_rows(const Item& it, Mode mode, int height) {
+  if (mode != Mode::wireframe) return {it.setup.min_y, it.setup.max_y};
+  if (it.weights >= 0) return {0, height - 1};
+  const TriangleSetup& t = it.setup;
+  const int lo = int(std::min({t.v[0].y, t.v[1].y, t.v[2].y}) >> SUBPIXEL_BITS);
+  const int hi = int(std::max({t.v[0].y, t.v[1].y, t.v[2].y}) >> SUBPIXEL_BITS);
+  return {std::max(lo, 0), std::min(hi, height - 1)};
+}
+
+// Phase 2 for one chunk: setup, culls and counts, in draw order.
+void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const FramePlan& plan, const Scene& scene,
+                 const Framebuffer& fb, const Bands& bands, Chunk& c) {
+  const ObjectFrame& o = objects[size_t(c.object)];
+  const Mesh& mesh = *o.object->mesh;
+  const bool faceted = plan.face_lighting && (mode == Mode::faceted || mode == Mode::texture_faceted);
+  RenderStats& s = c.counts;
+  c.bins.assign(size_t(bands.count), {});
+  auto keep = [&](Item&& it) {
+    const Rows r = item_rows(it, mode, fb.height);
+    if (r.y0 > r.y1 || (mode != Mode::wireframe && it.setup.offscreen())) return;
+    const auto index = std::uint32_t(c.items.size());
+    c.items.push_back(it);
+    for (int b = r.y0 / bands.rows; b <= r.y1 / bands.rows; ++b) c.bins[size_t(b)].push_back(index);
+  };
+  ClippedSetup clipped_setup;
+  for (size_t local = c.first; local < c.last; ++local) {
+    const glm::uvec3 tri = mesh.triangles[local];
+    const glm::vec3 w0 = o.vertices[tri.x].window, w1 = o.vertices[tri.y].window, w2 = o.vertices[tri.z].window;
+    Item it{};
+    it.global = o.first + std::uint32_t(local), it.local = std::uint32_t(local), it.object = c.object;
+    Cull cull = setup_triangle(w0, w1, w2, fb.width, fb.height, it.setup);
+    const bool clipped = cull == Cull::clip;
+    if (clipped) {
+      ++s.clipped_guard_band;
+      cull = setup_clipped(w0, w1, w2, fb.width, fb.height, clipped_setup);
+    }
+    count_cull(cull, s);
+    if (cull != Cull::kept) continue;
+    if (mode == Mode::wireframe) {
+      if (clipped) it.weights = 0;  // marks a clipped outline; its weights are not read
+      keep(std::move(it));
+      continue;
+    }
+    if (faceted)
+      it.faceted = faceted_lambert(o.transforms.to_light_frame, o.transforms.light_position, o.object->desc.diffuse,
+                                   scene.light.intensity, mesh.positions[tri.x], mesh.positions[tri.y],
+                                   mesh.positions[tri.z]);
+    if (!clipped) {
+      keep(std::move(it));
+      continue;
+    }
+    // The fan in order, so where two parts touch a pixel (only slivers can) the first wins a
+    // depth tie, as the GPU's key (z, triangle, part) decides.
+    for (int k = 0; k < clipped_setup.count; ++k) {
+      Item part = it;
+      part.setup = clipped_setup.part[k];
+      part.weights = int(c.weights.size());
+      c.weights.push_back({clipped_setup.source_weights[k][0], clipped_setup.source_weights[k][1],
+                           clipped_setup.source_weights[k][2]});
+      keep(std::move(part));
+    }
+  }
+}
+
+// Phase 3 for one band: clear its rows, then draw every item touching it, in draw order.
+void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>& chunks, Mode mode,
+               const FramePlan& plan, std::uint32_t background, const Bands& bands, int band, Framebuffer& fb) {
+  const Rows rows{bands.first_row(band), bands.last_row(band, fb.height)};
+  fb.clear_rows(background, rows.y0, rows.y1);
+  for (const Chunk& c : chunks) {
+    const ObjectFrame& o = objects[size_t(c.object)];
+    const Mesh& mesh = *o.object->mesh;
+    for (std::uint32_t index : c.bins[size_t(band)]) {
+      const Item& it = c.items[index];
+      if (mode == Mode::wireframe) {
+        if (it.weights < 0) {
+          draw_outline(it.setup, it.global, fb, o.wire_colour, rows);
+          continue;
+        }
+        const glm::uvec3 tri = mesh.triangles[it.local];
+        const glm::vec3 w[3] = {o.vertices[tri.x].window, o.vertices[tri.y].window, o.vertices[tri.z].window};
+        draw_clipped_outline(w, it.global, fb, o.wire_colour, rows);
+        continue;
+      }
+      const glm::uvec3 tri = mesh.triangles[it.local];
+      const TriangleAttributes a{{&o.vertices[tri.x], &o.vertices[tri.y], &o.vertices[tri.z]}, it.faceted, o.texture};
+      if (it.weights < 0) fill_triangle<false>(it.setup, a, mode, plan, it.global, fb, rows);
+      else fill_triangle<true>(it.setup, a, mode, plan, it.global, fb, rows, c.weights[size_t(it.weights)].data());
+    }
+  }
+}
+
 }  // namespace
 
 RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, const FrameRequest& request) {
@@ -94,60 +257,55 @@ RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, c
 void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
+  const int threads = resolve_threads(request.threads);
   const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full);
   begin_frame(mode, r);
   RenderStats& s = r.stats;
   s.left_out = plan.left_out;
   Framebuffer& fb = r.framebuffer;
-  clear_framebuffer(scene, fb, plan);
+  fit_framebuffer(scene, fb, plan);
 
   const FrameTransforms frame = frame_transforms(scene);
+  std::vector<ObjectFrame> objects;
+  objects.reserve(loaded.objects.size());
   std::uint32_t global = 0;
-  ClippedSetup clipped_setup;
   for (const LoadedObject& object : loaded.objects) {
-    const Mesh& mesh = *object.mesh;
     add_object(object, global, r);
-
-    const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
-    const std::vector<WindowVertex> vertices =
-        run_vertex_stage(mesh, t, object.desc.diffuse, scene.light, plan.vertex_lighting, plan.texture);
-    const Texture* texture = mesh.has_uvs && plan.texture ? object.texture.get() : nullptr;
-    for (const glm::uvec3& tri : mesh.triangles) {
-      const std::uint32_t id = global++;
-      const WindowVertex& v0 = vertices[tri.x];
-      const WindowVertex& v1 = vertices[tri.y];
-      const WindowVertex& v2 = vertices[tri.z];
-      TriangleSetup setup;
-      Cull cull = setup_triangle(v0.window, v1.window, v2.window, fb.width, fb.height, setup);
-      const bool clipped = cull == Cull::clip;
-      if (clipped) {
-        ++s.clipped_guard_band;
-        cull = setup_clipped(v0.window, v1.window, v2.window, fb.width, fb.height, clipped_setup);
-      }
-      count_cull(cull, s);
-      if (cull != Cull::kept) continue;
-      const std::uint32_t wire_colour = pack_rgb(object.desc.diffuse);
-      if (mode == Mode::wireframe) {
-        const glm::vec3 w[3] = {v0.window, v1.window, v2.window};
-        if (clipped) draw_clipped_outline(w, id, fb, wire_colour);
-        else draw_outline(setup, id, fb, wire_colour);
-        continue;
-      }
-      TriangleAttributes a{{&v0, &v1, &v2}, glm::vec3(0.0f), texture};
-      if (plan.face_lighting && (mode == Mode::faceted || mode == Mode::texture_faceted))
-        a.faceted = faceted_lambert(t.to_light_frame, t.light_position, object.desc.diffuse,
-                                    scene.light.intensity, mesh.positions[tri.x], mesh.positions[tri.y],
-                                    mesh.positions[tri.z]);
-      if (!clipped) {
-        fill_triangle<false>(setup, a, mode, plan, id, fb);
-        continue;
-      }
-      // The fan in order, so where two parts touch a pixel (only slivers can) the first wins a
-      // depth tie, as the GPU's key (z, triangle, part) decides.
-      for (int k = 0; k < clipped_setup.count; ++k)
-        fill_triangle<true>(clipped_setup.part[k], a, mode, plan, id, fb, clipped_setup.source_weights[k]);
-    }
+    const Mesh& mesh = *object.mesh;
+    objects.push_back({&object, object_transforms(object.desc, angle_deg, frame, scene.light),
+                       std::vector<WindowVertex>(mesh.positions.size()),
+                       mesh.has_uvs && plan.texture ? object.texture.get() : nullptr, pack_rgb(object.desc.diffuse), global});
+    global += std::uint32_t(mesh.triangles.size());
   }
+
+  // Phase 1: vertex stage.
+  std::vector<std::pair<int, size_t>> vertex_jobs;  // (object, first vertex)
+  for (size_t k = 0; k < objects.size(); ++k)
+    for (size_t v = 0; v < objects[k].vertices.size(); v += VERTEX_CHUNK) vertex_jobs.emplace_back(int(k), v);
+  parallel_for(threads, int(vertex_jobs.size()), [&](int job) {
+    ObjectFrame& o = objects[size_t(vertex_jobs[size_t(job)].first)];
+    const size_t first = vertex_jobs[size_t(job)].second;
+    run_vertex_stage(*o.object->mesh, o.transforms, o.object->desc.diffuse, scene.light, plan.vertex_lighting,
+                     plan.texture, first, std::min(first + VERTEX_CHUNK, o.vertices.size()), o.vertices.data());
+  });
+
+  // Phase 2: triangle setup, chunks in draw order.
+  const Bands bands = make_bands(threads, fb.height);
+  std::vector<Chunk> chunks;
+  for (size_t k = 0; k < objects.size(); ++k)
+    for (size_t t = 0, n = objects[k].object->mesh->triangles.size(); t < n; t += TRIANGLE_CHUNK) {
+      chunks.emplace_back();
+      chunks.back().object = int(k), chunks.back().first = t, chunks.back().last = std::min(t + TRIANGLE_CHUNK, n);
+    }
+  parallel_for(threads, int(chunks.size()),
+               [&](int k) { setup_chunk(objects, mode, plan, scene, fb, bands, chunks[size_t(k)]); });
+  for (const Chunk& c : chunks) add_counts(c.counts, s);
+
+  // Phase 3: raster by bands.
+  const std::uint32_t background = pack_rgb(scene.background);
+  if (fb.height > 0)
+    parallel_for(threads, bands.count,
+                 [&](int band) { draw_band(objects, chunks, mode, plan, background, bands, band, fb); });
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -17,5 +17,8 @@ struct WindowVertex {
 std::vector<WindowVertex> run_vertex_stage(const Mesh& mesh, const ObjectTransforms& transforms,
                                            const glm::vec3& diffuse, const Light& light, bool lighting = true,
                                            bool uvs = true);
+// Vertices [first, last) only, into out[first, last) (the threads split a mesh this way).
+void run_vertex_stage(const Mesh& mesh, const ObjectTransforms& transforms, const glm::vec3& diffuse,
+                      const Light& light, bool lighting, bool uvs, size_t first, size_t last, WindowVertex* out);
 
 }  // namespace ro

@@ -18,11 +18,15 @@ void add_object(const LoadedObject& object, std::uint32_t first_triangle, Render
 }
 
 void clear_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan) {
+  fit_framebuffer(scene, fb, plan);
+  fb.clear(pack_rgb(scene.background));
+}
+
+void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan) {
   const bool depth = plan.depth_test || plan.write_depth;
   if (fb.width != scene.width || fb.height != scene.height || fb.has_depth() != depth ||
       fb.has_ids() != plan.write_ids || fb.has_texels() != plan.write_texels)
     fb.resize(scene.width, scene.height, depth, plan.write_ids, plan.write_texels);
-  fb.clear(pack_rgb(scene.background));
 }
 
 }  // namespace ro

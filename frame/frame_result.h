@@ -69,11 +69,15 @@ void add_object(const LoadedObject& object, std::uint32_t first_triangle, Render
 // The cpu renderers' framebuffer at the scene's size (buffers kept when it matches), cleared;
 // with a plan, only the buffers it keeps (depth where it tests or returns depth).
 void clear_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan = FramePlan{});
+// The same buffers at the scene's size, not cleared (the threaded cpu renderer clears by band).
+void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan);
 
-// What a caller asks of a frame: the outputs it reads, and whether to run the whole pipeline.
+// What a caller asks of a frame: the outputs it reads, whether to run the whole pipeline, and
+// the cpu reference's thread count (0: every core; the result is the same for any count).
 struct FrameRequest {
   FrameOutputs outputs;
   bool full = false;
+  int threads = 0;
 };
 
 }  // namespace ro

@@ -1,6 +1,8 @@
 // Colour, depth and triangle-id buffers, pixel (x, y) at index y*width + x with y = 0 the
 // bottom row (the window frame is y up).
 #pragma once
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +43,15 @@ struct Framebuffer {
     std::fill(depth.begin(), depth.end(), 1.0f);
     std::fill(id.begin(), id.end(), ID_NONE);
     std::fill(texel.begin(), texel.end(), ID_NONE);
+  }
+
+  // Rows [y0, y1] only: each render thread clears the band it then draws.
+  void clear_rows(std::uint32_t background, int y0, int y1) {
+    const size_t a = index(0, y0), b = index(0, y1 + 1);
+    auto fill = [&](auto& v, auto value) {
+      if (!v.empty()) std::fill(v.begin() + std::ptrdiff_t(a), v.begin() + std::ptrdiff_t(b), value);
+    };
+    fill(colour, background), fill(depth, 1.0f), fill(id, ID_NONE), fill(texel, ID_NONE);
   }
 
   size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }

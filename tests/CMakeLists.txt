@@ -19,7 +19,8 @@ set(RASTER_TESTS
   test_stiff_depth
   test_stiff_numbers
   test_numeric_variants
-  test_frame_plan)
+  test_frame_plan
+  test_threads)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
