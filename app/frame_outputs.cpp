@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "image_io.h"
@@ -25,7 +26,18 @@ std::vector<std::uint8_t> id_pfm(const Framebuffer& fb, const std::vector<Object
   return encode_pfm(fb.width, fb.height, 3, values);
 }
 
-std::string stats_json(const RenderStats& s, int width, int height, float angle_deg) {
+FrameTimes frame_times(std::vector<double> ms) {
+  FrameTimes t;
+  t.count = int(ms.size());
+  if (ms.empty()) return t;
+  std::sort(ms.begin(), ms.end());
+  const size_t n = ms.size();
+  t.median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  t.min = ms.front();
+  return t;
+}
+
+std::string stats_json(const RenderStats& s, int width, int height, float angle_deg, const FrameTimes* times) {
   nlohmann::json j = {{"model", s.model},
                       {"vertices", s.vertices},
                       {"triangles", s.triangles},
@@ -41,6 +53,11 @@ std::string stats_json(const RenderStats& s, int width, int height, float angle_
                       {"width", width},
                       {"height", height},
                       {"angle_deg", angle_deg}};
+  if (times) {
+    j["repeat"] = times->count;
+    j["ms_median"] = times->median;
+    j["ms_min"] = times->min;
+  }
   nlohmann::json left_out = nlohmann::json::array();
   for (const LeftOut& l : s.left_out) left_out.push_back({{"item", l.item}, {"reason", l.reason}});
   j["left_out"] = left_out;
@@ -52,11 +69,16 @@ std::string stats_json(const RenderStats& s, int width, int height, float angle_
   return j.dump(2) + "\n";
 }
 
-std::string summary_line(const RenderStats& s) {
+std::string summary_line(const RenderStats& s, const FrameTimes* times) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer, "%s: %zu vertices, %zu triangles, %zu culled | %s | %s | %.2f ms",
                 s.model.c_str(), s.vertices, s.triangles, s.culled(), s.mode.c_str(), s.backend.c_str(), s.ms);
-  return buffer;
+  std::string line = buffer;
+  if (times) {
+    std::snprintf(buffer, sizeof buffer, " | %.2f ms median, %.2f ms min of %d", times->median, times->min, times->count);
+    line += buffer;
+  }
+  return line;
 }
 
 }  // namespace ro

@@ -27,6 +27,8 @@ struct RenderOptions {
   int device = -1;  // gpu: physical device index (-1: RASTER_DEVICE, else the first suitable)
   bool full = false;     // the whole pipeline, nothing left out
   bool explain = false;  // print the frame plan's left-out items
+  int threads = 0;       // cpu: render threads, 0 for every core
+  int repeat = 1;        // render each frame this many times; the files are the last one's
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
 };
 
@@ -40,7 +42,14 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
   FrameOutputs outputs = FrameOutputs::colour_only();
   outputs.depth = single && !o.depth_out.empty();
   outputs.ids = outputs.texels = single && !o.id_out.empty();
-  RenderResult r = backends.render(o.backend, loaded, mode, o.angle_deg, outputs);
+  RenderResult r;
+  std::vector<double> ms;
+  for (int k = 0; k < o.repeat; ++k) {  // the same frame again into the same buffers
+    backends.render(o.backend, loaded, mode, o.angle_deg, r, outputs);
+    ms.push_back(r.stats.ms);
+  }
+  const FrameTimes times = frame_times(ms);
+  const FrameTimes* repeated = o.repeat > 1 ? &times : nullptr;
   if (r.stats.rejected_non_finite)
     std::cerr << "warning: " << r.stats.rejected_non_finite
               << " triangles with a NaN or infinite window coordinate (an overflowing transform) were not drawn\n";
@@ -49,19 +58,19 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
   if (single && !o.depth_out.empty()) files.emplace_back(o.depth_out, depth_pfm(fb));
   if (single && !o.id_out.empty()) files.emplace_back(o.id_out, id_pfm(fb, r.objects));
   if (single && !o.stats_out.empty()) {
-    std::string j = stats_json(r.stats, fb.width, fb.height, o.angle_deg);
+    std::string j = stats_json(r.stats, fb.width, fb.height, o.angle_deg, repeated);
     files.emplace_back(o.stats_out, std::vector<std::uint8_t>(j.begin(), j.end()));
   }
   std::string plan;
   if (o.explain)
     for (const LeftOut& l : r.stats.left_out) plan += std::string(mode_name(mode)) + ": left out: " + l.item + ": " + l.reason + "\n";
   if (o.explain && r.stats.left_out.empty()) plan = std::string(mode_name(mode)) + ": left out: nothing (the whole pipeline runs)\n";
-  return plan + summary_line(r.stats) + " -> " + png_path;
+  return plan + summary_line(r.stats, repeated) + " -> " + png_path;
 }
 
 int run_render(const RenderOptions& o) {
   if (!std::isfinite(o.angle_deg)) input_error("--angle", "must be a finite number of degrees");
-  Backends backends(o.device, o.numeric, o.full);  // one device for every mode of the run
+  Backends backends(o.device, o.numeric, o.full, o.threads);  // one device for every mode of the run
   SceneCache scenes;
   if (o.mode == "all") {
     if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
@@ -115,6 +124,11 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--id-out", o->id_out, "triangle ids as PFM (object id, triangle index, texel index; -1 for none)");
   render->add_option("--stats-json", o->stats_out, "counts, time and what was left out, as JSON");
   render->add_flag("--full", o->full, "run the whole pipeline, leaving out nothing the scene does not need (docs/numerics.md, \"Leaving out\")");
+  render->add_option("--threads", o->threads, "cpu: render threads (default 0: every core; the image is the same for any count)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  render->add_option("--repeat", o->repeat, "render each frame N times and report the median and minimum ms "
+                                             "(summary line, stats JSON); the files are the last frame's")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   render->add_flag("--explain", o->explain, "print what the frame plan left out and why, one line each");
   render->callback([o, &exit_status] { exit_status = run_render(*o); });
 }

@@ -99,11 +99,37 @@ TEST(RenderCommand, AllModesWritesEightImages) {
   EXPECT_NE(r.output.find("torus_knot+cube"), std::string::npos) << "multi-object renders the two-object scene";
 }
 
+// --repeat N: the median and minimum of N frames in the summary line and the stats JSON, and the
+// same image as one render (on any thread count).
+TEST(RenderCommand, RepeatReportsMedianAndMinimumAndWritesTheSameImage) {
+  const auto dir = test::temp_dir("render_repeat");
+  const std::string common = "render --mode texture-smooth --size 241x133 --angle 70 ";
+  const auto once = test::run_raster(common + "--threads 1 --out " + (dir / "once.png").string());
+  ASSERT_EQ(once.status, 0) << once.output;
+  EXPECT_EQ(once.output.find("median"), std::string::npos) << once.output;
+  const auto repeated = test::run_raster(common + "--threads 3 --repeat 5 --out " + (dir / "repeat.png").string() +
+                                         " --stats-json " + (dir / "s.json").string());
+  ASSERT_EQ(repeated.status, 0) << repeated.output;
+  EXPECT_NE(repeated.output.find(" ms min of 5"), std::string::npos) << repeated.output;
+  EXPECT_NE(repeated.output.find(" ms median, "), std::string::npos) << repeated.output;
+  std::ifstream a(dir / "once.png", std::ios::binary), b(dir / "repeat.png", std::ios::binary);
+  const std::string pa{std::istreambuf_iterator<char>(a), {}}, pb{std::istreambuf_iterator<char>(b), {}};
+  EXPECT_FALSE(pa.empty());
+  EXPECT_TRUE(pa == pb) << "the repeated render's PNG is the single render's";
+  std::ifstream in(dir / "s.json");
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["repeat"], 5);
+  EXPECT_GT(stats["ms_min"].get<double>(), 0.0);
+  EXPECT_LE(stats["ms_min"].get<double>(), stats["ms_median"].get<double>());
+  EXPECT_NE(test::run_raster(common + "--repeat 0").status, 0);
+  EXPECT_NE(test::run_raster(common + "--threads -1").status, 0);
+}
+
 TEST(RenderCommand, HelpListsTheOptions) {
   const auto r = test::run_raster("render --help");
   EXPECT_EQ(r.status, 0);
   for (const char* option : {"--backend", "--mode", "--scene", "--mesh", "--texture", "--size", "--angle", "--out",
-                             "--depth-out", "--id-out", "--stats-json"})
+                             "--depth-out", "--id-out", "--stats-json", "--threads", "--repeat"})
     EXPECT_NE(r.output.find(option), std::string::npos) << option;
 }
 
