@@ -1,5 +1,7 @@
 // Fragment shading for each mode, from barycentric weights and the triangle's attributes.
 #pragma once
+#include <array>
+
 #include "mode.h"
 #include "raster_shared.h"
 #include "texture.h"
@@ -19,9 +21,17 @@ inline std::uint32_t texel_at(const Texture& tex, glm::vec2 uv) {
          std::uint32_t(texel_index(uv.x, tex.width));
 }
 
+// texel_channel(c) for every byte, by the same division at compile time (IEEE division rounds
+// the same there): a lookup instead of three divisions per textured fragment (test_shading).
+inline constexpr std::array<float, 256> TEXEL_CHANNELS = [] {
+  std::array<float, 256> t{};
+  for (int c = 0; c < 256; ++c) t[size_t(c)] = float(c) / 255.0f;
+  return t;
+}();
+
 inline glm::vec3 texel_colour(const Texture& tex, std::uint32_t index) {
   const std::uint8_t* texel = &tex.rgb[size_t(index) * 3];
-  return {texel_channel(texel[0]), texel_channel(texel[1]), texel_channel(texel[2])};
+  return {TEXEL_CHANNELS[texel[0]], TEXEL_CHANNELS[texel[1]], TEXEL_CHANNELS[texel[2]]};
 }
 
 inline glm::vec3 sample_texture(const Texture& tex, glm::vec2 uv) { return texel_colour(tex, texel_at(tex, uv)); }

@@ -14,6 +14,16 @@
 namespace ro {
 namespace {
 
+// The cpu's texel table must be the shared division, bit for bit, for every byte (the gpu
+// divides per fragment; a table computed any other way would split them by an ulp).
+TEST(Texel, ChannelTableEqualsTheDivisionForEveryByte) {
+  volatile float divisor = 255.0f;  // a run-time division, not folded with the table's
+  for (unsigned c = 0; c < 256; ++c) {
+    EXPECT_EQ(TEXEL_CHANNELS[c], texel_channel(c)) << c;
+    EXPECT_EQ(TEXEL_CHANNELS[c], float(c) / divisor) << c;
+  }
+}
+
 TEST(Lambert, SeedExampleAtSixtyDegrees) {
   // The seed's worked example: I_L = (0.3, 1, 1), D = (0.8, 1, 0.8), 60 degrees between n and l
   // (cos = 0.5) gives (0.12, 0.5, 0.4).
