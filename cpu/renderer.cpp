@@ -7,6 +7,7 @@
 #include "parallel.h"
 #include "rasterizer.h"
 #include "shading.h"
+#include "span_raster.h"
 #include "triangle_setup.h"
 #include "vertex_stage.h"
 #include "wireframe.h"
@@ -15,7 +16,7 @@
 //   1. vertex stage, by ranges of each object's vertices;
 //   2. triangle setup, by chunks of triangles in draw order: each chunk keeps its triangles'
 //      setups (fan parts for a clipped one) and, per band of rows, the indices of those touching it;
-//   3. raster, by bands of rows: a band is cleared and then every setup touching it is drawn,
+//   3. raster, by bands of at most 32 rows: a band is cleared and then every setup touching it is drawn,
 //      chunk after chunk, so in draw order, clipped to the band's rows.
 // Each pixel belongs to one band, and so is written by one thread, in the serial order: the
 // result is the same bits for any thread count and any scheduling. Counts come from phase 2.
@@ -25,6 +26,7 @@ namespace {
 constexpr size_t VERTEX_CHUNK = 16384;   // vertices per job of phase 1
 constexpr size_t TRIANGLE_CHUNK = 8192;  // triangles per job of phase 2
 constexpr int BANDS_PER_THREAD = 6;      // more bands than threads: the busy rows get shared
+constexpr int MAX_BAND_ROWS = 32;        // a band's colour and depth stay in cache from its clear to its last fragment
 
 struct ObjectFrame {
   const LoadedObject* object;
@@ -62,8 +64,8 @@ struct Bands {
 
 Bands make_bands(int threads, int height) {
   Bands b;
-  const int wanted = threads <= 1 ? 1 : std::min(height, threads * BANDS_PER_THREAD);
-  b.rows = std::max(1, (height + wanted - 1) / std::max(wanted, 1));
+  const int wanted = std::max(1, std::min(height, threads * BANDS_PER_THREAD));
+  b.rows = std::clamp((height + wanted - 1) / wanted, 1, MAX_BAND_ROWS);
   b.count = std::max(1, (height + b.rows - 1) / b.rows);
   return b;
 }
@@ -135,10 +137,7 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     return;
   }
   const float z0 = a.v[0]->window.z, z1 = a.v[1]->window.z, z2 = a.v[2]->window.z;
-  rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
-    glm::vec3 w = barycentric(e0, e1, e2, t.area2);
-    if constexpr (Clipped) w = source_barycentric(source_weights[0], source_weights[1], source_weights[2], w);
-    const float z = interpolate(z0, z1, z2, w);
+  auto shade_fragment = [&](int x, int y, glm::vec3 w, float z) {
     // near/far clipping, per fragment; without the depth test z == 1.0 must fail here, as it
     // fails the test against the cleared 1.0
     if (near_far && !(z >= 0.0f && (depth_test ? z <= 1.0f : z < 1.0f))) return;
@@ -149,7 +148,16 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     std::uint32_t texel = ID_NONE;
     fb.colour[i] = pack_rgb(shade(mode, a, w, z, texel));
     if (texels) fb.texel[i] = texel;
-  });
+  };
+  if constexpr (!Clipped) {  // four pixels a step (span_raster.h)
+    rasterize_rows_weights(t, rows.y0, rows.y1, z0, z1, z2, shade_fragment);
+  } else {
+    rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
+      const glm::vec3 w = source_barycentric(source_weights[0], source_weights[1], source_weights[2],
+                                             barycentric(e0, e1, e2, t.area2));
+      shade_fragment(x, y, w, interpolate(z0, z1, z2, w));
+    });
+  }
 }
 
 // Rows an item draws into: a fill its box's; an outline the rows between its snapped vertices

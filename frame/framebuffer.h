@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "raster_shared.h"
@@ -45,11 +46,15 @@ struct Framebuffer {
     std::fill(texel.begin(), texel.end(), ID_NONE);
   }
 
-  // Rows [y0, y1] only: each render thread clears the band it then draws.
+  // Rows [y0, y1] only: each render thread clears the band it then draws. One row is filled and
+  // then copied onto the others, doubling (memcpy is a vector loop; the fill was one store a pixel).
   void clear_rows(std::uint32_t background, int y0, int y1) {
-    const size_t a = index(0, y0), b = index(0, y1 + 1);
+    const size_t a = index(0, y0), n = index(0, y1 + 1) - a, row = size_t(width);
     auto fill = [&](auto& v, auto value) {
-      if (!v.empty()) std::fill(v.begin() + std::ptrdiff_t(a), v.begin() + std::ptrdiff_t(b), value);
+      if (v.empty() || n == 0) return;
+      auto* p = v.data() + a;
+      std::fill(p, p + row, value);
+      for (size_t done = row; done < n; done *= 2) std::memcpy(p + done, p, std::min(done, n - done) * sizeof(*p));
     };
     fill(colour, background), fill(depth, 1.0f), fill(id, ID_NONE), fill(texel, ID_NONE);
   }

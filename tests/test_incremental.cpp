@@ -1,11 +1,14 @@
 // Incremental stepping of the edge functions equals direct evaluation, bit for bit.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
+#include <tuple>
 #include <set>
 #include <utility>
 
 #include "rasterizer.h"
+#include "span_raster.h"
 
 namespace ro {
 namespace {
@@ -52,6 +55,48 @@ TEST(Incremental, EqualsDirectEvaluationOnRandomTriangles) {
     ASSERT_EQ(stepped, direct) << "triangle " << n;
   }
   EXPECT_GT(tested, 3000);
+}
+
+// The four-pixel fill (span_raster.h) gives the scalar path's pixels, in its order, with its
+// weights and depth bit for bit. Tricky: vertices on pixel centres and half-pixels, so samples
+// lie exactly on edges (e == 0, where the top-left bias decides), boxes whose width is not a
+// multiple of four, a band's rows cut out of the box, and triangles too big for int32 edge values
+// (the fallback).
+TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> half(-20, 500);  // half-pixel units
+  std::uniform_real_distribution<float> depth(0.0f, 1.0f);
+  const int width = 200, height = 150;
+  int tested = 0, on_edge = 0;
+  for (int n = 0; n < 3000; ++n) {
+    glm::vec3 v[3];
+    for (glm::vec3& p : v) p = glm::vec3(0.5f * float(half(rng)), 0.5f * float(half(rng)), depth(rng));
+    if (n % 50 == 0) v[2] = glm::vec3(9000.0f, 7000.0f, 0.5f);  // edge values beyond int32
+    TriangleSetup t;
+    Cull cull = setup_triangle(v[0], v[1], v[2], width, height, t);
+    if (cull == Cull::back_facing) std::swap(v[1], v[2]), cull = setup_triangle(v[0], v[1], v[2], width, height, t);
+    if (cull != Cull::kept) continue;
+    ++tested;
+    const int y0 = t.min_y + n % 5, y1 = t.max_y - n % 3;  // a band's rows
+    std::vector<std::tuple<int, int, glm::vec3, float>> scalar, four;
+    rasterize_rows(t, y0, y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
+      const glm::vec3 w = barycentric(e0, e1, e2, t.area2);
+      scalar.emplace_back(x, y, w, interpolate(v[0].z, v[1].z, v[2].z, w));
+      on_edge += e0 == 0 || e1 == 0 || e2 == 0;
+    });
+    rasterize_rows_weights(t, y0, y1, v[0].z, v[1].z, v[2].z,
+                           [&](int x, int y, glm::vec3 w, float z) { four.emplace_back(x, y, w, z); });
+    ASSERT_EQ(four.size(), scalar.size()) << "triangle " << n;
+    for (size_t k = 0; k < four.size(); ++k) {
+      const auto& [x, y, w, z] = four[k];
+      const auto& [sx, sy, sw, sz] = scalar[k];
+      ASSERT_TRUE(x == sx && y == sy) << "triangle " << n << " fragment " << k;
+      ASSERT_EQ(std::memcmp(&w, &sw, sizeof w), 0) << "triangle " << n << " weights at " << x << "," << y;
+      ASSERT_EQ(std::memcmp(&z, &sz, sizeof z), 0) << "triangle " << n << " depth at " << x << "," << y;
+    }
+  }
+  EXPECT_GT(tested, 1000);
+  EXPECT_GT(on_edge, 100) << "samples exactly on edges were tested";
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The CPU reference on several threads (cpu/renderer.cpp, cpu/parallel.h): every buffer and count
-// is the same bits for any thread count. 1, 2, 3 and 7 threads cut the frame into 1, 12, 18 and
-// 42 bands, so band edges fall on different rows of every case; 7 threads on 2 cores also
-// interleave the bands in a different order each run.
+// is the same bits for any thread count. 1, 2, 3 and 7 threads cut a 180-row frame into 6, 12, 18
+// and 36 bands, so band edges fall on different rows of every case; 7 threads on 2 cores also
+// interleave the bands in a different order each run. (Independent of the bands: the cpu-gpu
+// strict compares and test_numeric_variants' generic fixed-point path.)
 #include <gtest/gtest.h>
 
 #include <cstring>
