@@ -5,6 +5,8 @@
 // (the device's work runs on other threads on lavapipe). The gpu rows also report the device
 // time per stage from the timestamp queries (ms per frame, averaged).
 //   build/release/bench/bench_gpu [--benchmark_filter=ogre]
+// cpu-t1 rows: the reference on one thread, cpu rows: on every core; LP_NUM_THREADS=1 puts
+// llvmpipe (gpu and vk-raster rows) on one thread too (docs/benchmarks.md).
 // and the stiff set's million-triangle and huge-knot cases: --benchmark_filter=stiff
 #include <benchmark/benchmark.h>
 
@@ -41,6 +43,13 @@ const ro::LoadedScene& ogre_4k() {
   return scene;
 }
 
+// A million triangles of about a pixel each (scene/procedural_mesh.h), the ogre's texture.
+const ro::LoadedScene& grid_1m() {
+  static const ro::LoadedScene scene =
+      load_mesh("procedural:grid:1000x500", ro::shared_asset_dir() + "/textures/ogre.png", 1600, 900);
+  return scene;
+}
+
 // 12 triangles covering hundreds of thousands of pixels each: the big-triangle (binning) path.
 const ro::LoadedScene& cube() {
   static const ro::LoadedScene scene =
@@ -70,10 +79,11 @@ ro::VkRasterRenderer& vk_raster() {
 
 // Buffers reused frame after frame, as in bench_cpu (the gpu rows also include allocating the
 // returned framebuffer and the read-back copy).
-void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle) {
+// `threads`: 1, or 0 for every core ("cpu-t1" and "cpu" rows).
+void bench_cpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode mode, float angle, int threads) {
   ro::RenderResult r;
   for (auto _ : state) {
-    ro::render_cpu(*scene, mode, angle, r);
+    ro::render_cpu(*scene, mode, angle, r, {ro::FrameOutputs::all(), false, threads});
     benchmark::DoNotOptimize(r.framebuffer.colour.data());
   }
 }
@@ -109,13 +119,16 @@ void bench_vk_raster(benchmark::State& state, const ro::LoadedScene* scene, ro::
 int main(int argc, char** argv) {
   const std::pair<const char*, const ro::LoadedScene* (*)()> scenes[] = {{"ogre_1600x900", [] { return &ogre(); }},
                                                                          {"ogre_3840x2160", [] { return &ogre_4k(); }},
+                                                                         {"grid_1M_1600x900", [] { return &grid_1m(); }},
                                                                          {"cube_1600x900", [] { return &cube(); }}};
   for (const auto& [scene_name, scene] : scenes)
     for (int m = 0; m < ro::MODE_COUNT; ++m) {
       const ro::Mode mode = static_cast<ro::Mode>(m);
       const std::string prefix = std::string(scene_name) + "/", mode_part = "/" + std::string(ro::mode_name(mode));
       const ro::LoadedScene* loaded = scene();
-      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f)
+      benchmark::RegisterBenchmark((prefix + "cpu-t1" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f, 1)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f, 0)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
       benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -126,7 +139,7 @@ int main(int argc, char** argv) {
     for (ro::Mode mode : {ro::Mode::wireframe, ro::Mode::depth, ro::Mode::texture_smooth}) {
       const std::string prefix = std::string("stiff_") + file + "/", mode_part = "/" + std::string(ro::mode_name(mode));
       const ro::LoadedScene* loaded = &stiff(file);
-      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 0.0f)
+      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 0.0f, 0)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
       benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 0.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
