@@ -1,7 +1,8 @@
 // Leaving out (frame/frame_plan.h): ms per frame of every mode with the whole pipeline (--full)
 // and with the frame plan, colour only (what `raster render --out` asks), side by side in one run,
 // cpu and gpu, on the ogre, the cube and the multi-object scene at 1600x900 and 3840x2160, with
-// the clear of the cpu's buffers as the floor. docs/benchmarks.md has the table.
+// the clear of the cpu's buffers as the floor; the cpu on one thread. docs/benchmarks.md has the
+// table.
 //   build/release/bench/bench_leave_out --benchmark_min_time=0.2 [--benchmark_filter=cpu]
 #include <benchmark/benchmark.h>
 
@@ -47,7 +48,9 @@ void BM_Frame(benchmark::State& state, bool on_gpu) {
   const ro::LoadedScene& s = scene(int(state.range(0)), int(state.range(1)));
   const ro::Mode mode = ro::Mode(state.range(2));
   const bool full = state.range(3) != 0;
-  const ro::FrameRequest request{full ? ro::FrameOutputs::all() : ro::FrameOutputs::colour_only(), full};
+  // One cpu thread: the rows measure what leaving out buys, not the threads (bench_cpu has those).
+  ro::FrameRequest request{full ? ro::FrameOutputs::all() : ro::FrameOutputs::colour_only(), full};
+  request.threads = 1;
   ro::RenderResult r;
   std::map<std::string, double> stage_ms;  // gpu: device time per stage, summed
   for (auto _ : state) {
