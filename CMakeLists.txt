@@ -9,10 +9,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(RASTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Warnings as errors are for the developers' presets and CI (they set it ON); a user's build with
+# another compiler or version must not fail on a warning that compiler invents.
+option(RASTER_WERROR "Treat compiler warnings as errors" OFF)
 
-# Warnings are errors; -ffp-contract=off is part of the numeric contract (no fused multiply-add,
-# so float results match the GPU's `precise` arithmetic bit for bit).
-add_compile_options(-Wall -Wextra -Werror -ffp-contract=off)
+# -ffp-contract=off is part of the numeric contract (no fused multiply-add, so float results
+# match the GPU's `precise` arithmetic bit for bit).
+add_compile_options(-Wall -Wextra)
+if(RASTER_WERROR)
+  add_compile_options(-Werror)
+endif()
+add_compile_options(-ffp-contract=off)
 if(RASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

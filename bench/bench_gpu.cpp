@@ -7,9 +7,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "gpu_renderer.h"
 #include "renderer.h"
@@ -75,6 +77,14 @@ void bench_gpu(benchmark::State& state, const ro::LoadedScene* scene, ro::Mode m
     state.counters[stage + "_ms"] = benchmark::Counter(ms / double(state.iterations()));
 }
 
+// A benchmark's name from its parts. Built with append: GCC 12 at -O3 reports a false
+// -Wrestrict inside the inlined `const char* + std::string` operator+ (GCC bug 105329).
+std::string join(std::initializer_list<std::string_view> parts) {
+  std::string name;
+  for (std::string_view p : parts) name.append(p);
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -83,20 +93,20 @@ int main(int argc, char** argv) {
   for (const auto& [scene_name, scene] : scenes)
     for (int m = 0; m < ro::MODE_COUNT; ++m) {
       const ro::Mode mode = static_cast<ro::Mode>(m);
-      const std::string prefix = std::string(scene_name) + "_1600x900/", mode_part = "/" + std::string(ro::mode_name(mode));
+      const std::string prefix = join({scene_name, "_1600x900/"});
       const ro::LoadedScene* loaded = scene();
-      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 30.0f)
+      benchmark::RegisterBenchmark(join({prefix, "cpu/", ro::mode_name(mode)}).c_str(), bench_cpu, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
-      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 30.0f)
+      benchmark::RegisterBenchmark(join({prefix, "gpu/", ro::mode_name(mode)}).c_str(), bench_gpu, loaded, mode, 30.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
     }
   for (const char* file : {"million.json", "huge_knot.json"})
     for (ro::Mode mode : {ro::Mode::wireframe, ro::Mode::depth, ro::Mode::texture_smooth}) {
-      const std::string prefix = std::string("stiff_") + file + "/", mode_part = "/" + std::string(ro::mode_name(mode));
+      const std::string prefix = join({"stiff_", file, "/"});
       const ro::LoadedScene* loaded = &stiff(file);
-      benchmark::RegisterBenchmark((prefix + "cpu" + mode_part).c_str(), bench_cpu, loaded, mode, 0.0f)
+      benchmark::RegisterBenchmark(join({prefix, "cpu/", ro::mode_name(mode)}).c_str(), bench_cpu, loaded, mode, 0.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
-      benchmark::RegisterBenchmark((prefix + "gpu" + mode_part).c_str(), bench_gpu, loaded, mode, 0.0f)
+      benchmark::RegisterBenchmark(join({prefix, "gpu/", ro::mode_name(mode)}).c_str(), bench_gpu, loaded, mode, 0.0f)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
     }
   benchmark::Initialize(&argc, argv);
