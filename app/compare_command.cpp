@@ -8,14 +8,17 @@
 #include <memory>
 
 #include "backends.h"
+#include "compare_merge.h"
 #include "count_check.h"
 #include "numeric_variant.h"
 #include "errors.h"
 #include "frame_data.h"
 #include "image_io.h"
 #include "images.h"
+#include "pixel_probe.h"
 #include "report_html.h"
 #include "report_json.h"
+#include "report_junit.h"
 #include "scene_choice.h"
 #include "scene_set.h"
 
@@ -34,6 +37,9 @@ struct CompareOptions {
   std::vector<std::string> thresholds;  // CLASS=LIMIT
   bool strict = false;
   int device = -1;
+  std::string junit;                // JUnit XML file, "" for none
+  std::string shard;                // K/N, "" for the whole set
+  std::vector<std::string> merge;   // report folders to join instead of running
 };
 
 std::string format(const char* f, double a, double b = 0.0) {
@@ -60,7 +66,8 @@ std::vector<std::string> threshold_failures(const PairDiff& d, const Thresholds&
   return failures;
 }
 
-// Writes the case's four images under out/cases/<folder>/ and fills in their relative paths.
+// Writes the case's four images and the magnifier's data under out/cases/<folder>/ and fills in
+// their relative paths.
 void write_case_images(const fs::path& out, const std::string& folder, const FrameData& reference,
                        const FrameData& test, CaseReport& c) {
   const fs::path dir = out / "cases" / folder;
@@ -70,7 +77,10 @@ void write_case_images(const fs::path& out, const std::string& folder, const Fra
   c.test_png = "cases/" + folder + "/test.png";
   c.heatmap_png = "cases/" + folder + "/heatmap.png";
   c.mask_png = "cases/" + folder + "/mask.png";
-  write_files_atomically({{(out / c.reference_png).string(), encode_png(reference.width, reference.height, reference.colour)},
+  c.probe_js = "cases/" + folder + "/probe.js";
+  const std::string probe = probe_script(c.probe_js, c.diff, reference, test);
+  write_files_atomically({{(out / c.probe_js).string(), {probe.begin(), probe.end()}},
+                          {(out / c.reference_png).string(), encode_png(reference.width, reference.height, reference.colour)},
                           {(out / c.test_png).string(), encode_png(test.width, test.height, test.colour)},
                           {(out / c.heatmap_png).string(), encode_png(heat.width, heat.height, heat.rgba)},
                           {(out / c.mask_png).string(), encode_png(mask.width, mask.height, mask.rgba)}});
@@ -128,23 +138,47 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
   finish_case(out, "pair", a, b, run.thresholds, c, run, 1);
 }
 
+// "K/N" with 1 <= K <= N.
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  char slash = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &rest) != 3 || slash != '/' || s.count < 1 ||
+      s.index < 1 || s.index > s.count)
+    input_error("--shard", "expected K/N with 1 <= K <= N, such as 2/4, got '" + text + "'");
+  return s;
+}
+
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
   Backends backends(o.device, o.numeric);
   const size_t comma = o.backends.find(',');
   if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
   run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
-  size_t count = 0;
-  for (const SceneSetEntry& e : set.scenes) count += e.modes.size() * e.angles.size();
+  // Cases in the set's order (scene, mode, angle); a shard takes every N-th from the K-th.
+  size_t total = 0, count = 0;
+  for (const SceneSetEntry& e : set.scenes)
+    for (size_t k = 0; k < e.modes.size() * e.angles.size(); ++k) count += run.shard.covers(total++);
   SceneCache scenes;
+  size_t index = 0;
   for (const SceneSetEntry& e : set.scenes) {
     const SceneChoice choice{e.scene, e.mesh, e.texture, e.size};
     for (Mode mode : e.modes) {
+      const bool any = [&] {
+        for (size_t k = 0; k < e.angles.size(); ++k)
+          if (run.shard.covers(index + k)) return true;
+        return false;
+      }();
+      if (!any) {
+        index += e.angles.size();
+        continue;  // this shard has no case of this scene and mode: do not load it
+      }
       const LoadedScene& frame_scene = scenes.get(mode, choice);
       for (float angle : e.angles) {
+        if (!run.shard.covers(index++)) continue;
         const RenderResult ra = backends.render(run.reference_backend, frame_scene, mode, angle);
         const RenderResult rb = backends.render(run.test_backend, frame_scene, mode, angle);
         const FrameData a = frame_from_render(ra), b = frame_from_render(rb);
         CaseReport c;
+        c.index = index - 1;
         c.scene = e.name, c.mode = std::string(mode_name(mode)), c.angle_deg = angle;
         c.name = e.name + "/" + c.mode + "/" + format("%g", angle);
         c.diff = compare_frames(a, b);
@@ -156,29 +190,62 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
   }
 }
 
+// report.json, index.html and the JUnit file (if asked for), written together once the run is done.
+int write_reports(const CompareOptions& o, const fs::path& out, const RunReport& run) {
+  const std::string json = report_json(run), html = index_html(run);
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files = {
+      {(out / "report.json").string(), {json.begin(), json.end()}}, {(out / "index.html").string(), {html.begin(), html.end()}}};
+  if (!o.junit.empty()) {
+    const std::string xml = report_junit(run);
+    files.push_back({o.junit, {xml.begin(), xml.end()}});
+  }
+  write_files_atomically(files);
+  const size_t failed = run.failed();
+  std::printf("%zu cases, %zu over the thresholds (%s against %s); report: %s\n", run.cases.size(), failed,
+              run.test_backend.c_str(), run.reference_backend.c_str(),
+              fs::absolute(out / "index.html").lexically_normal().c_str());
+  return failed ? 1 : 0;
+}
+
+// Starts an output folder: a report left from an earlier run must not pass for this one's
+// while it is incomplete.
+void clear_reports(const CompareOptions& o, const fs::path& out) {
+  fs::create_directories(out);
+  fs::remove(out / "report.json"), fs::remove(out / "index.html");
+  if (!o.junit.empty()) {
+    if (fs::path(o.junit).has_parent_path()) fs::create_directories(fs::path(o.junit).parent_path());
+    fs::remove(o.junit);
+  }
+}
+
+int run_merge(const CompareOptions& o) {
+  if (!o.files.empty() || !o.set.empty() || !o.shard.empty())
+    input_error("--merge", "joins finished report folders; give no images, --set or --shard with it");
+  const fs::path out = o.out;
+  clear_reports(o, out);
+  const RunReport run = merge_report_folders(o.merge, out);
+  for (size_t i = 0; i < run.cases.size(); ++i) print_case_line(i, run.cases.size(), run.cases[i]);
+  return write_reports(o, out, run);
+}
+
 int run_compare(const CompareOptions& o) {
+  if (!o.merge.empty()) return run_merge(o);
   if (!o.files.empty() && o.files.size() != 2)
     input_error("raster compare", "give two images to compare (A.png B.png), or none to render a scene set");
   const bool pair = o.files.size() == 2;
   const SceneSet set = pair ? SceneSet{} : load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/default.json" : o.set);
   RunReport run;
   run.scene_set = set.path;
+  if (!o.shard.empty()) {
+    if (pair) input_error("--shard", "shards a scene set; not with two images");
+    run.shard = parse_shard(o.shard);
+  }
   run.thresholds = thresholds_for(o, pair ? default_thresholds() : set.thresholds);
   const fs::path out = o.out;
-  fs::create_directories(out);
-  // A report left from an earlier run must not pass for this one's while it is incomplete.
-  fs::remove(out / "report.json"), fs::remove(out / "index.html");
+  clear_reports(o, out);
   if (pair) compare_pair(o, out, run);
   else compare_set(o, set, out, run);
-
-  const std::string json = report_json(run), html = index_html(run);
-  write_files_atomically({{(out / "report.json").string(), {json.begin(), json.end()}},
-                          {(out / "index.html").string(), {html.begin(), html.end()}}});
-  const size_t failed = run.failed();
-  std::printf("%zu cases, %zu over the thresholds (%s against %s); report: %s\n", run.cases.size(), failed,
-              run.test_backend.c_str(), run.reference_backend.c_str(),
-              fs::absolute(out / "index.html").lexically_normal().c_str());
-  return failed ? 1 : 0;
+  return write_reports(o, out, run);
 }
 
 }  // namespace
@@ -201,6 +268,10 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--threshold", o->thresholds, "CLASS=LIMIT, LIMIT in pixels (12) or percent (0.5%); repeatable");
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
   c->add_flag("--strict", o->strict, "fail on any differing pixel");
+  c->add_option("--junit", o->junit, "also write JUnit XML here (one test case per scene/mode/angle)");
+  c->add_option("--shard", o->shard, "K/N: run every N-th case of the set from the K-th (K from 1 to N)");
+  c->add_option("--merge", o->merge, "join these report folders (the shards of a run) into --out instead of running")
+      ->expected(1, -1);
   c->callback([o, &exit_status] { exit_status = run_compare(*o); });
 }
 

@@ -3,6 +3,9 @@ add_library(raster_compare STATIC
   frame_data.cpp
   scene_set.cpp
   report_json.cpp
+  report_read.cpp
+  report_junit.cpp
+  pixel_probe.cpp
   images.cpp
   report_html.cpp
   study_report.cpp)

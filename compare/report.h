@@ -31,6 +31,7 @@ struct Thresholds {
 };
 
 struct CaseReport {
+  std::size_t index = 0;  // position in the whole scene set's case order (shards keep it)
   std::string name;   // e.g. "cube/faceted/30"
   std::string scene;  // scene-set entry name
   std::string mode;
@@ -41,11 +42,20 @@ struct CaseReport {
   bool passed() const { return failures.empty(); }
   // Files, relative to the report folder.
   std::string reference_png, test_png, heatmap_png, mask_png;
+  std::string probe_js;  // the magnifier's pixel data (pixel_probe.h); "" when absent
+};
+
+// Which part of a scene set's cases a run covers: every `count`-th case from the `index`-th
+// (1-based); 1/1 is the whole set.
+struct Shard {
+  int index = 1, count = 1;
+  bool covers(std::size_t case_index) const { return int(case_index % std::size_t(count)) == index - 1; }
 };
 
 struct RunReport {
   std::string reference_backend, test_backend;
   std::string scene_set;  // file, or "" for the built-in default set
+  Shard shard;
   Thresholds thresholds;
   std::vector<CaseReport> cases;
 

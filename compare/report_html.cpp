@@ -9,6 +9,8 @@
 
 #include "html_text.h"
 #include "images.h"
+#include "report_script.h"
+#include "severity.h"
 
 namespace ro {
 namespace {
@@ -60,6 +62,19 @@ table.num th { border-bottom: 1px solid #999; font-weight: 600; }
 table.num td:first-child, table.num th:first-child { text-align: left; }
 table.num tr.total td { border-top: 1px solid #999; font-weight: 600; }
 .note { color: #666; font-size: 12px; }
+table.matrix { border-collapse: collapse; margin: 8px 0 16px; font-size: 13px; }
+table.matrix th { padding: 2px 8px; text-align: left; font-weight: 600; }
+table.matrix td { padding: 0; border: 1px solid #fff; min-width: 96px; }
+table.matrix td.cell a { display: block; padding: 3px 8px; color: #111; text-decoration: none; }
+table.matrix td.cell.fail a { font-weight: 700; outline: 2px solid #111; outline-offset: -3px; }
+table.matrix td.same { background: #e4e4e4; }
+button.flip { margin-top: 4px; font-size: 12px; }
+img.probe { cursor: crosshair; }
+#lens { display: none; position: fixed; z-index: 10; background: #fff; border: 1px solid #888;
+        box-shadow: 0 2px 8px #0004; padding: 6px; pointer-events: none; }
+#lens .lens-images { display: flex; gap: 6px; }
+#lens figure { margin: 0; text-align: center; font-size: 12px; }
+#lens canvas { display: block; image-rendering: pixelated; border: 1px solid #ccc; }
 )";
 
 struct ClassInfo {
@@ -108,11 +123,34 @@ std::string legend(const RunReport& r) {
   return h;
 }
 
-std::string thumbnail(const std::string& path, const char* alt) {
+// width and height given, so the layout (and the magnifier's pixel under the pointer) is right
+// before the image has loaded.
+std::string img_size(const PairDiff& d) {
+  const int h = d.width > 0 ? int(std::lround(320.0 * d.height / d.width)) : 180;
+  return " width=\"320\" height=\"" + std::to_string(h) + "\"";
+}
+
+std::string thumbnail(const std::string& path, const char* alt, const std::string& size = " width=\"320\"") {
   if (path.empty()) return "<span class=\"missing\">no " + std::string(alt) + " image</span>";
   const std::string url = escape(href(path));
-  return "<a href=\"" + url + "\"><img src=\"" + url + "\" width=\"320\" loading=\"lazy\" alt=\"" + alt + "\" title=\"" +
+  return "<a href=\"" + url + "\"><img src=\"" + url + "\"" + size + " loading=\"lazy\" alt=\"" + alt + "\" title=\"" +
          escape(path) + "\"></a>";
+}
+
+// The reference or test thumbnail with the magnifier over it; the reference one also flips in
+// place to the test image (report_script.h).
+std::string probed_thumbnail(const CaseReport& c, size_t index, bool reference) {
+  const std::string& path = reference ? c.reference_png : c.test_png;
+  if (path.empty() || c.reference_png.empty() || c.test_png.empty()) return thumbnail(path, reference ? "reference" : "test");
+  const std::string url = escape(href(path)), id = "img-" + std::to_string(index);
+  std::string h = "<a href=\"" + url + "\"><img class=\"probe\"" + (reference ? " id=\"" + id + "\"" : std::string()) +
+                  " src=\"" + url + "\"" + img_size(c.diff) + " loading=\"lazy\" alt=\"" + (reference ? "reference" : "test") +
+                  "\" data-w=\"" + std::to_string(c.diff.width) + "\" data-h=\"" + std::to_string(c.diff.height) +
+                  "\" data-ref-src=\"" + escape(href(c.reference_png)) + "\" data-test-src=\"" + escape(href(c.test_png)) + "\"";
+  if (!c.probe_js.empty()) h += " data-probe=\"" + escape(c.probe_js) + "\" data-probe-url=\"" + escape(href(c.probe_js)) + "\"";
+  h += "><span class=\"caption\">" + std::string(reference ? "reference" : "test") + "</span></a>";
+  if (reference) h += "<button class=\"flip\" type=\"button\" data-target=\"" + id + "\">show test</button>";
+  return h;
 }
 
 std::string max_cell(const DiffStats& s, int c) {
@@ -188,12 +226,58 @@ std::string heatmap_caption(const PairDiff& d) {
 std::string case_rows(const CaseReport& c, size_t index) {
   std::string h = "<tbody class=\"case " + std::string(c.passed() ? "pass" : "fail") + "\" id=\"case-" +
                   std::to_string(index) + "\">\n<tr>";
-  h += td(name_cell(c), "case-name") + td(thumbnail(c.reference_png, "reference")) +
-       td(thumbnail(c.test_png, "test")) + td(thumbnail(c.heatmap_png, "heatmap") + heatmap_caption(c.diff)) +
+  h += td(name_cell(c), "case-name") + td(probed_thumbnail(c, index, true)) +
+       td(probed_thumbnail(c, index, false)) + td(thumbnail(c.heatmap_png, "heatmap") + heatmap_caption(c.diff)) +
        td(thumbnail(c.mask_png, "mask"));
   h += "</tr>\n<tr><td></td><td colspan=\"4\"><div class=\"figures\"><div>" + class_table(c.diff) + "</div><div>" +
        backend_table(c) + "</div></div></td></tr>\n</tbody>\n";
   return h;
+}
+
+// Scenes x modes, each cell coloured by the worst class over its angles, linking to its first
+// failing case (else its first case).
+std::string matrix(const RunReport& r) {
+  std::vector<std::string> scenes, modes;
+  auto add = [](std::vector<std::string>& v, const std::string& s) {
+    if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
+  };
+  for (const CaseReport& c : r.cases) add(scenes, c.scene), add(modes, c.mode);
+  std::string h = "<table class=\"matrix\">\n<tr><th>scene \\ mode</th>";
+  for (const std::string& m : modes) h += "<th>" + escape(m) + "</th>";
+  h += "</tr>\n";
+  for (const std::string& scene : scenes) {
+    h += "<tr><th>" + escape(scene) + "</th>";
+    for (const std::string& mode : modes) {
+      long link = -1;
+      size_t cases = 0, failed = 0;
+      int worst = 0;  // index into SEVERITY_ORDER, 5 = every pixel the same
+      DiffClass worst_cls = DiffClass::same;
+      for (size_t i = 0; i < r.cases.size(); ++i) {
+        const CaseReport& c = r.cases[i];
+        if (c.scene != scene || c.mode != mode) continue;
+        ++cases, failed += !c.passed();
+        if (link < 0 || (!c.passed() && r.cases[size_t(link)].passed())) link = long(i);
+        const DiffClass k = worst_class(c.diff);
+        const int rank = int(std::find(std::begin(SEVERITY_ORDER), std::end(SEVERITY_ORDER), k) - std::begin(SEVERITY_ORDER));
+        if (cases == 1 || rank < worst) worst = rank, worst_cls = k;
+      }
+      if (!cases) {
+        h += "<td></td>";
+        continue;
+      }
+      const std::string style = worst_cls == DiffClass::same
+                                    ? std::string()
+                                    : " style=\"background:rgb(" + std::to_string(CLASS_COLOURS[size_t(worst_cls)][0]) + "," +
+                                          std::to_string(CLASS_COLOURS[size_t(worst_cls)][1]) + "," +
+                                          std::to_string(CLASS_COLOURS[size_t(worst_cls)][2]) + ")\"";
+      const std::string label = (failed ? "&#10007; " : "") + std::string(worst_cls == DiffClass::same ? "same" : DIFF_CLASS_NAMES[size_t(worst_cls)]);
+      h += "<td class=\"cell" + std::string(failed ? " fail" : "") + (worst_cls == DiffClass::same ? " same" : "") + "\"" + style +
+           "><a href=\"#case-" + std::to_string(link) + "\" title=\"" + std::to_string(cases) + " case(s), " +
+           std::to_string(failed) + " over the thresholds; worst class: " + label + "\">" + label + "</a></td>";
+    }
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
 }
 
 std::string failure_index(const RunReport& r) {
@@ -211,8 +295,8 @@ std::string index_html(const RunReport& report) {
   const size_t failed = report.failed();
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raster compare: " +
                   escape(report.reference_backend) + " vs " + escape(report.test_backend) + "</title>\n<style>" +
-                  CSS + "</style>\n</head>\n<body>\n";
-  h += header(report, failed) + failure_index(report) + legend(report);
+                  CSS + "</style>\n<script>" + REPORT_SCRIPT + "</script>\n</head>\n<body>\n";
+  h += header(report, failed) + matrix(report) + failure_index(report) + legend(report);
   h += "<table class=\"cases\">\n<thead><tr><th>case</th><th>reference</th><th>test</th><th>heatmap "
        "|&Delta;|</th><th>class mask</th></tr></thead>\n";
   // Failures first, then passes, each group in the report's order.

@@ -50,7 +50,8 @@ json case_json(const CaseReport& c) {
   for (const BackendFigures& b : c.backends)
     backends.push_back(b.rendered ? json{{"backend", b.backend}, {"triangles", b.triangles}, {"culled", b.culled}, {"ms", b.ms}}
                                   : json{{"backend", b.backend}, {"triangles", nullptr}, {"culled", nullptr}, {"ms", nullptr}});
-  return {{"name", c.name},
+  return {{"index", c.index},
+          {"name", c.name},
           {"scene", c.scene},
           {"mode", c.mode},
           {"angle_deg", c.angle_deg},
@@ -64,7 +65,8 @@ json case_json(const CaseReport& c) {
           {"depth", {{"differing", c.diff.depth_differing}, {"max_abs", c.diff.depth_max_abs}}},
           {"examples", examples},
           {"backends", backends},
-          {"files", {{"reference", c.reference_png}, {"test", c.test_png}, {"heatmap", c.heatmap_png}, {"mask", c.mask_png}}}};
+          {"files", {{"reference", c.reference_png}, {"test", c.test_png}, {"heatmap", c.heatmap_png}, {"mask", c.mask_png},
+                     {"probe", c.probe_js.empty() ? json(nullptr) : json(c.probe_js)}}}};
 }
 
 }  // namespace
@@ -80,6 +82,7 @@ std::string report_json(const RunReport& r) {
                   {"reference_backend", r.reference_backend},
                   {"test_backend", r.test_backend},
                   {"scene_set", r.scene_set},
+                  {"shard", {{"index", r.shard.index}, {"count", r.shard.count}}},
                   {"thresholds", thresholds},
                   {"summary", {{"cases", r.cases.size()}, {"failed", failed}, {"passed", r.cases.size() - failed}}},
                   {"cases", cases}};

@@ -14,6 +14,7 @@ set(RASTER_TESTS
   test_render_command
   test_compare
   test_compare_images
+  test_compare_ci
   test_guard_band
   test_stiff_coverage
   test_stiff_depth
@@ -60,6 +61,19 @@ add_executable(test_study test_study.cpp)
 target_link_libraries(test_study PRIVATE raster_compare GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED study_ci ENVIRONMENT "RASTER_STUDY_DIR=${RASTER_STUDY_DIR}")
+
+# raster compare's outputs for CI systems (docs/compare.md): the small set's shards merged equal
+# its whole run, the JUnit files agree with report.json, and the merged index.html works in
+# headless Chromium (skipped, exit 77, only where there is no chromium).
+set(RASTER_SMALL_SET ${CMAKE_CURRENT_SOURCE_DIR}/data/small_set.json)
+add_test(NAME compare.shards_merge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare/test_shards.sh $<TARGET_FILE:raster> ${RASTER_SMALL_SET}
+          ${CMAKE_CURRENT_BINARY_DIR}/compare_shards ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare)
+set_tests_properties(compare.shards_merge PROPERTIES FIXTURES_SETUP compare_shards TIMEOUT 300)
+add_test(NAME compare.html_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare/test_html.sh ${CMAKE_CURRENT_BINARY_DIR}/compare_shards/merged
+          ${CMAKE_CURRENT_BINARY_DIR}/compare_html)
+set_tests_properties(compare.html_chromium PROPERTIES FIXTURES_REQUIRED compare_shards SKIP_RETURN_CODE 77 TIMEOUT 180)
 
 # raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
 add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)

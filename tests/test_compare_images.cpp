@@ -190,8 +190,12 @@ TEST(IndexHtml, ReferencesTheFourImagePaths) {
     EXPECT_NE(html.find("href=\"" + path + "\""), std::string::npos) << path;
     EXPECT_NE(html.find(std::string("src=\"a%20b%231/") + file + ".png\""), std::string::npos) << file;
   }
-  EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("http"), std::string::npos);  // no external resources
+  // One inline script (report_script.h) and nothing fetched from elsewhere.
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_NE(html.find("<script>"), std::string::npos);
+  EXPECT_EQ(html.find("http"), std::string::npos);
+  // The magnifier's data and the toggle's two images are named on the reference thumbnail.
+  EXPECT_NE(html.find("data-test-src=\"cases/cube_faceted_0/test.png\""), std::string::npos);
 }
 
 }  // namespace
