@@ -38,12 +38,23 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)  # exact rationals: the 
 set(RASTER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 include(cmake/shared_assets.cmake)
 
+# Install layout: bin/raster, share/raster-oracle/{assets,spirv}. The binary finds its data
+# relative to itself (scene/install_dirs.h), so the prefix can be anything and moved.
+include(GNUInstallDirs)
+set(RASTER_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/raster-oracle")
+file(RELATIVE_PATH RASTER_INSTALL_DATA_REL "/p/${CMAKE_INSTALL_BINDIR}" "/p/${RASTER_INSTALL_DATA_DIR}")
+
 add_subdirectory(scene)
 add_subdirectory(cpu)
 add_subdirectory(gpu)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
+
+install(TARGETS raster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${RASTER_SPIRV_FILES} DESTINATION ${RASTER_INSTALL_DATA_DIR}/spirv)
+install(DIRECTORY assets/ DESTINATION ${RASTER_INSTALL_DATA_DIR}/assets
+        PATTERN "*.cpp" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -36,6 +36,7 @@ foreach(stage triangle_setup rasterizer shading)
   list(APPEND RASTER_SPIRV_FILES ${spv})
 endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
+set(RASTER_SPIRV_FILES ${RASTER_SPIRV_FILES} PARENT_SCOPE)  # installed by the top level
 
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)

@@ -15,6 +15,7 @@
 
 #include "gpu_context.h"
 #include "gpu_layout.h"
+#include "install_dirs.h"
 #include "mapped_buffer.h"
 #include "transforms.h"
 
@@ -33,6 +34,7 @@ constexpr std::uint32_t TIMESTAMPS = 7;
 
 std::string spirv_dir() {
   if (const char* env = std::getenv("RASTER_SPIRV_DIR")) return env;
+  if (std::string installed = installed_data_dir("spirv"); !installed.empty()) return installed;  // install_dirs.h
   return RASTER_SPIRV_DIR;
 }
 

@@ -60,7 +60,8 @@ struct LoadedScene {
   std::vector<LoadedObject> objects;  // in draw order
 };
 
-// The project's own assets folder (RASTER_ASSETS, else the one in the source tree).
+// The project's own assets folder: RASTER_ASSETS, else an installed raster's
+// (install_dirs.h), else the one in the source tree.
 std::string asset_dir();
 // The shared test assets, ../shared/assets (RASTER_SHARED_ASSETS, else the folder CMake found:
 // cmake/shared_assets.cmake).

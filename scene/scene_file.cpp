@@ -5,6 +5,7 @@
 
 #include "../shaders/raster_shared.h"
 #include "errors.h"
+#include "install_dirs.h"
 #include "json_reader.h"
 #include "procedural_mesh.h"
 #include "scene.h"
@@ -61,6 +62,7 @@ ObjectDesc read_object(const JsonReader& r, const json& j, const std::string& ke
 
 std::string asset_dir() {
   if (const char* env = std::getenv("RASTER_ASSETS")) return env;
+  if (std::string installed = installed_data_dir("assets"); !installed.empty()) return installed;
   return RASTER_ASSET_DIR;
 }
 

@@ -75,6 +75,13 @@ add_test(NAME compare.html_chromium
           ${CMAKE_CURRENT_BINARY_DIR}/compare_html)
 set_tests_properties(compare.html_chromium PROPERTIES FIXTURES_REQUIRED compare_shards SKIP_RETURN_CODE 77 TIMEOUT 180)
 
+# `cmake --install` into a temporary prefix; the installed raster renders, compares and views
+# from another folder (tests/install/test_install.sh).
+add_test(NAME install.run_from_prefix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_test ${RASTER_SMALL_SET})
+set_tests_properties(install.run_from_prefix PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb LABELS gpu)
+
 # raster view: the pure key/state/title/animation logic, and the window itself under Xvfb.
 add_executable(test_viewer_state test_viewer_state.cpp test_letterbox.cpp)
 target_link_libraries(test_viewer_state PRIVATE raster_view_logic raster_gpu GTest::gtest_main)
