@@ -24,6 +24,16 @@ if(RASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libFuzzer targets of fuzz/ (scripts/fuzz, the `fuzz` preset): clang only; every library is
+# built with coverage instrumentation and ASan + UBSan, so a fault anywhere in a parser is found.
+option(RASTER_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(RASTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RASTER_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
@@ -50,13 +60,14 @@ add_subdirectory(gpu)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
+include(CTest)
+add_subdirectory(fuzz)
 
 install(TARGETS raster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${RASTER_SPIRV_FILES} DESTINATION ${RASTER_INSTALL_DATA_DIR}/spirv)
 install(DIRECTORY assets/ DESTINATION ${RASTER_INSTALL_DATA_DIR}/assets
         PATTERN "*.cpp" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/gpu)
