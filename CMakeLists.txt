@@ -55,6 +55,7 @@ set(RASTER_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/raster-oracle")
 file(RELATIVE_PATH RASTER_INSTALL_DATA_REL "/p/${CMAKE_INSTALL_BINDIR}" "/p/${RASTER_INSTALL_DATA_DIR}")
 
 add_subdirectory(scene)
+add_subdirectory(frame)
 add_subdirectory(cpu)
 add_subdirectory(gpu)
 add_subdirectory(compare)

@@ -41,6 +41,6 @@ set(RASTER_SPIRV_FILES ${RASTER_SPIRV_FILES} PARENT_SCOPE)  # installed by the t
 add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp gpu_context.cpp gpu_renderer.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)
 target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_gpu PUBLIC raster_cpu Vulkan::Vulkan)
+target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)
 target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
 add_dependencies(raster_gpu raster_shaders)
