@@ -22,7 +22,8 @@ inline nlohmann::json read_json_file(const std::string& path, const std::string&
   if (!in) input_error(path, "cannot open " + what);
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double such as 5e6096 (found by fuzz_scene).
     input_error(path, std::string("invalid JSON: ") + e.what());
   }
 }

@@ -23,7 +23,8 @@ using namespace ro;
 
 namespace {
 
-std::string shell_quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+// With append: GCC 12 at -O3 reports a false -Wrestrict in `"'" + std::string` (GCC bug 105329).
+std::string shell_quoted(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
 
 void write_file(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -295,6 +296,24 @@ TEST(BadInput, SceneUnknownNestedKey) {
 TEST(BadInput, SceneWidthAsString) {
   expect_scene_rejected("scene_width_string", scene_json("", "\"window\": {\"width\": \"640\", \"height\": 360}, "),
                         {"window.width", "integer"});
+}
+
+// Found by fuzz_scene (fuzz/regressions/scene/): a number beyond double makes nlohmann::json
+// throw out_of_range rather than parse_error; it was reported without naming the file.
+TEST(BadInput, SceneNumberBeyondDouble) {
+  expect_scene_rejected("scene_number_overflow", scene_json("", "\"window\": {\"width\": 5e6096, \"height\": 360}, "),
+                        {"invalid JSON", "number overflow"});
+}
+
+// The same through a scene-set file, which shares the reader.
+TEST(BadInput, SceneSetNumberBeyondDouble) {
+  const fs::path dir = temp_dir("set_number_overflow");
+  const fs::path set = dir / "set.json", out = dir / "report";
+  write_file(set, R"({"angles": [1e999], "scenes": [{"name": "a"}]})");
+  const CommandResult r = run_raster("compare --backends cpu,cpu --set " + shell_quoted(set) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(set.string() + ": invalid JSON"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "report.json"));
 }
 
 // Two numbers for a vec3: indexing j[2] of a 2-element const array is undefined behaviour.
