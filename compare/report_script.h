@@ -67,9 +67,12 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     const paint = () => {
       ctx.drawImage(image, column - RADIUS, row - RADIUS, side, side, 0, 0, side * ZOOM, side * ZOOM);
-      ctx.strokeStyle = '#fff';
-      ctx.lineWidth = 2;
-      ctx.strokeRect(RADIUS * ZOOM, RADIUS * ZOOM, ZOOM, ZOOM);
+      // The pixel under the pointer: a black and a white ring, visible on any colour.
+      [['#000', 4], ['#fff', 2]].forEach(([colour, width]) => {
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = width;
+        ctx.strokeRect(RADIUS * ZOOM, RADIUS * ZOOM, ZOOM, ZOOM);
+      });
     };
     if (image.complete) paint(); else image.onload = paint;
   }
