@@ -52,7 +52,7 @@ include(cmake/shared_assets.cmake)
 # relative to itself (scene/install_dirs.h), so the prefix can be anything and moved.
 include(GNUInstallDirs)
 set(RASTER_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/raster-oracle")
-file(RELATIVE_PATH RASTER_INSTALL_DATA_REL "/p/${CMAKE_INSTALL_BINDIR}" "/p/${RASTER_INSTALL_DATA_DIR}")
+file(RELATIVE_PATH RASTER_INSTALL_DATA_REL "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/raster-oracle")
 
 add_subdirectory(scene)
 add_subdirectory(frame)

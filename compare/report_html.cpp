@@ -243,7 +243,7 @@ std::string matrix(const RunReport& r) {
   };
   for (const CaseReport& c : r.cases) add(scenes, c.scene), add(modes, c.mode);
   std::string h = "<table class=\"matrix\">\n<tr><th>scene \\ mode</th>";
-  for (const std::string& m : modes) h += "<th>" + escape(m) + "</th>";
+  for (const std::string& m : modes) h += "<th>" + escape(m.empty() ? "(image pair)" : m) + "</th>";
   h += "</tr>\n";
   for (const std::string& scene : scenes) {
     h += "<tr><th>" + escape(scene) + "</th>";
