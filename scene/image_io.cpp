@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "../shaders/raster_shared.h"
 #include "errors.h"
 
 namespace ro {
@@ -40,8 +41,23 @@ std::vector<std::uint8_t> encode_pfm(int width, int height, int channels, const 
   return out;
 }
 
+void check_image_size(const std::string& path, std::int64_t max_pixels) {
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &width, &height, &channels))
+    input_error(path, std::string("cannot read image: ") + stbi_failure_reason());
+  const std::int64_t pixels = std::int64_t(width) * height;
+  const std::int64_t bytes = std::int64_t(std::filesystem::file_size(path));
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (pixels > max_pixels)
+    input_error(path, "image header says " + size + ", more than the limit of " + std::to_string(max_pixels) + " pixels");
+  if (pixels > bytes * STB_MAX_PIXELS_PER_BYTE)
+    input_error(path, "image header says " + size + ", more pixels than a file of " + std::to_string(bytes) +
+                          " bytes can hold (truncated or corrupt)");
+}
+
 DecodedImage read_png(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) input_error(path, "no such file");
+  check_image_size(path, std::int64_t(MAX_FRAMEBUFFER_SIDE) * MAX_FRAMEBUFFER_SIDE);  // a render
   int width = 0, height = 0, channels = 0;
   std::uint8_t* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
   if (!pixels) input_error(path, std::string("cannot read image: ") + stbi_failure_reason());

@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "errors.h"
+#include "image_io.h"
 
 namespace ro {
 namespace {
@@ -55,6 +56,7 @@ Texture load_tex(const std::string& path) {
 }
 
 Texture load_with_stb(const std::string& path) {
+  check_image_size(path, MAX_TEXELS);
   int width = 0, height = 0, channels = 0;
   std::uint8_t* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
   if (!pixels) input_error(path, std::string("cannot read image: ") + stbi_failure_reason());

@@ -185,6 +185,21 @@ TEST(BadInput, ObjPositionOverflowsFloat) {
 // ---- .tex -----------------------------------------------------------------------------------
 
 // The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
+// Found by fuzz_png (fuzz/regressions/png/): 26 bytes of TGA header claiming 361 million pixels,
+// which stb_image would allocate (and fill with zeros) before anything failed: gigabytes for a
+// tiny file. Refused from the header, as a texture and as a render to compare.
+const std::string TINY_HUGE_TGA("\x00\x00\x02\x8d\x26\xfb\xd1\x26\x02\x8d\x26\xfb\x07\xd1\x68\x1a"
+                                "\x18\x0d\x7f\x2e\xc1\x38\x68\x1a\x18\x0d", 26);
+TEST(BadInput, ImageHeaderClaimsMorePixelsThanFileHolds) {
+  expect_texture_rejected("stb_huge_header", "huge.png", TINY_HUGE_TGA, "header says");
+  const fs::path dir = temp_dir("stb_huge_header_compare");
+  const fs::path image = dir / "huge.png", out = dir / "report";
+  write_file(image, TINY_HUGE_TGA);
+  const CommandResult r = run_raster("compare " + shell_quoted(image) + " " + shell_quoted(image) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(image.string() + ": image header says"), std::string::npos) << r.output;
+}
+
 TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
   expect_texture_rejected("tex_short", "short.tex", tex_bytes(4, 4, 3, 10), "holds");
 }
