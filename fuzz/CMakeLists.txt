@@ -31,6 +31,9 @@ endforeach()
 file(RENAME ${CMAKE_CURRENT_BINARY_DIR}/seeds.txt.new ${CMAKE_CURRENT_BINARY_DIR}/seeds.txt)
 if(RASTER_FUZZ)
   target_sources(fuzz_png PRIVATE stb_image_impl.cpp)
-  set_source_files_properties(stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS -w)  # third-party code
+  # Third-party code: no warnings, and no UBSan nonnull-attribute check, since stb_image's
+  # stbi__getn calls memcpy(NULL, p, 0) for an empty IDAT chunk (harmless; found by fuzz_png,
+  # fuzz/regressions/png/empty_idat_memcpy_null.png). Every other check stays on.
+  set_source_files_properties(stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=nonnull-attribute")
   add_custom_target(fuzz_targets DEPENDS ${fuzzers})
 endif()
