@@ -9,12 +9,29 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(RASTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Warnings as errors are for the developers' presets and CI (they set it ON); a user's build with
+# another compiler or version must not fail on a warning that compiler invents.
+option(RASTER_WERROR "Treat compiler warnings as errors" OFF)
 
-# Warnings are errors; -ffp-contract=off is part of the numeric contract (no fused multiply-add,
-# so float results match the GPU's `precise` arithmetic bit for bit).
-add_compile_options(-Wall -Wextra -Werror -ffp-contract=off)
+# -ffp-contract=off is part of the numeric contract (no fused multiply-add, so float results
+# match the GPU's `precise` arithmetic bit for bit).
+add_compile_options(-Wall -Wextra)
+if(RASTER_WERROR)
+  add_compile_options(-Werror)
+endif()
+add_compile_options(-ffp-contract=off)
 if(RASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The libFuzzer targets of fuzz/ (scripts/fuzz, the `fuzz` preset): clang only; every library is
+# built with coverage instrumentation and ASan + UBSan, so a fault anywhere in a parser is found.
+option(RASTER_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(RASTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RASTER_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -31,6 +48,12 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)  # exact rationals: the 
 set(RASTER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 include(cmake/shared_assets.cmake)
 
+# Install layout: bin/raster, share/raster-oracle/{assets,spirv}. The binary finds its data
+# relative to itself (scene/install_dirs.h), so the prefix can be anything and moved.
+include(GNUInstallDirs)
+set(RASTER_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/raster-oracle")
+file(RELATIVE_PATH RASTER_INSTALL_DATA_REL "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/raster-oracle")
+
 add_subdirectory(scene)
 add_subdirectory(frame)
 add_subdirectory(cpu)
@@ -39,8 +62,14 @@ add_subdirectory(vk_raster)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
-
 include(CTest)
+add_subdirectory(fuzz)
+
+install(TARGETS raster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${RASTER_SPIRV_FILES} DESTINATION ${RASTER_INSTALL_DATA_DIR}/spirv)
+install(DIRECTORY assets/ DESTINATION ${RASTER_INSTALL_DATA_DIR}/assets
+        PATTERN "*.cpp" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
+
 if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/gpu)

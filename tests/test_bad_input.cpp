@@ -23,7 +23,8 @@ using namespace ro;
 
 namespace {
 
-std::string shell_quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+// With append: GCC 12 at -O3 reports a false -Wrestrict in `"'" + std::string` (GCC bug 105329).
+std::string shell_quoted(const fs::path& p) { return std::string("'").append(p.string()).append("'"); }
 
 void write_file(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -184,6 +185,21 @@ TEST(BadInput, ObjPositionOverflowsFloat) {
 // ---- .tex -----------------------------------------------------------------------------------
 
 // The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
+// Found by fuzz_png (fuzz/regressions/png/): 26 bytes of TGA header claiming 361 million pixels,
+// which stb_image would allocate (and fill with zeros) before anything failed: gigabytes for a
+// tiny file. Refused from the header, as a texture and as a render to compare.
+const std::string TINY_HUGE_TGA("\x00\x00\x02\x8d\x26\xfb\xd1\x26\x02\x8d\x26\xfb\x07\xd1\x68\x1a"
+                                "\x18\x0d\x7f\x2e\xc1\x38\x68\x1a\x18\x0d", 26);
+TEST(BadInput, ImageHeaderClaimsMorePixelsThanFileHolds) {
+  expect_texture_rejected("stb_huge_header", "huge.png", TINY_HUGE_TGA, "header says");
+  const fs::path dir = temp_dir("stb_huge_header_compare");
+  const fs::path image = dir / "huge.png", out = dir / "report";
+  write_file(image, TINY_HUGE_TGA);
+  const CommandResult r = run_raster("compare " + shell_quoted(image) + " " + shell_quoted(image) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(image.string() + ": image header says"), std::string::npos) << r.output;
+}
+
 TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
   expect_texture_rejected("tex_short", "short.tex", tex_bytes(4, 4, 3, 10), "holds");
 }
@@ -295,6 +311,24 @@ TEST(BadInput, SceneUnknownNestedKey) {
 TEST(BadInput, SceneWidthAsString) {
   expect_scene_rejected("scene_width_string", scene_json("", "\"window\": {\"width\": \"640\", \"height\": 360}, "),
                         {"window.width", "integer"});
+}
+
+// Found by fuzz_scene (fuzz/regressions/scene/): a number beyond double makes nlohmann::json
+// throw out_of_range rather than parse_error; it was reported without naming the file.
+TEST(BadInput, SceneNumberBeyondDouble) {
+  expect_scene_rejected("scene_number_overflow", scene_json("", "\"window\": {\"width\": 5e6096, \"height\": 360}, "),
+                        {"invalid JSON", "number overflow"});
+}
+
+// The same through a scene-set file, which shares the reader.
+TEST(BadInput, SceneSetNumberBeyondDouble) {
+  const fs::path dir = temp_dir("set_number_overflow");
+  const fs::path set = dir / "set.json", out = dir / "report";
+  write_file(set, R"({"angles": [1e999], "scenes": [{"name": "a"}]})");
+  const CommandResult r = run_raster("compare --backends cpu,cpu --set " + shell_quoted(set) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(set.string() + ": invalid JSON"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "report.json"));
 }
 
 // Two numbers for a vec3: indexing j[2] of a 2-element const array is undefined behaviour.
