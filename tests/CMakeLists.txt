@@ -64,8 +64,9 @@ add_test(NAME compare.vk_raster_ci_scene_set
 add_test(NAME compare.vk_raster_wire_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-wire-ci.json --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-wire)
+# (LeakSanitizer off: lavapipe's graphics path leaks once per process; tests/gpu/CMakeLists.txt)
 set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set PROPERTIES
-  ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 900 LABELS gpu)
+  ENVIRONMENT "RASTER_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900 LABELS gpu)
 
 add_test(NAME compare.stiff_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
@@ -142,5 +143,7 @@ if(RASTER_SANITIZE)
   # The validation layer's synchronization validation (Khronos layer 1.3.239) leaks about 12 KB
   # when the machine is loaded (LeakSanitizer, indirect leaks only, inside the unloaded layer);
   # the release build's run keeps it on, the ASan run checks everything else.
-  set_tests_properties(view.window PROPERTIES ENVIRONMENT "RASTER_VIEW_SYNC_VALIDATION=0")
+  # The window's B key reaches vk-raster, whose lavapipe graphics path leaks 112 bytes once per
+  # process (tests/gpu/CMakeLists.txt): LeakSanitizer is off for this test under ASan.
+  set_tests_properties(view.window PROPERTIES ENVIRONMENT "RASTER_VIEW_SYNC_VALIDATION=0;ASAN_OPTIONS=detect_leaks=0")
 endif()
