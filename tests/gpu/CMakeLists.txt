@@ -17,14 +17,15 @@ gtest_discover_tests(raster_gpu_tests
 
 # vk-raster apart: lavapipe's graphics path (Mesa 22.3) leaks 112 bytes in 2 allocations once per
 # process, whatever the number of frames (measured: 1 frame or a 48-case compare alike), from
-# inside the unloaded driver. LeakSanitizer is off for these tests only (docs/vk-raster.md);
-# ASan's other checks and the validation layer stay on.
+# inside the unloaded driver. LeakSanitizer is off for these tests only (docs/vk-raster.md; in
+# the executable, __asan_default_options, as a list in ENVIRONMENT would be split here); ASan's
+# other checks and the validation layer stay on.
 add_executable(raster_vk_raster_tests vk_raster_test.cpp gpu_test_util.cpp)
 target_link_libraries(raster_vk_raster_tests PRIVATE raster_gpu raster_vk_raster raster_cpu raster_compare GTest::gtest_main)
 gtest_discover_tests(raster_vk_raster_tests
   TEST_PREFIX "gpu."
   DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0" TIMEOUT 600 LABELS gpu)
+  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
 
 # The command line: `raster devices` lists at least one usable device; a render with no Vulkan
 # driver at all (an ICD list pointing nowhere) fails cleanly with exit status 2 and a message;
