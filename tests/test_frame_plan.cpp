@@ -22,21 +22,13 @@ bool left_out(const FramePlan& p, const std::string& item) {
   return false;
 }
 
-template <class T>
-size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
-  if (a.size() != b.size()) return std::max(a.size(), b.size()) + 1;
-  size_t n = 0;
-  for (size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(T)) != 0;
-  return n;
-}
-
 void expect_same_frame(const RenderResult& full, const RenderResult& planned, bool all_buffers, const std::string& what) {
   const Framebuffer &a = full.framebuffer, &b = planned.framebuffer;
-  EXPECT_EQ(differing(a.colour, b.colour), 0u) << what << ": colour";
+  EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
   if (all_buffers) {
-    EXPECT_EQ(differing(a.depth, b.depth), 0u) << what << ": depth bits";
-    EXPECT_EQ(differing(a.id, b.id), 0u) << what << ": ids";
-    EXPECT_EQ(differing(a.texel, b.texel), 0u) << what << ": texels";
+    EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth bits";
+    EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
+    EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
   }
   EXPECT_TRUE(full.stats.same_counts(planned.stats)) << what << ": counts " << full.stats.counts() << " vs "
                                                      << planned.stats.counts();

@@ -1,6 +1,8 @@
 // Helpers shared by the tests: building small scenes, running the `raster` binary.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <memory>
 #include <vector>
 #include <cstdio>
@@ -13,6 +15,16 @@
 #include "renderer.h"
 
 namespace ro::test {
+
+// Elements whose bytes differ (bit patterns, so -0.0 against +0.0 and NaNs count); a size
+// mismatch counts as more than either size.
+template <class T>
+size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) return std::max(a.size(), b.size()) + 1;
+  size_t n = 0;
+  for (size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(T)) != 0;
+  return n;
+}
 
 // A scene with one object from the given mesh (the project's assets by default).
 inline Scene one_object_scene(const std::string& mesh, const std::string& texture = "", int width = 320, int height = 180) {

@@ -17,19 +17,11 @@
 namespace ro {
 namespace {
 
-template <class T>
-size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
-  if (a.size() != b.size()) return std::max(a.size(), b.size()) + 1;
-  size_t n = 0;
-  for (size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(T)) != 0;
-  return n;
-}
-
 void expect_same(const RenderResult& a, const RenderResult& b, const std::string& what) {
-  EXPECT_EQ(differing(a.framebuffer.colour, b.framebuffer.colour), 0u) << what << ": colour";
-  EXPECT_EQ(differing(a.framebuffer.depth, b.framebuffer.depth), 0u) << what << ": depth bits";
-  EXPECT_EQ(differing(a.framebuffer.id, b.framebuffer.id), 0u) << what << ": ids";
-  EXPECT_EQ(differing(a.framebuffer.texel, b.framebuffer.texel), 0u) << what << ": texels";
+  EXPECT_EQ(test::differing(a.framebuffer.colour, b.framebuffer.colour), 0u) << what << ": colour";
+  EXPECT_EQ(test::differing(a.framebuffer.depth, b.framebuffer.depth), 0u) << what << ": depth bits";
+  EXPECT_EQ(test::differing(a.framebuffer.id, b.framebuffer.id), 0u) << what << ": ids";
+  EXPECT_EQ(test::differing(a.framebuffer.texel, b.framebuffer.texel), 0u) << what << ": texels";
   EXPECT_TRUE(a.stats.same_counts(b.stats)) << what << ": counts " << a.stats.counts() << " vs " << b.stats.counts();
 }
 

@@ -11,14 +11,6 @@
 namespace ro {
 namespace {
 
-template <class T>
-size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
-  if (a.size() != b.size()) return std::max(a.size(), b.size()) + 1;
-  size_t n = 0;
-  for (size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(T)) != 0;
-  return n;
-}
-
 bool has(const RenderStats& s, const std::string& item) {
   for (const LeftOut& l : s.left_out)
     if (l.item == item) return true;
@@ -38,13 +30,13 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
         const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
-        EXPECT_EQ(differing(a.colour, b.colour), 0u) << what << ": colour";
-        EXPECT_EQ(differing(a.depth, b.depth), 0u) << what << ": depth";
-        EXPECT_EQ(differing(a.id, b.id), 0u) << what << ": ids";
-        EXPECT_EQ(differing(a.texel, b.texel), 0u) << what << ": texels";
+        EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
+        EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth";
+        EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
+        EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
         EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
         const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
-        EXPECT_EQ(differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+        EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
         EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
         small_edge_frames += has(planned.stats, "64-bit edge functions");
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
