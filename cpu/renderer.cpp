@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "parallel.h"
+#include "quad_shading.h"
 #include "rasterizer.h"
 #include "shading.h"
 #include "span_raster.h"
@@ -149,8 +150,27 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     fb.colour[i] = pack_rgb(shade(mode, a, w, z, texel));
     if (texels) fb.texel[i] = texel;
   };
-  if constexpr (!Clipped) {  // four pixels a step (span_raster.h)
-    rasterize_rows_weights(t, rows.y0, rows.y1, z0, z1, z2, shade_fragment);
+  if constexpr (!Clipped) {  // four pixels a step (span_raster.h, quad_shading.h)
+    rasterize_quads(t, rows.y0, rows.y1, z0, z1, z2, [&](int x, int y, int mask, const FragmentQuad& q) {
+      const size_t i0 = fb.index(x, y);
+      int kept = 0;  // the lanes that pass the depth tests, their depth written
+      for (int k = 0; k < 4; ++k) {
+        const float z = q.z[k];
+        if (!(mask >> k & 1) || (near_far && !(z >= 0.0f && (depth_test ? z <= 1.0f : z < 1.0f)))) continue;
+        if (depth_test && !(z < fb.depth[i0 + size_t(k)])) continue;
+        if (depth_test || write_depth) fb.depth[i0 + size_t(k)] = z;
+        kept |= 1 << k;
+      }
+      if (!kept) return;
+      std::uint32_t colour[4], texel[4];
+      shade_quad(mode, a, q, kept, colour, texel);
+      for (int k = 0; k < 4; ++k) {
+        if (!(kept >> k & 1)) continue;
+        fb.colour[i0 + size_t(k)] = colour[k];
+        if (ids) fb.id[i0 + size_t(k)] = global;
+        if (texels) fb.texel[i0 + size_t(k)] = texel[k];
+      }
+    });
   } else {
     rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
       const glm::vec3 w = source_barycentric(source_weights[0], source_weights[1], source_weights[2],

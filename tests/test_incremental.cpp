@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 #include <random>
 #include <tuple>
 #include <set>
@@ -57,17 +58,18 @@ TEST(Incremental, EqualsDirectEvaluationOnRandomTriangles) {
   EXPECT_GT(tested, 3000);
 }
 
-// The four-pixel fill (span_raster.h) gives the scalar path's pixels, in its order, with its
-// weights and depth bit for bit. Tricky: vertices on pixel centres and half-pixels, so samples
-// lie exactly on edges (e == 0, where the top-left bias decides), boxes whose width is not a
-// multiple of four, a band's rows cut out of the box, and triangles too big for int32 edge values
-// (the fallback).
+// The block fill (span_raster.h) gives the scalar path's pixels, each once, with its weights and
+// depth bit for bit (its order is by blocks, so fragments are matched by pixel). Tricky: vertices
+// on pixel centres and half-pixels, so samples lie exactly on edges (e == 0, where the top-left
+// bias decides), also at a block's corners; boxes whose sides are not multiples of four or of the
+// block; a band's rows cut out of the box; triangles big enough for whole blocks inside and
+// outside; and triangles too big for int32 edge values (the fallback).
 TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
   std::mt19937 rng(77);
   std::uniform_int_distribution<int> half(-20, 500);  // half-pixel units
   std::uniform_real_distribution<float> depth(0.0f, 1.0f);
   const int width = 200, height = 150;
-  int tested = 0, on_edge = 0;
+  int tested = 0, on_edge = 0, big = 0;
   for (int n = 0; n < 3000; ++n) {
     glm::vec3 v[3];
     for (glm::vec3& p : v) p = glm::vec3(0.5f * float(half(rng)), 0.5f * float(half(rng)), depth(rng));
@@ -78,23 +80,24 @@ TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
     if (cull != Cull::kept) continue;
     ++tested;
     const int y0 = t.min_y + n % 5, y1 = t.max_y - n % 3;  // a band's rows
-    std::vector<std::tuple<int, int, glm::vec3, float>> scalar, four;
+    std::map<std::pair<int, int>, std::pair<glm::vec3, float>> scalar;
     rasterize_rows(t, y0, y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
       const glm::vec3 w = barycentric(e0, e1, e2, t.area2);
-      scalar.emplace_back(x, y, w, interpolate(v[0].z, v[1].z, v[2].z, w));
+      scalar[{x, y}] = {w, interpolate(v[0].z, v[1].z, v[2].z, w)};
       on_edge += e0 == 0 || e1 == 0 || e2 == 0;
     });
-    rasterize_rows_weights(t, y0, y1, v[0].z, v[1].z, v[2].z,
-                           [&](int x, int y, glm::vec3 w, float z) { four.emplace_back(x, y, w, z); });
-    ASSERT_EQ(four.size(), scalar.size()) << "triangle " << n;
-    for (size_t k = 0; k < four.size(); ++k) {
-      const auto& [x, y, w, z] = four[k];
-      const auto& [sx, sy, sw, sz] = scalar[k];
-      ASSERT_TRUE(x == sx && y == sy) << "triangle " << n << " fragment " << k;
+    big += (t.max_x - t.min_x) >= 4 * SPAN_BLOCK && (t.max_y - t.min_y) >= 4 * SPAN_BLOCK;
+    rasterize_rows_weights(t, y0, y1, v[0].z, v[1].z, v[2].z, [&](int x, int y, glm::vec3 w, float z) {
+      const auto found = scalar.find({x, y});
+      ASSERT_NE(found, scalar.end()) << "triangle " << n << ": pixel " << x << "," << y << " is not covered";
+      const auto& [sw, sz] = found->second;
       ASSERT_EQ(std::memcmp(&w, &sw, sizeof w), 0) << "triangle " << n << " weights at " << x << "," << y;
       ASSERT_EQ(std::memcmp(&z, &sz, sizeof z), 0) << "triangle " << n << " depth at " << x << "," << y;
-    }
+      scalar.erase(found);  // a second call for the pixel fails above
+    });
+    ASSERT_TRUE(scalar.empty()) << "triangle " << n << ": " << scalar.size() << " covered pixels not drawn";
   }
+  EXPECT_GT(big, 100) << "triangles with whole blocks inside and outside were tested";
   EXPECT_GT(tested, 1000);
   EXPECT_GT(on_edge, 100) << "samples exactly on edges were tested";
 }

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "errors.h"
 #include "raster_shared.h"
+#include "quad_shading.h"
 #include "shading.h"
 #include "test_support.h"
 #include "texture.h"
@@ -99,6 +101,55 @@ TEST(Quantise, RoundsHalfUpAndSaturates) {
   EXPECT_EQ(quantize_channel(-0.3f), 0u);
   EXPECT_EQ(quantize_channel(7.0f), 255u);
   EXPECT_EQ(pack_rgb(vec3(1.0f, 0.0f, 0.5f)), 0xff8000ffu);
+}
+
+// The four-lane shading (quad_shading.h) gives shade()'s packed colour and texel index in every
+// lane, every mode. Tricky: weights and colours outside [0, 1] (quantize's clamp), channels at
+// the rounding boundary (k + 0.5) / 255, uvs at and beyond 0 and 1 (texel_index's clamp and its
+// last texel), an odd-sized texture, no texture, and masks with holes (a lane left out must not
+// be sampled).
+TEST(QuadShading, QuadShadingEqualsScalar) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+  Texture tex;
+  tex.width = 7, tex.height = 5;
+  for (int i = 0; i < tex.width * tex.height * 3; ++i) tex.rgb.push_back(std::uint8_t(i * 37 + 11));
+  auto value = [&] {  // now and then a rounding boundary or an end of [0, 1]
+    switch (rng() % 7) {
+      case 0: {  // within two ulps of a rounding boundary (k + 0.5) / 255
+        float c = (float(rng() % 255) + 0.5f) / 255.0f;
+        for (int u = int(rng() % 5) - 2; u != 0; u += u > 0 ? -1 : 1) c = std::nextafter(c, u > 0 ? 2.0f : -1.0f);
+        return c;
+      }
+      case 1: return float(rng() % 2);
+      default: return unit(rng);
+    }
+  };
+  const Mode modes[] = {Mode::depth, Mode::faceted, Mode::smooth, Mode::texture, Mode::texture_faceted,
+                        Mode::texture_smooth, Mode::multi_object};
+  int lanes = 0, differing_channels = 0;
+  for (int n = 0; n < 20000; ++n) {
+    WindowVertex v[3];
+    for (WindowVertex& p : v) p.colour = glm::vec3(value(), value(), value()), p.uv = glm::vec2(value(), value());
+    const TriangleAttributes a{{&v[0], &v[1], &v[2]}, glm::vec3(value(), value(), value()), n % 9 ? &tex : nullptr};
+    FragmentQuad q;
+    for (int k = 0; k < 4; ++k) q.w0[k] = value(), q.w1[k] = value(), q.w2[k] = value(), q.z[k] = value();
+    const int mask = 1 + n % 15;
+    const Mode mode = modes[n % 7];
+    std::uint32_t colour[4], texel[4];
+    shade_quad(mode, a, q, mask, colour, texel);
+    for (int k = 0; k < 4; ++k) {
+      if (!(mask >> k & 1)) continue;
+      ++lanes;
+      std::uint32_t scalar_texel = ID_NONE;
+      const std::uint32_t scalar = pack_rgb(shade(mode, a, q.weights(k), q.z[k], scalar_texel));
+      ASSERT_EQ(colour[k], scalar) << "case " << n << " lane " << k << " mode " << mode_name(mode);
+      ASSERT_EQ(texel[k], scalar_texel) << "case " << n << " lane " << k << " mode " << mode_name(mode);
+      differing_channels += (scalar & 0xff) != ((scalar >> 8) & 0xff);
+    }
+  }
+  EXPECT_GT(lanes, 40000);
+  EXPECT_GT(differing_channels, 10000) << "colours, not only greys, were compared";
 }
 
 }  // namespace
