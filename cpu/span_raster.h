@@ -17,10 +17,9 @@ namespace ro {
 
 constexpr int SPAN_BLOCK = 8;  // pixels a side of the blocks tested at their corners
 
-// Every edge value over the box's rows [y0, y1] fits in int32 (edge functions are linear, so
-// their extremes are at the box's corners); then float(int32) equals float(int64) exactly.
-inline bool box_fits_i32(const TriangleSetup& t, int y0, int y1) {
-  constexpr int64_t lo = std::numeric_limits<std::int32_t>::min(), hi = std::numeric_limits<std::int32_t>::max();
+// Every edge value over the box's rows [y0, y1] lies in [lo, hi] (edge functions are linear, so
+// their extremes are at the box's corners).
+inline bool box_values_within(const TriangleSetup& t, int y0, int y1, int64_t lo, int64_t hi) {
   for (int i = 0; i < 3; ++i)
     for (int x : {t.min_x, t.max_x})
       for (int y : {y0, y1}) {
@@ -28,6 +27,18 @@ inline bool box_fits_i32(const TriangleSetup& t, int y0, int y1) {
         if (e < lo || e > hi) return false;
       }
   return true;
+}
+
+// ... in int32; then float(int32) equals float(int64) exactly.
+inline bool box_fits_i32(const TriangleSetup& t, int y0, int y1) {
+  return box_values_within(t, y0, y1, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max());
+}
+
+// ... as exact doubles, with room for the four lanes' steps beyond the box (every integer of
+// magnitude up to 2^53 is a double).
+inline bool box_fits_f64(const TriangleSetup& t, int y0, int y1) {
+  constexpr int64_t limit = int64_t(1) << 52;
+  return box_values_within(t, y0, y1, -limit, limit);
 }
 
 // Four horizontally adjacent pixels from (x, y): lane k is pixel (x + k, y) and is covered
@@ -40,9 +51,9 @@ struct FragmentQuad {
 // Calls quad(x, y, mask, q) for the covered pixels of rows [y_first, y_last], each pixel in
 // exactly one call (the pixels of rasterize_rows, in blocks: strips of SPAN_BLOCK rows bottom
 // first, blocks left to right, rows within a block bottom first), with w = barycentric(e0, e1,
-// e2, area2) and z = interpolate(z0, z1, z2, w). Where an edge value could leave int32, or
-// without SSE2, it falls back to rasterize_rows's int64 edges, its runs of covered pixels cut
-// into quads.
+// e2, area2) and z = interpolate(z0, z1, z2, w). Edge values in int32 lanes where they fit,
+// else in double lanes where they are exact; beyond 2^52, or without SSE2, it falls back to
+// rasterize_rows's int64 edges, its runs of covered pixels cut into quads.
 template <class Quad>
 void rasterize_quads(const TriangleSetup& t, int y_first, int y_last, float z0, float z1, float z2, Quad&& quad) {
   const int min_y = std::max(t.min_y, y_first), max_y = std::min(t.max_y, y_last);
@@ -64,43 +75,64 @@ void rasterize_quads(const TriangleSetup& t, int y_first, int y_last, float z0, 
     flush();
   };
 #if defined(__SSE2__)
-  if (!box_fits_i32(t, min_y, max_y)) return scalar();
+  const bool narrow = box_fits_i32(t, min_y, max_y);
+  if (!narrow && !box_fits_f64(t, min_y, max_y)) return scalar();
   const i64vec2 first(pixel_centre(t.min_x), pixel_centre(min_y));
   int64_t row[3], step_x[3], step_y[3];
-  __m128i lane_step[3], bias_minus_1[3];
   for (int i = 0; i < 3; ++i) {
     const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
     row[i] = edge_function(a, b, first);
     step_x[i] = edge_step_x(a, b), step_y[i] = edge_step_y(a, b);
-    // Lane k's offset k * step_x, wrapped to 32 bits: a lane inside the box then holds its true
-    // value (it fits), and lanes past the box's right end are masked out.
-    auto wrap = [](int64_t v) { return std::int32_t(std::uint32_t(std::uint64_t(v))); };
-    lane_step[i] = _mm_setr_epi32(0, wrap(step_x[i]), wrap(2 * step_x[i]), wrap(3 * step_x[i]));
-    bias_minus_1[i] = _mm_set1_epi32(std::int32_t(t.bias[i] - 1));  // e >= bias <=> e > bias - 1
   }
   const __m128 area = _mm_set1_ps(float(t.area2));
   const __m128 vz0 = _mm_set1_ps(z0), vz1 = _mm_set1_ps(z1), vz2 = _mm_set1_ps(z2);
   const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
-  // Four pixels from (x, y) on, of which the first `count` are in the block; `test`: false in a
-  // block every pixel of which is inside all three edges.
-  auto group = [&](int x, int y, const int64_t* e, int count, bool test) {
-    __m128i ev[3], inside = _mm_cmplt_epi32(lanes, _mm_set1_epi32(count));
-    for (int i = 0; i < 3; ++i) {
-      ev[i] = _mm_add_epi32(_mm_set1_epi32(std::int32_t(e[i])), lane_step[i]);
-      if (test) inside = _mm_and_si128(inside, _mm_cmpgt_epi32(ev[i], bias_minus_1[i]));
-    }
-    const int mask = _mm_movemask_ps(_mm_castsi128_ps(inside));
-    if (!mask) return;
-    const __m128 a0 = _mm_div_ps(_mm_cvtepi32_ps(ev[0]), area), a1 = _mm_div_ps(_mm_cvtepi32_ps(ev[1]), area);
-    const __m128 a2 = _mm_div_ps(_mm_cvtepi32_ps(ev[2]), area);
+  // The weights and depth of the lanes of `mask` from their edge values as floats.
+  auto emit = [&](int x, int y, int mask, __m128 f0, __m128 f1, __m128 f2) {
+    const __m128 a0 = _mm_div_ps(f0, area), a1 = _mm_div_ps(f1, area), a2 = _mm_div_ps(f2, area);
     // interpolate(): (z0 * w.x + z1 * w.y) + z2 * w.z
     const __m128 vz = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vz0, a0), _mm_mul_ps(vz1, a1)), _mm_mul_ps(vz2, a2));
     _mm_store_ps(q.w0, a0), _mm_store_ps(q.w1, a1), _mm_store_ps(q.w2, a2), _mm_store_ps(q.z, vz);
     quad(x, y, mask, q);
   };
-  // The box in blocks of SPAN_BLOCK x SPAN_BLOCK pixels. An edge function is linear, so over a block its
-  // extremes are at the block's corners: a block outside one edge at all four corners is skipped,
-  // and one inside all three at all four corners is filled without a per-pixel test.
+  // Four pixels from (x, y) on, with edge values e there, of which the first `count` are in the
+  // block; `test`: false in a block every pixel of which is inside all three edges.
+  //  - narrow (every value fits int32): int32 lanes; lane k's offset k * step_x is wrapped to 32
+  //    bits, so a lane inside the box holds its true value and lanes past its end are masked out;
+  //  - wide: the values as doubles, exact below 2^53 (box_fits_f64), so the test is exact and
+  //    float(double(e)) is float(e), one rounding of an exact value.
+  __m128i lane_step[3], bias_minus_1[3];
+  __m128d lane_lo[3], lane_hi[3], bias_f64[3];
+  for (int i = 0; i < 3; ++i) {
+    auto wrap = [](int64_t v) { return std::int32_t(std::uint32_t(std::uint64_t(v))); };
+    lane_step[i] = _mm_setr_epi32(0, wrap(step_x[i]), wrap(2 * step_x[i]), wrap(3 * step_x[i]));
+    bias_minus_1[i] = _mm_set1_epi32(narrow ? std::int32_t(t.bias[i] - 1) : 0);  // e >= bias <=> e > bias - 1
+    lane_lo[i] = _mm_setr_pd(0.0, double(step_x[i])), lane_hi[i] = _mm_setr_pd(double(2 * step_x[i]), double(3 * step_x[i]));
+    bias_f64[i] = _mm_set1_pd(double(t.bias[i]));
+  }
+  auto group = [&](int x, int y, const int64_t* e, int count, bool test) {
+    int mask = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmplt_epi32(lanes, _mm_set1_epi32(count))));
+    __m128 f[3];
+    if (narrow) {
+      for (int i = 0; i < 3; ++i) {
+        const __m128i ev = _mm_add_epi32(_mm_set1_epi32(std::int32_t(e[i])), lane_step[i]);
+        if (test) mask &= _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(ev, bias_minus_1[i])));
+        f[i] = _mm_cvtepi32_ps(ev);
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const __m128d base = _mm_set1_pd(double(e[i]));
+        const __m128d lo = _mm_add_pd(base, lane_lo[i]), hi = _mm_add_pd(base, lane_hi[i]);
+        if (test)
+          mask &= _mm_movemask_pd(_mm_cmpge_pd(lo, bias_f64[i])) | _mm_movemask_pd(_mm_cmpge_pd(hi, bias_f64[i])) << 2;
+        f[i] = _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi));
+      }
+    }
+    if (mask) emit(x, y, mask, f[0], f[1], f[2]);
+  };
+  // The box in blocks of SPAN_BLOCK x SPAN_BLOCK pixels. An edge function is linear, so over a
+  // block its extremes are at the block's corners: a block outside one edge at all four corners
+  // is skipped, and one inside all three at all four corners is filled without a per-pixel test.
   for (int by = min_y; by <= max_y; by += SPAN_BLOCK) {
     const int rows = std::min(SPAN_BLOCK, max_y - by + 1);
     int64_t block[3] = {row[0], row[1], row[2]};  // edge values at the block's first pixel

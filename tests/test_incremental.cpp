@@ -63,23 +63,29 @@ TEST(Incremental, EqualsDirectEvaluationOnRandomTriangles) {
 // on pixel centres and half-pixels, so samples lie exactly on edges (e == 0, where the top-left
 // bias decides), also at a block's corners; boxes whose sides are not multiples of four or of the
 // block; a band's rows cut out of the box; triangles big enough for whole blocks inside and
-// outside; and triangles too big for int32 edge values (the fallback).
+// outside; and triangles too big for int32 edge values (double lanes) and for exact doubles
+// (the int64 fallback).
 TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
   std::mt19937 rng(77);
   std::uniform_int_distribution<int> half(-20, 500);  // half-pixel units
   std::uniform_real_distribution<float> depth(0.0f, 1.0f);
   const int width = 200, height = 150;
-  int tested = 0, on_edge = 0, big = 0;
+  int tested = 0, on_edge = 0, big = 0, narrow = 0, wide = 0, fallback = 0;
   for (int n = 0; n < 3000; ++n) {
     glm::vec3 v[3];
     for (glm::vec3& p : v) p = glm::vec3(0.5f * float(half(rng)), 0.5f * float(half(rng)), depth(rng));
-    if (n % 50 == 0) v[2] = glm::vec3(9000.0f, 7000.0f, 0.5f);  // edge values beyond int32
+    if (n % 50 == 0) v[2] = glm::vec3(9000.0f, 7000.0f, 0.5f);         // edge values beyond int32: doubles
+    if (n % 50 == 25)  // an edge far from the target: values beyond 2^52, the int64 fallback
+      v[1] = glm::vec3(1.5e6f, -10.0f, 0.5f), v[2] = glm::vec3(-10.0f, 1.5e6f, 0.5f);
     TriangleSetup t;
     Cull cull = setup_triangle(v[0], v[1], v[2], width, height, t);
     if (cull == Cull::back_facing) std::swap(v[1], v[2]), cull = setup_triangle(v[0], v[1], v[2], width, height, t);
     if (cull != Cull::kept) continue;
     ++tested;
     const int y0 = t.min_y + n % 5, y1 = t.max_y - n % 3;  // a band's rows
+    if (box_fits_i32(t, y0, y1)) ++narrow;
+    else if (box_fits_f64(t, y0, y1)) ++wide;
+    else ++fallback;
     std::map<std::pair<int, int>, std::pair<glm::vec3, float>> scalar;
     rasterize_rows(t, y0, y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
       const glm::vec3 w = barycentric(e0, e1, e2, t.area2);
@@ -98,6 +104,9 @@ TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
     ASSERT_TRUE(scalar.empty()) << "triangle " << n << ": " << scalar.size() << " covered pixels not drawn";
   }
   EXPECT_GT(big, 100) << "triangles with whole blocks inside and outside were tested";
+  EXPECT_GT(narrow, 1000);
+  EXPECT_GT(wide, 20) << "edge values beyond int32";
+  EXPECT_GT(fallback, 20) << "edge values beyond exact doubles";
   EXPECT_GT(tested, 1000);
   EXPECT_GT(on_edge, 100) << "samples exactly on edges were tested";
 }
