@@ -35,13 +35,16 @@ LetterboxRect letterbox_rect(int src_w, int src_h, int dst_w, int dst_h) {
 void letterbox(const std::uint32_t* src, int src_w, int src_h, std::uint32_t* dst, int dst_w, int dst_h, bool bgra) {
   const LetterboxRect r = letterbox_rect(src_w, src_h, dst_w, dst_h);
   const std::uint32_t black = 0xff000000u;
-  if (r.width == src_w && r.height == src_h) {
-    // Same size (the usual case: frames are rendered at the window's size): flip and swizzle.
-    std::fill(dst, dst + std::size_t(dst_w) * dst_h, black);
+  if (r.width == dst_w && r.height == dst_h && src_w == dst_w && src_h == dst_h) {
+    // Same size (the usual case: frames are rendered at the window's size): flip and swizzle,
+    // every target pixel written once; one loop per order, so each vectorises.
     for (int y = 0; y < src_h; ++y) {
       const std::uint32_t* in = src + std::size_t(src_h - 1 - y) * src_w;
-      std::uint32_t* out = dst + std::size_t(r.y + y) * dst_w + r.x;
-      for (int x = 0; x < src_w; ++x) out[x] = to_target(in[x], bgra);
+      std::uint32_t* out = dst + std::size_t(y) * dst_w;
+      if (bgra)
+        for (int x = 0; x < src_w; ++x) out[x] = to_target(in[x], true);
+      else
+        for (int x = 0; x < src_w; ++x) out[x] = to_target(in[x], false);
     }
     return;
   }
