@@ -26,7 +26,7 @@ namespace {
 // The frame plan's bits (common.glsl's PLAN_*, specialization constant 5).
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
-                        PLAN_ALL = 0xff;
+                        PLAN_TILED_RESOLVE = 256, PLAN_ALL = 0x1ff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
@@ -83,7 +83,8 @@ struct Buffers {
                         std::to_string(limits.maxStorageBufferRange) + "); use a smaller size or mesh");
     destroy_mapped_buffer(context->device(), b[i]);
     const VkBufferUsageFlags usage =
-        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+        VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;  // the tile list's dispatch command
     b[i] = create_mapped_buffer(context->device(), context->memory_properties(), bytes, usage, true, what);
     changed = true;
   }
@@ -267,6 +268,18 @@ class Pipelines {
     bind(pipeline, params);
     vkCmdDispatch(cmd, (params.width + LOCAL_SIZE - 1) / LOCAL_SIZE, params.height, 1);  // height <= 16384
   }
+  // The tiled resolve: one invocation per pixel of each tile binning listed, the command read
+  // from the tile buffer's head (gpu_shared.h's BINDING_TILES), written by an earlier dispatch.
+  void dispatch_tiles(VkPipeline pipeline, const GpuParams& params, VkBuffer tiles) {
+    VkMemoryBarrier b{};
+    b.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT, 0, 1, &b, 0, nullptr, 0, nullptr);
+    bind(pipeline, params);
+    vkCmdDispatchIndirect(cmd, tiles, 0);
+  }
   // Stage times in ms from the timestamps, or empty when the queue has none.
   std::vector<std::pair<std::string, double>> stage_ms(bool wireframe) {
     if (!queries) return {};
@@ -291,8 +304,10 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
+                               : s == BINNING ? PLAN_TILED_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
-                               : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS | PLAN_EDGES64
+                               : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
+                                                    PLAN_EDGES64 | PLAN_TILED_RESOLVE
                                               : 0u;
     const std::uint32_t plan = (plan_ & mask) | (PLAN_ALL & ~mask);
     VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges, plan}];
@@ -565,8 +580,12 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_ID, pixels * 4, "id");
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
+  // The resolve only where binning put work (wireframe has no binning; --full resolves all).
+  const bool tiled = !request.full && !wireframe;
+  const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
+  b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
   Pipelines& p = *pipelines_;
-  p.set_plan(plan_bits(plan));
+  p.set_plan(plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0));
   const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
@@ -593,6 +612,20 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     } else {
       // All ones: index ID_NONE, and above every fragment's key, since fragments have z < 1.
       vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
+    }
+    if (tiled) {
+      // No tile listed yet; the dispatch command's y and z. The pixels the resolve will not
+      // visit get what it writes for an empty pixel (shading.comp).
+      VkBuffer tiles = b.b[BINDING_TILES].buffer;
+      // (Disjoint ranges: transfers without a barrier between them must not overlap.)
+      vkCmdFillBuffer(p.cmd, tiles, 0, 4, 0);
+      vkCmdFillBuffer(p.cmd, tiles, 4, 4, std::uint32_t(TILE_SIZE * TILE_SIZE) / LOCAL_SIZE);
+      vkCmdFillBuffer(p.cmd, tiles, 8, 4, 1);
+      vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
+      vkCmdFillBuffer(p.cmd, b.b[BINDING_COLOUR].buffer, 0, pixels * 4, params.background);
+      if (plan.write_depth) vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH].buffer, 0, pixels * 4, 0x3f800000u);  // 1.0f
+      if (plan.write_ids) vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
+      if (plan.write_texels) vkCmdFillBuffer(p.cmd, b.b[BINDING_TEXEL].buffer, 0, pixels * 4, ID_NONE);
     }
     p.barrier();
     p.timestamp(0);
@@ -637,8 +670,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
-  const std::uint32_t bits = plan_bits(plan);
+  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0);
   const bool small_edges = !request.full && contract && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
+  if (tiled)
+    s.left_out.push_back({"resolve of untouched tiles",
+                          "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
   if (small_edges) {
     p.set_plan(bits & ~PLAN_EDGES64);
     s.left_out.push_back({"64-bit edge functions",
@@ -652,7 +688,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  p.dispatch_pixels(p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_), params);
+  const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
+  if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
+  else p.dispatch_pixels(resolve, params);
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

@@ -6,6 +6,14 @@
 // grows the buffer and runs again.
 #include "common.glsl"
 
+// Lists the tile for the resolve the first time an item lands in it (the plain read first saves
+// most of the atomics: a tile is usually touched by many triangles).
+void mark_tile(uint tx, uint ty) {
+  const uint flag = tile_flag_index(tx, ty);
+  if (tiles[flag] != 0u || atomicExchange(tiles[flag], 1u) != 0u) return;
+  tiles[tile_list_index(atomicAdd(tiles[0], 1u))] = (ty << 16) | tx;
+}
+
 // `ref`: a triangle index, or WORK_CLIP_PART | a part index.
 void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
   if (min_x > max_x || min_y > max_y) return;  // outside: no pixel centre on screen
@@ -21,6 +29,7 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
     const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
     work[2u * item] = ref;
     work[2u * item + 1u] = (ty << 16) | tx;
+    if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty);
   }
 }
 

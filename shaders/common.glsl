@@ -40,7 +40,8 @@ layout(constant_id = 4) const uint FLOAT_EDGES = 0u;
 layout(constant_id = 5) const uint PLAN = 0x7fu;
 const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, PLAN_WRITE_DEPTH = 8u,
            PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u,
-           PLAN_EDGES64 = 128u;  // cleared when every kept triangle is small (gpu_shared.h)
+           PLAN_EDGES64 = 128u,  // cleared when every kept triangle is small (gpu_shared.h)
+           PLAN_TILED_RESOLVE = 256u;  // resolve only the tiles binning touched (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -117,6 +118,12 @@ layout(std430, set = 0, binding = 13) readonly buffer Texels { uint texels[]; };
 layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
 layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
+layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
+
+// The tile buffer's flags and list (gpu_shared.h's BINDING_TILES).
+uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }
+uint tile_flag_index(uint tx, uint ty) { return TILES_HEADER + ty * params.tiles_x + tx; }
+uint tile_list_index(uint i) { return TILES_HEADER + tile_count() + i; }
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
 uint linear_id() {

@@ -46,7 +46,16 @@ RO_CONST uint BINDING_TEXELS = 13u;       // uint[all textures' texels], RGB8 pa
 RO_CONST uint BINDING_WIRE_LAST = 14u;    // uint[pixels]: largest global index plotted (wireframe)
 RO_CONST uint BINDING_TEXEL = 15u;        // uint[pixels]: the winner's texel T*width + S, or ID_NONE
 RO_CONST uint BINDING_CLIP_PARTS = 16u;   // GpuClipPart[clip_capacity]: fan triangles of clipped triangles
-RO_CONST uint BINDING_COUNT = 17u;
+RO_CONST uint BINDING_TILES = 17u;        // uint[TILES_HEADER + 2 * tiles]: the touched tiles (below)
+RO_CONST uint BINDING_COUNT = 18u;
+
+// The tiled resolve (PLAN_TILED_RESOLVE): binning marks each TILE_SIZE^2 tile a work item lands
+// in and lists it once; the resolve then runs one workgroup row per listed tile, by an indirect
+// dispatch whose command is the buffer's first three words, and every other pixel keeps the
+// background the host filled in. Words: [0] listed tiles (the command's x), [1] TILE_SIZE^2 /
+// LOCAL_SIZE (its y), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
+// row), then the list, each entry tile_y << 16 | tile_x.
+RO_CONST uint TILES_HEADER = 4u;
 
 // Device counters (BINDING_COUNTERS). WORK_ITEMS and CLIP_PARTS count every item the binning and
 // setup stages wanted to write, also those beyond their buffers' capacity, so the host can grow

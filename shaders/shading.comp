@@ -75,8 +75,19 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
 }
 
 void main() {
-  // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
-  const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
+  int x, y;
+  if (planned(PLAN_TILED_RESOLVE)) {
+    // An indirect dispatch: workgroup (i, j) is part j of listed tile i; pixels outside the frame
+    // (the last row and column of tiles) do nothing.
+    const uint tile = tiles[tile_list_index(gl_WorkGroupID.x)];
+    const uint local = gl_WorkGroupID.y * LOCAL_SIZE + gl_LocalInvocationID.x;
+    x = int((tile & 0xffffu) << TILE_SHIFT) + int(local & uint(TILE_SIZE - 1));
+    y = int((tile >> 16) << TILE_SHIFT) + int(local >> TILE_SHIFT);
+    if (y >= int(params.height)) return;
+  } else {
+    // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
+    x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
+  }
   if (x >= int(params.width)) return;
   const uint p = uint(y) * params.width + uint(x);
   // Buffers the plan does not return are not written (nor read back).

@@ -52,7 +52,13 @@ foreach(set ci stiff)
   add_test(NAME compare.leave_out_gpu_${set}
     COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json --backends gpu-full,gpu --strict
             --out ${PROJECT_BINARY_DIR}/compare-report-leave-out-gpu-${set})
-  set_tests_properties(compare.leave_out_gpu_${set} PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 900 LABELS gpu)
+  # With synchronization validation too (release only; it leaks under ASan, see view.window):
+  # the tiled resolve's fills and its indirect dispatch are ordered only by barriers.
+  set(leave_out_env "RASTER_VALIDATION=1")
+  if(NOT RASTER_SANITIZE)
+    list(APPEND leave_out_env "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT")
+  endif()
+  set_tests_properties(compare.leave_out_gpu_${set} PROPERTIES ENVIRONMENT "${leave_out_env}" TIMEOUT 900 LABELS gpu)
 endforeach()
 
 # The driver's own rasterizer against the reference (docs/vk-raster.md): the CI scenes with the
