@@ -26,7 +26,7 @@ namespace {
 // The frame plan's bits (common.glsl's PLAN_*, specialization constant 5).
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
-                        PLAN_TILED_RESOLVE = 256, PLAN_SETUP_BINS = 512, PLAN_ALL = 0x3ff;
+                        PLAN_TILED_RESOLVE = 256, PLAN_ALL = 0x1ff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
@@ -304,7 +304,6 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
-                               : s == SETUP ? PLAN_TILED_RESOLVE | PLAN_SETUP_BINS
                                : s == BINNING ? PLAN_TILED_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
@@ -586,9 +585,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
   b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
   Pipelines& p = *pipelines_;
-  // Setup bins the triangles within one tile (wireframe has no work items; --full bins all).
-  const std::uint32_t gpu_bits = tiled ? PLAN_TILED_RESOLVE | PLAN_SETUP_BINS : 0;
-  p.set_plan(plan_bits(plan) | gpu_bits);
+  p.set_plan(plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0));
   const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
@@ -673,14 +670,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
-  const std::uint32_t bits = plan_bits(plan) | gpu_bits;
+  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0);
   const bool small_edges = !request.full && contract && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
-  if (tiled) {
-    s.left_out.push_back({"binning of one-tile triangles",
-                          "setup wrote the one work item of each triangle whose box lies in one 16x16 tile"});
+  if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
-  }
   if (small_edges) {
     p.set_plan(bits & ~PLAN_EDGES64);
     s.left_out.push_back({"64-bit edge functions",

@@ -2,14 +2,42 @@
 #extension GL_GOOGLE_include_directive : require
 // Binning: one (triangle, tile) work item per TILE_SIZE^2 screen tile that a kept triangle's
 // pixel bounding box touches (each part's box, for a clipped triangle), appended to a bounded
-// buffer (common.glsl's bin). Triangles within one tile were binned by setup already.
+// buffer. The counter counts every item wanted, also those beyond the capacity; the host then
+// grows the buffer and runs again.
 #include "common.glsl"
+
+// Lists the tile for the resolve the first time an item lands in it (the plain read first saves
+// most of the atomics: a tile is usually touched by many triangles).
+void mark_tile(uint tx, uint ty) {
+  const uint flag = tile_flag_index(tx, ty);
+  if (tiles[flag] != 0u || atomicExchange(tiles[flag], 1u) != 0u) return;
+  tiles[tile_list_index(atomicAdd(tiles[0], 1u))] = (ty << 16) | tx;
+}
+
+// `ref`: a triangle index, or WORK_CLIP_PART | a part index.
+void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
+  if (min_x > max_x || min_y > max_y) return;  // outside: no pixel centre on screen
+  const int tx0 = min_x >> TILE_SHIFT, tx1 = max_x >> TILE_SHIFT;
+  const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
+  const uint nx = uint(tx1 - tx0 + 1);
+  const uint n = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
+  const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
+  if (base >= uint64_t(params.work_capacity)) return;
+  const uint room = uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
+  for (uint k = 0u; k < room; ++k) {
+    const uint item = uint(base) + k;
+    const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
+    work[2u * item] = ref;
+    work[2u * item + 1u] = (ty << 16) | tx;
+    if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty);
+  }
+}
 
 void main() {
   const uint t = linear_id();
   if (t >= params.triangle_count) return;
   const uint flags = triangles[t].flags;
-  if ((flags & TRIANGLE_KEPT) == 0u || (flags & TRIANGLE_BINNED) != 0u) return;
+  if ((flags & TRIANGLE_KEPT) == 0u) return;
   if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
     bin(t, triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
     return;

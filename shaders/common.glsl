@@ -41,8 +41,7 @@ layout(constant_id = 5) const uint PLAN = 0x7fu;
 const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, PLAN_WRITE_DEPTH = 8u,
            PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u,
            PLAN_EDGES64 = 128u,  // cleared when every kept triangle is small (gpu_shared.h)
-           PLAN_TILED_RESOLVE = 256u,  // resolve only the tiles binning touched (gpu_shared.h)
-           PLAN_SETUP_BINS = 512u;     // setup bins the triangles within one tile itself
+           PLAN_TILED_RESOLVE = 256u;  // resolve only the tiles binning touched (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -125,36 +124,6 @@ layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
 uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }
 uint tile_flag_index(uint tx, uint ty) { return TILES_HEADER + ty * params.tiles_x + tx; }
 uint tile_list_index(uint i) { return TILES_HEADER + tile_count() + i; }
-
-// Lists the tile for the resolve the first time an item lands in it (the plain read first saves
-// most of the atomics: a tile is usually touched by many triangles).
-void mark_tile(uint tx, uint ty) {
-  const uint flag = tile_flag_index(tx, ty);
-  if (tiles[flag] != 0u || atomicExchange(tiles[flag], 1u) != 0u) return;
-  tiles[tile_list_index(atomicAdd(tiles[0], 1u))] = (ty << 16) | tx;
-}
-
-// Appends the work items of a box: one per TILE_SIZE^2 tile it touches, to a bounded buffer. The
-// counter counts every item wanted, also those beyond the capacity; the host then grows the
-// buffer and runs again. `ref`: a triangle index, or WORK_CLIP_PART | a part index.
-void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
-  if (min_x > max_x || min_y > max_y) return;  // outside: no pixel centre on screen
-  const int tx0 = min_x >> TILE_SHIFT, tx1 = max_x >> TILE_SHIFT;
-  const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
-  const uint nx = uint(tx1 - tx0 + 1);
-  const uint n = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
-  const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
-  if (base >= uint64_t(params.work_capacity)) return;
-  const uint room = uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
-  for (uint k = 0u; k < room; ++k) {
-    const uint item = uint(base) + k;
-    const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
-    work[2u * item] = ref;
-    work[2u * item + 1u] = (ty << 16) | tx;
-    if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty);
-  }
-}
-
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
 uint linear_id() {

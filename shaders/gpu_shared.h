@@ -80,7 +80,6 @@ RO_CONST int SMALL_EDGE_EXTENT = 32256;
 // Triangle setup flags.
 RO_CONST uint TRIANGLE_KEPT = 1u;      // front-facing and non-degenerate
 RO_CONST uint TRIANGLE_CLIPPED = 2u;   // drawn as parts clip_first .. clip_first + parts - 1
-RO_CONST uint TRIANGLE_BINNED = 4u;    // within one tile: setup wrote its work item (PLAN_SETUP_BINS)
 RO_CONST uint TRIANGLE_PARTS_SHIFT = 8u;  // flags >> TRIANGLE_PARTS_SHIFT: its number of parts
 
 // A work item's triangle field: a triangle index, or with this bit a GpuClipPart index.

@@ -154,14 +154,6 @@ void main() {
     triangles[t].v[i] = vi[i];
     triangles[t].z[i] = w[i].z;
   }
-  // A box within one tile is one work item: setup writes it, and binning passes the triangle by.
-  if (planned(PLAN_SETUP_BINS) && (triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
-    const int x0 = triangles[t].min_x, x1 = triangles[t].max_x, y0 = triangles[t].min_y, y1 = triangles[t].max_y;
-    if ((x0 >> TILE_SHIFT) == (x1 >> TILE_SHIFT) && (y0 >> TILE_SHIFT) == (y1 >> TILE_SHIFT)) {
-      triangles[t].flags |= TRIANGLE_BINNED;
-      bin(t, x0, x1, y0, y1);
-    }
-  }
   if (params.mode == 2u || params.mode == 5u) {  // faceted, texture-faceted
     vec3 p[3];
     for (int i = 0; i < 3; ++i) {
