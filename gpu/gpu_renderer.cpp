@@ -580,8 +580,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_ID, pixels * 4, "id");
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
-  // The resolve only where binning put work (wireframe has no binning; --full resolves all).
-  const bool tiled = !request.full && !wireframe;
+  // The resolve only where binning put work (wireframe has no binning; --full and the study's
+  // variants resolve every pixel).
+  const bool tiled = !request.full && contract && !wireframe;
   const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
   b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
   Pipelines& p = *pipelines_;
