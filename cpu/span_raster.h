@@ -17,15 +17,18 @@ namespace ro {
 
 constexpr int SPAN_BLOCK = 8;  // pixels a side of the blocks tested at their corners
 
-// Every edge value over the box's rows [y0, y1] lies in [lo, hi] (edge functions are linear, so
-// their extremes are at the box's corners).
+// Every edge value over the box's rows [y0, y1] lies in [lo, hi]. Edge functions are linear, so
+// their extremes are at the box's corners: the value at the first pixel plus the steps across
+// and up where they are negative (for the low end) or positive (for the high end).
 inline bool box_values_within(const TriangleSetup& t, int y0, int y1, int64_t lo, int64_t hi) {
-  for (int i = 0; i < 3; ++i)
-    for (int x : {t.min_x, t.max_x})
-      for (int y : {y0, y1}) {
-        const int64_t e = edge_at(t, i, x, y);
-        if (e < lo || e > hi) return false;
-      }
+  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(y0));
+  for (int i = 0; i < 3; ++i) {
+    const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
+    const int64_t e = edge_function(a, b, first);
+    const int64_t across = edge_step_x(a, b) * (t.max_x - t.min_x), up = edge_step_y(a, b) * (y1 - y0);
+    if (e + std::min<int64_t>(across, 0) + std::min<int64_t>(up, 0) < lo) return false;
+    if (e + std::max<int64_t>(across, 0) + std::max<int64_t>(up, 0) > hi) return false;
+  }
   return true;
 }
 
