@@ -15,34 +15,65 @@ namespace ro {
 #if defined(__SSE2__)
 namespace quad_detail {
 
+// Small enough to inline, and forced to: called from a switch, GCC kept them out of line, and the
+// lanes then went through memory.
+#if defined(__GNUC__)
+#define RO_LANES_INLINE [[gnu::always_inline]] inline
+#else
+#define RO_LANES_INLINE inline
+#endif
+
+struct Lanes3 {
+  __m128 x, y, z;  // one colour channel (or uv coordinate) per member, four lanes each
+};
+
+// interpolate(): (a0 * w0 + a1 * w1) + a2 * w2.
+RO_LANES_INLINE __m128 interpolate4(float a0, float a1, float a2, const __m128 w[3]) {
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(a0), w[0]), _mm_mul_ps(_mm_set1_ps(a1), w[1])),
+                    _mm_mul_ps(_mm_set1_ps(a2), w[2]));
+}
+RO_LANES_INLINE Lanes3 interpolate4(glm::vec3 a0, glm::vec3 a1, glm::vec3 a2, const __m128 w[3]) {
+  return {interpolate4(a0.x, a1.x, a2.x, w), interpolate4(a0.y, a1.y, a2.y, w), interpolate4(a0.z, a1.z, a2.z, w)};
+}
+
+// modulate(): channel by channel products.
+RO_LANES_INLINE Lanes3 modulate4(Lanes3 a, Lanes3 b) {
+  return {_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y), _mm_mul_ps(a.z, b.z)};
+}
+RO_LANES_INLINE Lanes3 modulate4(Lanes3 a, glm::vec3 b) {
+  return {_mm_mul_ps(a.x, _mm_set1_ps(b.x)), _mm_mul_ps(a.y, _mm_set1_ps(b.y)), _mm_mul_ps(a.z, _mm_set1_ps(b.z))};
+}
+
 // quantize_channel on four lanes: clamp to [0, 1], * 255 + 0.5, truncate.
-inline __m128i quantize(__m128 c) {
+RO_LANES_INLINE __m128i quantize(__m128 c) {
   const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
   return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
 }
 
-inline void pack(__m128 r, __m128 g, __m128 b, std::uint32_t colour[4]) {
-  const __m128i rgb = _mm_or_si128(_mm_or_si128(quantize(r), _mm_slli_epi32(quantize(g), 8)),
-                                   _mm_slli_epi32(quantize(b), 16));
+RO_LANES_INLINE void pack(Lanes3 c, std::uint32_t colour[4]) {
+  const __m128i rgb = _mm_or_si128(_mm_or_si128(quantize(c.x), _mm_slli_epi32(quantize(c.y), 8)),
+                                   _mm_slli_epi32(quantize(c.z), 16));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(colour), _mm_or_si128(rgb, _mm_set1_epi32(std::int32_t(0xff000000u))));
 }
 
 // texel_index on four lanes: floor(size * clamp(s, 0, 1)) (a truncation: the product is not
 // negative), at most size - 1.
-inline __m128i texel_index4(__m128 s, int size) {
+RO_LANES_INLINE __m128i texel_index4(__m128 s, int size) {
   const __m128 c = _mm_min_ps(_mm_max_ps(s, _mm_setzero_ps()), _mm_set1_ps(1.0f));
   const __m128i i = _mm_cvttps_epi32(_mm_mul_ps(_mm_set1_ps(float(size)), c));
   const __m128i last = _mm_set1_epi32(size - 1), over = _mm_cmpgt_epi32(i, last);
   return _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, i));
 }
 
-// The point-sampled texels at (s, t) of the lanes of `mask`: their indices T*width + S into
-// `texel`, their channels c / 255 (texel_colour's division, four lanes at once) into r, g, b.
-inline void texel_lanes(const Texture& tex, __m128 s, __m128 t, int mask, std::uint32_t texel[4], __m128& r,
-                        __m128& g, __m128& b) {
+// The point-sampled texels of the lanes of `mask` (white without a texture): their indices
+// T*width + S into `texel`, their channels c / 255 (texel_colour's division, four lanes at once).
+RO_LANES_INLINE Lanes3 texels(const TriangleAttributes& a, const __m128 w[3], int mask, std::uint32_t texel[4]) {
+  if (!a.texture) return {_mm_set1_ps(1.0f), _mm_set1_ps(1.0f), _mm_set1_ps(1.0f)};
+  const Texture& tex = *a.texture;
+  const WindowVertex &v0 = *a.v[0], &v1 = *a.v[1], &v2 = *a.v[2];
   alignas(16) std::int32_t column[4], row[4], rgb[4] = {0, 0, 0, 0};
-  _mm_store_si128(reinterpret_cast<__m128i*>(column), texel_index4(s, tex.width));
-  _mm_store_si128(reinterpret_cast<__m128i*>(row), texel_index4(t, tex.height));
+  _mm_store_si128(reinterpret_cast<__m128i*>(column), texel_index4(interpolate4(v0.uv.x, v1.uv.x, v2.uv.x, w), tex.width));
+  _mm_store_si128(reinterpret_cast<__m128i*>(row), texel_index4(interpolate4(v0.uv.y, v1.uv.y, v2.uv.y, w), tex.height));
   for (int k = 0; k < 4; ++k) {
     if (!(mask >> k & 1)) continue;
     texel[k] = std::uint32_t(row[k]) * std::uint32_t(tex.width) + std::uint32_t(column[k]);
@@ -51,9 +82,9 @@ inline void texel_lanes(const Texture& tex, __m128 s, __m128 t, int mask, std::u
   }
   const __m128i packed = _mm_load_si128(reinterpret_cast<const __m128i*>(rgb)), byte = _mm_set1_epi32(0xff);
   const __m128 scale = _mm_set1_ps(255.0f);
-  r = _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(packed, byte)), scale);
-  g = _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(packed, 8), byte)), scale);
-  b = _mm_div_ps(_mm_cvtepi32_ps(_mm_srli_epi32(packed, 16)), scale);
+  return {_mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(packed, byte)), scale),
+          _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(packed, 8), byte)), scale),
+          _mm_div_ps(_mm_cvtepi32_ps(_mm_srli_epi32(packed, 16)), scale)};
 }
 
 }  // namespace quad_detail
@@ -66,52 +97,22 @@ inline void shade_quad(Mode mode, const TriangleAttributes& a, const FragmentQua
 #if defined(__SSE2__)
   using namespace quad_detail;
   for (int k = 0; k < 4; ++k) texel[k] = ID_NONE;
-  const __m128 w0 = _mm_load_ps(q.w0), w1 = _mm_load_ps(q.w1), w2 = _mm_load_ps(q.w2);
-  auto interpolate4 = [&](float a0, float a1, float a2) {
-    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(a0), w0), _mm_mul_ps(_mm_set1_ps(a1), w1)),
-                      _mm_mul_ps(_mm_set1_ps(a2), w2));
-  };
+  const __m128 w[3] = {_mm_load_ps(q.w0), _mm_load_ps(q.w1), _mm_load_ps(q.w2)};
   const WindowVertex &v0 = *a.v[0], &v1 = *a.v[1], &v2 = *a.v[2];
-  // The texel's channels per lane (white without a texture), as texel_colour gives them.
-  auto texels = [&](__m128& r, __m128& g, __m128& b) {
-    if (!a.texture) {
-      r = g = b = _mm_set1_ps(1.0f);
-      return;
-    }
-    texel_lanes(*a.texture, interpolate4(v0.uv.x, v1.uv.x, v2.uv.x), interpolate4(v0.uv.y, v1.uv.y, v2.uv.y), mask,
-                texel, r, g, b);
-  };
-  auto gouraud = [&](__m128& r, __m128& g, __m128& b) {
-    r = interpolate4(v0.colour.x, v1.colour.x, v2.colour.x);
-    g = interpolate4(v0.colour.y, v1.colour.y, v2.colour.y);
-    b = interpolate4(v0.colour.z, v1.colour.z, v2.colour.z);
-  };
-  __m128 r, g, b;
   switch (mode) {
     case Mode::depth: {
       const __m128 z = _mm_load_ps(q.z);
-      return pack(z, z, z, colour);
+      return pack({z, z, z}, colour);
     }
     case Mode::faceted:
       for (int k = 0; k < 4; ++k) colour[k] = pack_rgb(a.faceted);
       return;
-    case Mode::smooth:
-      gouraud(r, g, b);
-      return pack(r, g, b, colour);
-    case Mode::texture:
-      texels(r, g, b);
-      return pack(r, g, b, colour);
-    case Mode::texture_faceted:
-      texels(r, g, b);
-      return pack(_mm_mul_ps(r, _mm_set1_ps(a.faceted.x)), _mm_mul_ps(g, _mm_set1_ps(a.faceted.y)),
-                  _mm_mul_ps(b, _mm_set1_ps(a.faceted.z)), colour);
+    case Mode::smooth: return pack(interpolate4(v0.colour, v1.colour, v2.colour, w), colour);
+    case Mode::texture: return pack(texels(a, w, mask, texel), colour);
+    case Mode::texture_faceted: return pack(modulate4(texels(a, w, mask, texel), a.faceted), colour);
     case Mode::texture_smooth:
-    case Mode::multi_object: {
-      __m128 gr, gg, gb;
-      texels(r, g, b);
-      gouraud(gr, gg, gb);
-      return pack(_mm_mul_ps(r, gr), _mm_mul_ps(g, gg), _mm_mul_ps(b, gb), colour);
-    }
+    case Mode::multi_object:
+      return pack(modulate4(texels(a, w, mask, texel), interpolate4(v0.colour, v1.colour, v2.colour, w)), colour);
     case Mode::wireframe: break;
   }
 #endif

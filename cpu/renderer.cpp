@@ -6,6 +6,7 @@
 
 #include "parallel.h"
 #include "quad_shading.h"
+#include "quad_store.h"
 #include "rasterizer.h"
 #include "shading.h"
 #include "span_raster.h"
@@ -153,23 +154,18 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
   if constexpr (!Clipped) {  // four pixels a step (span_raster.h, quad_shading.h)
     rasterize_quads(t, rows.y0, rows.y1, z0, z1, z2, [&](int x, int y, int mask, const FragmentQuad& q) {
       const size_t i0 = fb.index(x, y);
-      int kept = 0;  // the lanes that pass the depth tests, their depth written
-      for (int k = 0; k < 4; ++k) {
-        const float z = q.z[k];
-        if (!(mask >> k & 1) || (near_far && !(z >= 0.0f && (depth_test ? z <= 1.0f : z < 1.0f)))) continue;
-        if (depth_test && !(z < fb.depth[i0 + size_t(k)])) continue;
-        if (depth_test || write_depth) fb.depth[i0 + size_t(k)] = z;
-        kept |= 1 << k;
-      }
+      const bool whole = x + 4 <= fb.width;  // the four pixels are in the row (quad_store.h)
+      const int kept = depth_test_quad(depth_test || write_depth ? &fb.depth[i0] : nullptr, q, mask, near_far,
+                                       depth_test, write_depth, whole);
       if (!kept) return;
       std::uint32_t colour[4], texel[4];
       shade_quad(mode, a, q, kept, colour, texel);
-      for (int k = 0; k < 4; ++k) {
-        if (!(kept >> k & 1)) continue;
-        fb.colour[i0 + size_t(k)] = colour[k];
-        if (ids) fb.id[i0 + size_t(k)] = global;
-        if (texels) fb.texel[i0 + size_t(k)] = texel[k];
+      store_quad(&fb.colour[i0], colour, kept, whole);
+      if (ids) {
+        const std::uint32_t id[4] = {global, global, global, global};
+        store_quad(&fb.id[i0], id, kept, whole);
       }
+      if (texels) store_quad(&fb.texel[i0], texel, kept, whole);
     });
   } else {
     rasterize_rows(t, rows.y0, rows.y1, [&](int x, int y, int64_t e0, int64_t e1, int64_t e2) {
