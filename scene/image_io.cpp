@@ -41,7 +41,35 @@ std::vector<std::uint8_t> encode_pfm(int width, int height, int channels, const 
   return out;
 }
 
+namespace {
+
+// stb_image grows its IDAT buffer to the next power of two above a chunk's declared length
+// before reading it, so one corrupt length (found by fuzz_png: 0x5300000c in an 82-byte file)
+// asks for 2 GiB. Walk the chunks first: each must fit in what is left of the file.
+void check_png_chunks(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char signature[8] = {};
+  if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) return;  // not a PNG
+  const std::int64_t file_bytes = std::int64_t(std::filesystem::file_size(path));
+  std::int64_t offset = 8;
+  unsigned char header[8];
+  while (offset + 8 <= file_bytes && in.read(reinterpret_cast<char*>(header), 8)) {
+    const std::int64_t length = std::int64_t(header[0]) << 24 | header[1] << 16 | header[2] << 8 | header[3];
+    const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+    const std::int64_t left = file_bytes - offset - 12;  // after this chunk's length, type and CRC
+    if (length > left)
+      input_error(path, "PNG chunk " + type + " at byte " + std::to_string(offset) + " claims " + std::to_string(length) +
+                            " bytes but the file has " + std::to_string(left < 0 ? 0 : left) + " left (truncated or corrupt)");
+    if (type == "IEND") return;
+    offset += 12 + length;
+    in.seekg(offset);
+  }
+}
+
+}  // namespace
+
 void check_image_size(const std::string& path, std::int64_t max_pixels) {
+  check_png_chunks(path);
   int width = 0, height = 0, channels = 0;
   if (!stbi_info(path.c_str(), &width, &height, &channels))
     input_error(path, std::string("cannot read image: ") + stbi_failure_reason());

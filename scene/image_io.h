@@ -22,7 +22,9 @@ struct DecodedImage {
 // Before decoding a file with stb_image: its header's size must be at most `max_pixels`, and at
 // most what a file of its length could hold (STB_MAX_PIXELS_PER_BYTE), so a tiny file cannot make
 // the decoder allocate gigabytes (found by fuzz_png: a 26-byte TGA header claiming 361 million
-// pixels). Throws InputError naming the file.
+// pixels). A PNG's chunks must each fit in the file, since stb_image allocates a chunk's declared
+// length before reading it (found by fuzz_png: 2 GiB asked by an 82-byte file). Throws
+// InputError naming the file.
 inline constexpr std::int64_t STB_MAX_PIXELS_PER_BYTE = 8 * 1032;  // deflate's largest ratio, at 1 bit per pixel
 void check_image_size(const std::string& path, std::int64_t max_pixels);
 

@@ -200,6 +200,17 @@ TEST(BadInput, ImageHeaderClaimsMorePixelsThanFileHolds) {
   EXPECT_NE(r.output.find(image.string() + ": image header says"), std::string::npos) << r.output;
 }
 
+// Found by fuzz_png (fuzz/regressions/png/idat_length_2gib.png): a 1x1 PNG whose second IDAT
+// chunk declares 0x5300000c bytes. stb_image grows its buffer to 2 GiB for it before reading, so
+// the chunk walk refuses the file first, naming the chunk.
+TEST(BadInput, PngChunkLongerThanFile) {
+  const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x00\x01\x00\x00\x00\x01\x08\x06\x00\x00\x00\x1f\x15\xc4\x89", 25);
+  const std::string idat_header("\x53\x00\x00\x0cIDAT", 8);
+  expect_texture_rejected("png_chunk_too_long", "chunk.png", signature + ihdr + idat_header + std::string(16, 'x'),
+                          "PNG chunk IDAT at byte 33 claims 1392508940 bytes");
+}
+
 TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
   expect_texture_rejected("tex_short", "short.tex", tex_bytes(4, 4, 3, 10), "holds");
 }
@@ -231,11 +242,11 @@ TEST(BadInput, PngGarbage) {
   expect_texture_rejected("png_garbage", "garbage.png", std::string(256, char(0x5a)), "cannot read image");
 }
 
-// A real PNG cut in the middle has a valid signature and IHDR, so only the decoder sees the end.
+// A real PNG cut in the middle: its last chunk claims more bytes than are left.
 TEST(BadInput, PngTruncated) {
   const std::string whole = read_file(asset("textures/checker.png"));
   ASSERT_GT(whole.size(), 100u) << "could not read " << asset("textures/checker.png");
-  expect_texture_rejected("png_truncated", "cut.png", whole.substr(0, whole.size() / 2), "cannot read image");
+  expect_texture_rejected("png_truncated", "cut.png", whole.substr(0, whole.size() / 2), "truncated or corrupt");
 }
 
 // ---- options --------------------------------------------------------------------------------
