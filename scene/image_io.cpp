@@ -46,10 +46,7 @@ namespace {
 // stb_image grows its IDAT buffer to the next power of two above a chunk's declared length
 // before reading it, so one corrupt length (found by fuzz_png: 0x5300000c in an 82-byte file)
 // asks for 2 GiB. Walk the chunks first: each must fit in what is left of the file.
-void check_png_chunks(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char signature[8] = {};
-  if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) return;  // not a PNG
+void check_png_chunks(const std::string& path, std::ifstream& in) {
   const std::int64_t file_bytes = std::int64_t(std::filesystem::file_size(path));
   std::int64_t offset = 8;
   unsigned char header[8];
@@ -68,8 +65,12 @@ void check_png_chunks(const std::string& path) {
 
 }  // namespace
 
-void check_image_size(const std::string& path, std::int64_t max_pixels) {
-  check_png_chunks(path);
+void check_png(const std::string& path, std::int64_t max_pixels) {
+  std::ifstream in(path, std::ios::binary);
+  char signature[8] = {};
+  if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
+    input_error(path, "not a PNG file (no PNG signature); images are read as PNG only");
+  check_png_chunks(path, in);
   int width = 0, height = 0, channels = 0;
   if (!stbi_info(path.c_str(), &width, &height, &channels))
     input_error(path, std::string("cannot read image: ") + stbi_failure_reason());
@@ -78,14 +79,14 @@ void check_image_size(const std::string& path, std::int64_t max_pixels) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (pixels > max_pixels)
     input_error(path, "image header says " + size + ", more than the limit of " + std::to_string(max_pixels) + " pixels");
-  if (pixels > bytes * STB_MAX_PIXELS_PER_BYTE)
+  if (pixels > bytes * PNG_MAX_PIXELS_PER_BYTE)
     input_error(path, "image header says " + size + ", more pixels than a file of " + std::to_string(bytes) +
                           " bytes can hold (truncated or corrupt)");
 }
 
 DecodedImage read_png(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) input_error(path, "no such file");
-  check_image_size(path, std::int64_t(MAX_FRAMEBUFFER_SIDE) * MAX_FRAMEBUFFER_SIDE);  // a render
+  check_png(path, std::int64_t(MAX_FRAMEBUFFER_SIDE) * MAX_FRAMEBUFFER_SIDE);  // a render
   int width = 0, height = 0, channels = 0;
   std::uint8_t* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
   if (!pixels) input_error(path, std::string("cannot read image: ") + stbi_failure_reason());

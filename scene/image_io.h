@@ -19,16 +19,17 @@ struct DecodedImage {
   std::vector<float> values;        // PFM: width*height*channels, bottom row first
 };
 
-// Before decoding a file with stb_image: its header's size must be at most `max_pixels`, and at
-// most what a file of its length could hold (STB_MAX_PIXELS_PER_BYTE), so a tiny file cannot make
-// the decoder allocate gigabytes (found by fuzz_png: a 26-byte TGA header claiming 361 million
-// pixels). A PNG's chunks must each fit in the file, since stb_image allocates a chunk's declared
-// length before reading it (found by fuzz_png: 2 GiB asked by an 82-byte file). Throws
+// Before stb_image decodes a file, which must be a PNG (DESIGN.md: textures are .tex or PNG; and
+// stb_image 2.27's other decoders have known memory faults: fuzz_png found its JPEG Huffman
+// table overflow). Its chunks must each fit in the file, since stb_image allocates a chunk's
+// declared length before reading it (fuzz_png: 2 GiB asked by an 82-byte file). Its header's
+// size must be at most `max_pixels`, and at most what a file of its length could hold
+// (PNG_MAX_PIXELS_PER_BYTE), so a tiny file cannot make the decoder allocate gigabytes. Throws
 // InputError naming the file.
-inline constexpr std::int64_t STB_MAX_PIXELS_PER_BYTE = 8 * 1032;  // deflate's largest ratio, at 1 bit per pixel
-void check_image_size(const std::string& path, std::int64_t max_pixels);
+inline constexpr std::int64_t PNG_MAX_PIXELS_PER_BYTE = 8 * 1032;  // deflate's largest ratio, at 1 bit per pixel
+void check_png(const std::string& path, std::int64_t max_pixels);
 
-// Reads a PNG (or any stb_image format) as RGBA8 rows bottom first. Throws InputError.
+// Reads a PNG as RGBA8 rows bottom first. Throws InputError.
 DecodedImage read_png(const std::string& path);
 // Reads a PFM ("Pf" or "PF", either byte order). Throws InputError on a bad header or short data.
 DecodedImage read_pfm(const std::string& path);

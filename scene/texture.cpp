@@ -55,8 +55,8 @@ Texture load_tex(const std::string& path) {
   return t;
 }
 
-Texture load_with_stb(const std::string& path) {
-  check_image_size(path, MAX_TEXELS);
+Texture load_png(const std::string& path) {
+  check_png(path, MAX_TEXELS);
   int width = 0, height = 0, channels = 0;
   std::uint8_t* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
   if (!pixels) input_error(path, std::string("cannot read image: ") + stbi_failure_reason());
@@ -79,7 +79,7 @@ Texture load_texture(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".tex") return load_tex(path);
-  return load_with_stb(path);
+  return load_png(path);
 }
 
 void write_tex(const std::string& path, const Texture& texture) {

@@ -1,4 +1,4 @@
-// Textures: the seed's .tex format and anything stb_image reads (PNG, ...), stored as RGB8 with
+// Textures: the seed's .tex format and PNG (read by stb_image), stored as RGB8 with
 // the bottom row first, so texel T=0 is the bottom row as in DESIGN.md.
 #pragma once
 #include <cstdint>
@@ -19,7 +19,8 @@ struct Texture {
 
 // Chooses the reader by extension: ".tex" is the seed format (12-byte header of three
 // little-endian int32: width, height, bytes per texel 1/3/4; then texels, bottom row first);
-// anything else goes to stb_image. Alpha is ignored. Throws InputError on any problem.
+// anything else must be a PNG (image_io.h's check_png, then stb_image). Alpha is ignored.
+// Throws InputError on any problem.
 Texture load_texture(const std::string& path);
 
 // Writes the seed format with 3 bytes per texel (used to generate the project's own assets).

@@ -184,33 +184,50 @@ TEST(BadInput, ObjPositionOverflowsFloat) {
 
 // ---- .tex -----------------------------------------------------------------------------------
 
-// The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
-// Found by fuzz_png (fuzz/regressions/png/): 26 bytes of TGA header claiming 361 million pixels,
-// which stb_image would allocate (and fill with zeros) before anything failed: gigabytes for a
-// tiny file. Refused from the header, as a texture and as a render to compare.
+// Found by fuzz_png (fuzz/regressions/png/tga_header_361m_pixels.png): 26 bytes of TGA header
+// claiming 361 million pixels, which stb_image would allocate before anything failed; and
+// (jpeg_huffman_overflow.jpg) a JPEG whose Huffman table overflows stb_image 2.27's arrays.
+// Only PNG goes to stb_image (DESIGN.md: textures are .tex or PNG), as a texture and as a render
+// to compare.
 const std::string TINY_HUGE_TGA("\x00\x00\x02\x8d\x26\xfb\xd1\x26\x02\x8d\x26\xfb\x07\xd1\x68\x1a"
                                 "\x18\x0d\x7f\x2e\xc1\x38\x68\x1a\x18\x0d", 26);
-TEST(BadInput, ImageHeaderClaimsMorePixelsThanFileHolds) {
-  expect_texture_rejected("stb_huge_header", "huge.png", TINY_HUGE_TGA, "header says");
-  const fs::path dir = temp_dir("stb_huge_header_compare");
+TEST(BadInput, ImageOtherThanPngRefused) {
+  expect_texture_rejected("stb_tga", "huge.png", TINY_HUGE_TGA, "not a PNG file");
+  expect_texture_rejected("stb_jpeg", "photo.jpg", std::string("\xff\xd8\xff\xe0\x00\x10JFIF\x00", 11), "not a PNG file");
+  const fs::path dir = temp_dir("stb_tga_compare");
   const fs::path image = dir / "huge.png", out = dir / "report";
   write_file(image, TINY_HUGE_TGA);
   const CommandResult r = run_raster("compare " + shell_quoted(image) + " " + shell_quoted(image) + " --out " + shell_quoted(out));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find(image.string() + ": image header says"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(image.string() + ": not a PNG file"), std::string::npos) << r.output;
+}
+
+// A PNG header may claim more pixels than its file could hold (8 x 1032 a byte, deflate's
+// largest ratio): 10000x10000 in 45 bytes is refused from the header, before any allocation.
+const std::string PNG_SIGNATURE("\x89PNG\r\n\x1a\n", 8);
+const std::string HUGE_IHDR("\x00\x00\x00\x0dIHDR\x00\x00\x27\x10\x00\x00\x27\x10\x08\x02\x00\x00\x00\x00\x00\x00\x00", 25);
+const std::string IEND("\x00\x00\x00\x00IEND\xae\x42\x60\x82", 12);
+TEST(BadInput, PngHeaderClaimsMorePixelsThanFileHolds) {
+  expect_texture_rejected("png_huge_header", "huge.png", PNG_SIGNATURE + HUGE_IHDR + IEND, "more pixels than a file of 45 bytes");
+  const fs::path dir = temp_dir("png_huge_header_compare");
+  const fs::path image = dir / "huge.png", out = dir / "report";
+  write_file(image, PNG_SIGNATURE + HUGE_IHDR + IEND);
+  const CommandResult r = run_raster("compare " + shell_quoted(image) + " " + shell_quoted(image) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(image.string() + ": image header says 10000x10000"), std::string::npos) << r.output;
 }
 
 // Found by fuzz_png (fuzz/regressions/png/idat_length_2gib.png): a 1x1 PNG whose second IDAT
 // chunk declares 0x5300000c bytes. stb_image grows its buffer to 2 GiB for it before reading, so
 // the chunk walk refuses the file first, naming the chunk.
 TEST(BadInput, PngChunkLongerThanFile) {
-  const std::string signature("\x89PNG\r\n\x1a\n", 8);
   const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x00\x01\x00\x00\x00\x01\x08\x06\x00\x00\x00\x1f\x15\xc4\x89", 25);
   const std::string idat_header("\x53\x00\x00\x0cIDAT", 8);
-  expect_texture_rejected("png_chunk_too_long", "chunk.png", signature + ihdr + idat_header + std::string(16, 'x'),
+  expect_texture_rejected("png_chunk_too_long", "chunk.png", PNG_SIGNATURE + ihdr + idat_header + std::string(16, 'x'),
                           "PNG chunk IDAT at byte 33 claims 1392508940 bytes");
 }
 
+// The header is trusted for the allocation size: reading 4x4x3 bytes from 10 would overrun.
 TEST(BadInput, TexHeaderClaimsMoreTexelsThanFileHolds) {
   expect_texture_rejected("tex_short", "short.tex", tex_bytes(4, 4, 3, 10), "holds");
 }
@@ -237,9 +254,10 @@ TEST(BadInput, TexNegativeWidthAndHeight) {
 
 // ---- PNG ------------------------------------------------------------------------------------
 
-// The extension says PNG, the bytes do not: stb_image must fail and the failure be reported.
+// The extension says PNG, the bytes do not: refused before stb_image, which would try its other
+// formats on them.
 TEST(BadInput, PngGarbage) {
-  expect_texture_rejected("png_garbage", "garbage.png", std::string(256, char(0x5a)), "cannot read image");
+  expect_texture_rejected("png_garbage", "garbage.png", std::string(256, char(0x5a)), "not a PNG file");
 }
 
 // A real PNG cut in the middle: its last chunk claims more bytes than are left.
