@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -15,8 +14,8 @@
 
 #include "gpu_context.h"
 #include "gpu_layout.h"
-#include "install_dirs.h"
 #include "mapped_buffer.h"
+#include "shader_module.h"
 #include "transforms.h"
 
 namespace ro {
@@ -42,24 +41,6 @@ constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex_stage", "
 // Timestamps: 0 start, 1 after vertex, 2 after setup, 3 after binning (first submission);
 // 4 start, 5 after raster (or wireframe), 6 after resolve (second submission).
 constexpr std::uint32_t TIMESTAMPS = 7;
-
-std::string spirv_dir() {
-  if (const char* env = std::getenv("RASTER_SPIRV_DIR")) return env;
-  if (std::string installed = installed_data_dir("spirv"); !installed.empty()) return installed;  // install_dirs.h
-  return RASTER_SPIRV_DIR;
-}
-
-std::vector<std::uint32_t> read_spirv(const std::string& name) {
-  const std::string path = spirv_dir() + "/" + name + ".spv";
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw DeviceError("cannot open compiled shader " + path + " (build the raster_shaders target, or set RASTER_SPIRV_DIR)");
-  const std::streamsize size = in.tellg();
-  if (size <= 0 || size % 4) throw DeviceError(path + ": not a SPIR-V module");
-  std::vector<std::uint32_t> words(std::size_t(size) / 4);
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(words.data()), size);
-  return words;
-}
 
 }  // namespace
 
@@ -120,24 +101,10 @@ class Pipelines {
       layout_info.pushConstantRangeCount = 1;
       layout_info.pPushConstantRanges = &push;
       VK_CHECK(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout));
-      for (int s = 0; s < STAGE_COUNT; ++s) {
-        const std::vector<std::uint32_t> code = read_spirv(SHADER_NAMES[s]);
-        VkShaderModuleCreateInfo module_info{};
-        module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-        module_info.codeSize = code.size() * 4;
-        module_info.pCode = code.data();
-        VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules[s]));
-      }
+      for (int s = 0; s < STAGE_COUNT; ++s) modules[s] = create_shader_module(d, SHADER_NAMES[s]);
       // The float64 variant's stages, only where the device can run them.
       if (c.has_float64())
-        for (Stage s : {SETUP, RASTER, RESOLVE}) {
-          const std::vector<std::uint32_t> code = read_spirv(std::string(SHADER_NAMES[s]) + "_f64");
-          VkShaderModuleCreateInfo module_info{};
-          module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-          module_info.codeSize = code.size() * 4;
-          module_info.pCode = code.data();
-          VK_CHECK(vkCreateShaderModule(d, &module_info, nullptr, &modules_f64[s]));
-        }
+        for (Stage s : {SETUP, RASTER, RESOLVE}) modules_f64[s] = create_shader_module(d, std::string(SHADER_NAMES[s]) + "_f64");
       VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
       VkDescriptorPoolCreateInfo pool_info{};
       pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;

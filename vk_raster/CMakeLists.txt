@@ -5,5 +5,4 @@
 add_library(raster_vk_raster STATIC vk_raster.cpp vk_raster_pipeline.cpp)
 target_include_directories(raster_vk_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_vk_raster PUBLIC raster_gpu raster_cpu)
-target_compile_definitions(raster_vk_raster PRIVATE RASTER_SPIRV_DIR="${PROJECT_BINARY_DIR}/gpu/spirv")
 add_dependencies(raster_vk_raster raster_shaders)

@@ -1,12 +1,11 @@
 #include "vk_raster_pipeline.h"
 
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <vector>
 
 #include "instance.h"
+#include "shader_module.h"
 #include "vk_check.h"
 
 namespace ro::gpu {
@@ -61,20 +60,6 @@ std::string unsuitable_reason(VkPhysicalDevice d) {
   if (!format_has(d, VKR_DEPTH_FORMAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
     return "D32_SFLOAT is not a depth attachment format";
   return "";
-}
-
-// As gpu_renderer.cpp's: the build tree's SPIR-V, or RASTER_SPIRV_DIR.
-std::vector<std::uint32_t> read_spirv(const std::string& name) {
-  const char* env = std::getenv("RASTER_SPIRV_DIR");
-  const std::string path = std::string(env ? env : RASTER_SPIRV_DIR) + "/" + name + ".spv";
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw DeviceError("cannot open compiled shader " + path + " (build the raster_shaders target, or set RASTER_SPIRV_DIR)");
-  const std::streamsize size = in.tellg();
-  if (size <= 0 || size % 4) throw DeviceError(path + ": not a SPIR-V module");
-  std::vector<std::uint32_t> words(std::size_t(size) / 4);
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(words.data()), size);
-  return words;
 }
 
 std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& m, std::uint32_t bits) {
@@ -231,13 +216,7 @@ void VkRasterPipelines::release() {
 
 VkShaderModule VkRasterPipelines::module(const char* name) {
   VkShaderModule& m = modules_[name];
-  if (m) return m;
-  const std::vector<std::uint32_t> code = read_spirv(name);
-  VkShaderModuleCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-  info.codeSize = code.size() * 4;
-  info.pCode = code.data();
-  VK_CHECK(vkCreateShaderModule(d_.device(), &info, nullptr, &m));
+  if (!m) m = create_shader_module(d_.device(), name);
   return m;
 }
 

@@ -17,11 +17,12 @@ cd "$work/elsewhere"
 run() { echo "+ raster $*"; "$raster" "$@"; }
 run render --mode texture-smooth --size 160x90 --out cpu.png
 run render --backend gpu --mode texture-smooth --size 160x90 --out gpu.png
+run render --backend vk-raster --mode texture-smooth --size 160x90 --out vk.png
 set +e
 run compare --set "$set" --out report --junit report/junit.xml; status=$?  # 1: a case over its thresholds
 set -e
 [[ $status -le 1 ]]
-test -s cpu.png && test -s gpu.png && test -s report/report.json && test -s report/index.html && test -s report/junit.xml
+test -s cpu.png && test -s gpu.png && test -s vk.png && test -s report/report.json && test -s report/index.html && test -s report/junit.xml
 if command -v xvfb-run >/dev/null; then
   run_view() { xvfb-run -a -s "-screen 0 640x480x24" "$raster" view --size 64x36 --frames 3; }
   echo "+ raster view --size 64x36 --frames 3 (under xvfb-run)"
@@ -45,5 +46,11 @@ set +e
 set -e
 cat err.txt
 test "$status" -eq 2 && grep -qF "$data/spirv/rasterizer.spv" err.txt
-test ! -e missing.png && test ! -e broken.png
+printf 'not spir-v' >"$data/spirv/vk_raster.frag.spv"
+set +e
+"$raster" render --backend vk-raster --mode faceted --size 160x90 --out broken_vk.png 2>err.txt; status=$?
+set -e
+cat err.txt
+test "$status" -eq 2 && grep -qF "$data/spirv/vk_raster.frag.spv" err.txt
+test ! -e missing.png && test ! -e broken.png && test ! -e broken_vk.png
 echo "install test: passed"
