@@ -11,20 +11,6 @@ namespace {
 
 constexpr std::uint32_t REQUIRED_API = VK_API_VERSION_1_2;
 
-// The first queue family with compute, or UINT32_MAX.
-std::uint32_t compute_family(VkPhysicalDevice d, std::uint32_t* timestamp_bits) {
-  std::uint32_t n = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, nullptr);
-  std::vector<VkQueueFamilyProperties> families(n);
-  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, families.data());
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
-      if (timestamp_bits) *timestamp_bits = families[i].timestampValidBits;
-      return i;
-    }
-  return UINT32_MAX;
-}
-
 std::string unsuitable_reason(VkPhysicalDevice d) {
   VkPhysicalDeviceProperties p;
   vkGetPhysicalDeviceProperties(d, &p);
@@ -37,7 +23,7 @@ std::string unsuitable_reason(VkPhysicalDevice d) {
   vkGetPhysicalDeviceFeatures2(d, &f);
   if (!f.features.shaderInt64) return "no shaderInt64";
   if (!f12.shaderBufferInt64Atomics) return "no shaderBufferInt64Atomics";
-  if (compute_family(d, nullptr) == UINT32_MAX) return "no compute queue";
+  if (first_queue_family(d, VK_QUEUE_COMPUTE_BIT) == UINT32_MAX) return "no compute queue";
   return "";
 }
 
@@ -82,42 +68,21 @@ std::vector<DeviceInfo> list_devices() {
   return out;
 }
 
-GpuContext::GpuContext(int device_index, bool validation) {
-  instance_ = create_instance("raster-oracle", REQUIRED_API, {}, validation);
-  try {
-    if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "");
-    physical_ = choose_physical_device(instance_, device_index, "run the gpu backend", unsuitable_reason);
-    vkGetPhysicalDeviceProperties(physical_, &properties_);
-    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-    queue_family_ = compute_family(physical_, &timestamp_bits_);
-
-    VkPhysicalDeviceFeatures available{};
-    vkGetPhysicalDeviceFeatures(physical_, &available);
-    float64_ = available.shaderFloat64 == VK_TRUE;  // optional: only the float64 study variant needs it
-    VkPhysicalDeviceVulkan12Features f12{};
-    f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
-    f12.shaderBufferInt64Atomics = VK_TRUE;
-    VkPhysicalDeviceFeatures2 features{};
-    features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
-    features.pNext = &f12;
-    features.features.shaderInt64 = VK_TRUE;
-    features.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
-    device_ = create_device(physical_, queue_family_, {}, &features);
-    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-GpuContext::~GpuContext() { release(); }
-
-void GpuContext::release() {
-  if (device_) vkDestroyDevice(device_, nullptr);
-  device_ = VK_NULL_HANDLE;
-  messenger_.reset();  // before its instance
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-  instance_ = VK_NULL_HANDLE;
+GpuContext::GpuContext(int device_index, bool validation)
+    : HeadlessDevice("raster-oracle", device_index, validation, "run the gpu backend", VK_QUEUE_COMPUTE_BIT,
+                     unsuitable_reason) {
+  VkPhysicalDeviceFeatures available{};
+  vkGetPhysicalDeviceFeatures(physical_device(), &available);
+  float64_ = available.shaderFloat64 == VK_TRUE;  // optional: only the float64 study variant needs it
+  VkPhysicalDeviceVulkan12Features f12{};
+  f12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
+  f12.shaderBufferInt64Atomics = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{};
+  features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  features.pNext = &f12;
+  features.features.shaderInt64 = VK_TRUE;
+  features.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
+  create_logical_device({}, &features);
 }
 
 }  // namespace ro::gpu

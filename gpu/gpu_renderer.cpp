@@ -662,9 +662,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);
   s.stage_ms = p.stage_ms(wireframe);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (context_->validation_messages() > 0)
-    throw DeviceError(std::to_string(context_->validation_messages()) + " Vulkan validation message(s); the first: " +
-                      context_->first_validation_message());
+  context_->throw_on_validation_messages();
 }
 
 RenderResult render_gpu(const LoadedScene& scene, Mode mode, float angle_deg, const GpuOptions& options) {

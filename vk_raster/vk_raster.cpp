@@ -396,9 +396,7 @@ void VkRasterRenderer::render(const LoadedScene& loaded, Mode mode, float angle_
     r.stats.stage_ms.push_back({"readback", double((t[2] - t[1]) & mask) * ms});
   }
   r.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (device_->validation_messages() > 0)
-    throw DeviceError(std::to_string(device_->validation_messages()) + " Vulkan validation message(s); the first: " +
-                      device_->first_validation_message());
+  device_->throw_on_validation_messages();
 }
 
 RenderResult render_vk_raster(const LoadedScene& scene, Mode mode, float angle_deg, const VkRasterOptions& options) {

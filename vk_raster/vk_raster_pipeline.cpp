@@ -26,19 +26,6 @@ bool has_extension(VkPhysicalDevice d, const char* name) {
   return false;
 }
 
-std::uint32_t graphics_family(VkPhysicalDevice d, std::uint32_t* timestamp_bits) {
-  std::uint32_t n = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, nullptr);
-  std::vector<VkQueueFamilyProperties> families(n);
-  vkGetPhysicalDeviceQueueFamilyProperties(d, &n, families.data());
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
-      if (timestamp_bits) *timestamp_bits = families[i].timestampValidBits;
-      return i;
-    }
-  return UINT32_MAX;
-}
-
 bool format_has(VkPhysicalDevice d, VkFormat f, VkFormatFeatureFlags need) {
   VkFormatProperties p;
   vkGetPhysicalDeviceFormatProperties(d, f, &p);
@@ -54,7 +41,7 @@ std::string unsuitable_reason(VkPhysicalDevice d) {
   if (!f.shaderInt64) return "no shaderInt64 (the shared equations' header declares int64)";
   if (!f.geometryShader) return "no geometryShader (gl_PrimitiveID in the fragment shader)";
   if (!f.independentBlend) return "no independentBlend (the wireframe's two passes write different attachments)";
-  if (graphics_family(d, nullptr) == UINT32_MAX) return "no graphics queue";
+  if (first_queue_family(d, VK_QUEUE_GRAPHICS_BIT) == UINT32_MAX) return "no graphics queue";
   if (!format_has(d, VKR_ID_FORMAT, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
     return "R32_UINT is not a colour attachment format";
   if (!format_has(d, VKR_DEPTH_FORMAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
@@ -71,53 +58,32 @@ std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& m, std::uint32
 
 }  // namespace
 
-VkRasterDevice::VkRasterDevice(int device_index, bool validation) {
-  instance_ = create_instance("raster-oracle vk-raster", VK_API_VERSION_1_2, {}, validation);
-  try {
-    if (validation) messenger_ = std::make_unique<ValidationMessenger>(instance_, "");
-    physical_ = choose_physical_device(instance_, device_index, "run the vk-raster backend", unsuitable_reason);
-    vkGetPhysicalDeviceProperties(physical_, &properties_);
-    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-    queue_family_ = graphics_family(physical_, &timestamp_bits_);
-
-    std::vector<const char*> extensions;
-    VkPhysicalDeviceLineRasterizationFeaturesEXT lines{};
-    lines.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT;
-    VkPhysicalDeviceFeatures2 features{};
-    features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
-    if (has_extension(physical_, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
-      features.pNext = &lines;
-      vkGetPhysicalDeviceFeatures2(physical_, &features);
-      bresenham_ = lines.bresenhamLines == VK_TRUE;
-    }
-    VkPhysicalDeviceLineRasterizationFeaturesEXT enable_lines{};
-    enable_lines.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT;
-    enable_lines.bresenhamLines = VK_TRUE;
-    VkPhysicalDeviceFeatures2 enable{};
-    enable.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
-    enable.features.shaderInt64 = VK_TRUE;
-    enable.features.geometryShader = VK_TRUE;
-    enable.features.independentBlend = VK_TRUE;
-    if (bresenham_) {
-      extensions.push_back(VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME);
-      enable.pNext = &enable_lines;
-    }
-    device_ = create_device(physical_, queue_family_, extensions, &enable);
-    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
-  } catch (...) {
-    release();
-    throw;
+VkRasterDevice::VkRasterDevice(int device_index, bool validation)
+    : HeadlessDevice("raster-oracle vk-raster", device_index, validation, "run the vk-raster backend",
+                     VK_QUEUE_GRAPHICS_BIT, unsuitable_reason) {
+  std::vector<const char*> extensions;
+  VkPhysicalDeviceLineRasterizationFeaturesEXT lines{};
+  lines.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT;
+  VkPhysicalDeviceFeatures2 features{};
+  features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  if (has_extension(physical_device(), VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
+    features.pNext = &lines;
+    vkGetPhysicalDeviceFeatures2(physical_device(), &features);
+    bresenham_ = lines.bresenhamLines == VK_TRUE;
   }
-}
-
-VkRasterDevice::~VkRasterDevice() { release(); }
-
-void VkRasterDevice::release() {
-  if (device_) vkDestroyDevice(device_, nullptr);
-  device_ = VK_NULL_HANDLE;
-  messenger_.reset();  // before its instance
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-  instance_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceLineRasterizationFeaturesEXT enable_lines{};
+  enable_lines.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT;
+  enable_lines.bresenhamLines = VK_TRUE;
+  VkPhysicalDeviceFeatures2 enable{};
+  enable.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  enable.features.shaderInt64 = VK_TRUE;
+  enable.features.geometryShader = VK_TRUE;
+  enable.features.independentBlend = VK_TRUE;
+  if (bresenham_) {
+    extensions.push_back(VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME);
+    enable.pNext = &enable_lines;
+  }
+  create_logical_device(extensions, &enable);
 }
 
 VkRasterPipelines::VkRasterPipelines(const VkRasterDevice& d, bool no_flip) : d_(d), no_flip_(no_flip) {

@@ -9,43 +9,21 @@
 #include <memory>
 #include <string>
 
+#include "headless_device.h"
 #include "mapped_buffer.h"
-#include "validation_messenger.h"
 #include "vk_raster_shared.h"
 
 namespace ro::gpu {
 
 // The instance, the chosen physical device (as the gpu backend: --device, RASTER_DEVICE, else
 // the first suitable) and a logical device with one graphics queue.
-class VkRasterDevice {
+class VkRasterDevice : public HeadlessDevice {
  public:
   VkRasterDevice(int device_index, bool validation);
-  ~VkRasterDevice();
-  VkRasterDevice(const VkRasterDevice&) = delete;
-  VkRasterDevice& operator=(const VkRasterDevice&) = delete;
-
-  VkDevice device() const { return device_; }
-  VkQueue queue() const { return queue_; }
-  std::uint32_t queue_family() const { return queue_family_; }
-  const VkPhysicalDeviceProperties& properties() const { return properties_; }
-  const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
-  std::uint32_t timestamp_valid_bits() const { return timestamp_bits_; }
   bool bresenham_lines() const { return bresenham_; }  // VK_EXT_line_rasterization's, enabled
-  std::size_t validation_messages() const { return messenger_ ? messenger_->messages() : 0; }
-  std::string first_validation_message() const { return messenger_ ? messenger_->first_message() : ""; }
 
  private:
-  void release();
-  VkInstance instance_ = VK_NULL_HANDLE;
-  std::unique_ptr<ValidationMessenger> messenger_;
-  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkQueue queue_ = VK_NULL_HANDLE;
-  std::uint32_t queue_family_ = 0;
-  std::uint32_t timestamp_bits_ = 0;
   bool bresenham_ = false;
-  VkPhysicalDeviceProperties properties_{};
-  VkPhysicalDeviceMemoryProperties memory_{};
 };
 
 // Attachment order in the render pass and the fragment shaders' outputs.
