@@ -39,8 +39,10 @@ inline Scene one_object_scene(const std::string& mesh, const std::string& textur
 
 // One object of the given triangles in window units: the camera maps model (x, y) to pixels
 // exactly (left=0, right=width, bottom=0, top=height) and model z 0 to window depth 0.5, z = +-2
-// to the near and far planes; normals +z, texture coordinates 0, scale 1.
-inline LoadedScene window_units_scene(const std::vector<std::array<glm::vec3, 3>>& tris, int width, int height) {
+// to the near and far planes; normals +z, scale 1; texture coordinates 0, or with
+// `uvs_from_position` (x / width, y / height), so that a texture spans the frame.
+inline LoadedScene window_units_scene(const std::vector<std::array<glm::vec3, 3>>& tris, int width, int height,
+                                      bool uvs_from_position = false) {
   LoadedScene s;
   s.scene.width = width, s.scene.height = height;
   s.scene.camera.left = 0.0f, s.scene.camera.right = float(width);
@@ -52,11 +54,12 @@ inline LoadedScene window_units_scene(const std::vector<std::array<glm::vec3, 3>
     for (const glm::vec3& p : t) {
       mesh->positions.push_back(p);
       mesh->normals.push_back(glm::vec3(0, 0, 1));
-      mesh->uvs.push_back(glm::vec2(0.0f));
+      mesh->uvs.push_back(uvs_from_position ? glm::vec2(p.x / float(width), p.y / float(height)) : glm::vec2(0.0f));
     }
     mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
   }
   mesh->file_positions = mesh->positions.size();
+  mesh->has_uvs = uvs_from_position;
   LoadedObject o;
   o.desc.scale = glm::vec3(1.0f);
   o.mesh = mesh;

@@ -6,7 +6,7 @@ include(GoogleTest)
 
 add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_leave_out_test.cpp gpu_test_util.cpp)
 target_link_libraries(raster_gpu_tests PRIVATE raster_gpu raster_cpu raster_compare GTest::gtest_main)
-# For ../test_support.h (the leave-out sweep shares the cpu tests' scene list).
+# For ../test_support.h (its window-units scene, and the cpu tests' scene list for the leave-out sweep).
 target_compile_definitions(raster_gpu_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
 # Under the asan preset these run with LeakSanitizer on: Mesa 22.3's lavapipe and the validation
 # layer leak nothing here. (Should a driver leak, add ASAN_OPTIONS=detect_leaks=0 below.)
@@ -22,6 +22,7 @@ gtest_discover_tests(raster_gpu_tests
 # other checks and the validation layer stay on.
 add_executable(raster_vk_raster_tests vk_raster_test.cpp gpu_test_util.cpp)
 target_link_libraries(raster_vk_raster_tests PRIVATE raster_gpu raster_vk_raster raster_cpu raster_compare GTest::gtest_main)
+target_compile_definitions(raster_vk_raster_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
 gtest_discover_tests(raster_vk_raster_tests
   TEST_PREFIX "gpu."
   DISCOVERY_TIMEOUT 60

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gpu_test_util.h"
+#include "../test_support.h"
 #include "variant_renderer.h"
 #include "scene.h"
 
@@ -23,35 +24,18 @@ struct Tri {
 // from the position unless given), with a 4x4 texture of distinct texels.
 LoadedScene hand_scene(const std::vector<Tri>& tris, std::vector<glm::vec2> uvs = {},
                        std::vector<glm::vec3> normals = {}) {
-  LoadedScene s;
-  s.scene.width = SIDE, s.scene.height = SIDE;
-  s.scene.camera.left = 0.0f, s.scene.camera.right = float(SIDE);
-  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(SIDE);
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "hand";
-  for (const Tri& t : tris) {
-    const std::uint32_t base = std::uint32_t(mesh->positions.size());
-    for (glm::vec3 p : {t.a, t.b, t.c}) {
-      mesh->positions.push_back(p);
-      mesh->uvs.push_back(glm::vec2(p.x / SIDE, p.y / SIDE));
-      mesh->normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
-    }
-    mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
-  }
+  std::vector<std::array<glm::vec3, 3>> placed;
+  for (const Tri& t : tris) placed.push_back({t.a, t.b, t.c});
+  LoadedScene s = test::window_units_scene(placed, SIDE, SIDE, true);
+  auto mesh = std::make_shared<Mesh>(*s.objects[0].mesh);
   for (size_t i = 0; i < uvs.size(); ++i) mesh->uvs[i] = uvs[i];
   for (size_t i = 0; i < normals.size(); ++i) mesh->normals[i] = normals[i];
-  mesh->file_positions = mesh->positions.size();
-  mesh->has_uvs = true;
   auto texture = std::make_shared<Texture>();
   texture->width = 4, texture->height = 4;
   for (int i = 0; i < 16; ++i)
     for (int k = 0; k < 3; ++k) texture->rgb.push_back(std::uint8_t(i * 16 + k * 5));
-  LoadedObject o;
-  o.desc.scale = glm::vec3(1.0f);
-  o.mesh = mesh;
-  o.texture = texture;
-  s.objects.push_back(o);
-  s.scene.objects.push_back(o.desc);
+  s.objects[0].mesh = mesh;
+  s.objects[0].texture = texture;
   return s;
 }
 

@@ -19,6 +19,7 @@ extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 #include "frame_data.h"
 #include "renderer.h"
 #include "scene.h"
+#include "../test_support.h"
 #include "vk_raster.h"
 
 namespace ro::test {
@@ -121,28 +122,12 @@ constexpr int SIDE = 64;
 // object of the given counter-clockwise triangles, triangle i at model z = dz * i (larger z is
 // nearer), so that where a centre were covered twice the later or the earlier would win.
 LoadedScene hand_scene(const std::vector<std::array<glm::vec2, 3>>& tris, float dz) {
-  LoadedScene s;
-  s.scene.width = SIDE, s.scene.height = SIDE;
-  s.scene.camera.left = 0.0f, s.scene.camera.right = float(SIDE);
-  s.scene.camera.bottom = 0.0f, s.scene.camera.top = float(SIDE);
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "hand";
+  std::vector<std::array<glm::vec3, 3>> placed;
   for (std::size_t i = 0; i < tris.size(); ++i) {
-    const std::uint32_t base = std::uint32_t(mesh->positions.size());
-    for (glm::vec2 p : tris[i]) {
-      mesh->positions.push_back(glm::vec3(p, dz * float(i)));
-      mesh->uvs.push_back(p / float(SIDE));
-      mesh->normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
-    }
-    mesh->triangles.push_back(glm::uvec3(base, base + 1, base + 2));
+    const float z = dz * float(i);
+    placed.push_back({glm::vec3(tris[i][0], z), glm::vec3(tris[i][1], z), glm::vec3(tris[i][2], z)});
   }
-  mesh->file_positions = mesh->positions.size();
-  LoadedObject o;
-  o.desc.scale = glm::vec3(1.0f);
-  o.mesh = mesh;
-  s.objects.push_back(o);
-  s.scene.objects.push_back(o.desc);
-  return s;
+  return test::window_units_scene(placed, SIDE, SIDE, true);
 }
 
 // The square [8.5, 40.5]^2 cut into four quadrants at x = 24.5 and y = 24.5, each split by its
