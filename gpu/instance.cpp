@@ -21,6 +21,16 @@ bool has_layer(const char* name) {
 
 }  // namespace
 
+bool has_device_extension(VkPhysicalDevice d, const char* name) {
+  std::uint32_t n = 0;
+  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, nullptr) != VK_SUCCESS) return false;
+  std::vector<VkExtensionProperties> extensions(n);
+  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, extensions.data()) != VK_SUCCESS) return false;
+  for (const auto& e : extensions)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
 VkInstance create_instance(const char* application, std::uint32_t api_version,
                            std::vector<const char*> extensions, bool validation) {
   VkApplicationInfo app{};

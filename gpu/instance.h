@@ -27,6 +27,9 @@ int device_from_env();
 
 std::vector<VkPhysicalDevice> physical_devices(VkInstance instance);
 
+// Whether `d` offers the device extension `name` (false where it cannot be asked).
+bool has_device_extension(VkPhysicalDevice d, const char* name);
+
 // Device `device_index` (< 0: RASTER_DEVICE if set, else the first device for which
 // `unsuitable` returns ""). `purpose` ends the errors' "cannot ..." ("run the gpu backend").
 // Throws DeviceError, naming each device's reason.

@@ -9,16 +9,6 @@
 namespace ro::gpu {
 namespace {
 
-bool has_device_extension(VkPhysicalDevice d, const char* name) {
-  std::uint32_t n = 0;
-  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, nullptr) != VK_SUCCESS) return false;
-  std::vector<VkExtensionProperties> extensions(n);
-  if (vkEnumerateDeviceExtensionProperties(d, nullptr, &n, extensions.data()) != VK_SUCCESS) return false;
-  for (const auto& e : extensions)
-    if (std::strcmp(e.extensionName, name) == 0) return true;
-  return false;
-}
-
 // The first queue family that can copy (graphics and compute queues can) and present, or
 // UINT32_MAX with `why` set.
 std::uint32_t present_family(VkPhysicalDevice d, VkSurfaceKHR surface, std::string& why) {

@@ -46,8 +46,7 @@ namespace {
 // stb_image grows its IDAT buffer to the next power of two above a chunk's declared length
 // before reading it, so one corrupt length (found by fuzz_png: 0x5300000c in an 82-byte file)
 // asks for 2 GiB. Walk the chunks first: each must fit in what is left of the file.
-void check_png_chunks(const std::string& path, std::ifstream& in) {
-  const std::int64_t file_bytes = std::int64_t(std::filesystem::file_size(path));
+void check_png_chunks(const std::string& path, std::ifstream& in, std::int64_t file_bytes) {
   std::int64_t offset = 8;
   unsigned char header[8];
   while (offset + 8 <= file_bytes && in.read(reinterpret_cast<char*>(header), 8)) {
@@ -70,12 +69,12 @@ void check_png(const std::string& path, std::int64_t max_pixels) {
   char signature[8] = {};
   if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
     input_error(path, "not a PNG file (no PNG signature); images are read as PNG only");
-  check_png_chunks(path, in);
+  const std::int64_t bytes = std::int64_t(std::filesystem::file_size(path));
+  check_png_chunks(path, in, bytes);
   int width = 0, height = 0, channels = 0;
   if (!stbi_info(path.c_str(), &width, &height, &channels))
     input_error(path, std::string("cannot read image: ") + stbi_failure_reason());
   const std::int64_t pixels = std::int64_t(width) * height;
-  const std::int64_t bytes = std::int64_t(std::filesystem::file_size(path));
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (pixels > max_pixels)
     input_error(path, "image header says " + size + ", more than the limit of " + std::to_string(max_pixels) + " pixels");

@@ -16,16 +16,6 @@ static_assert(sizeof(VkRasterLineVertex) == 16 && offsetof(VkRasterLineVertex, t
 
 namespace {
 
-bool has_extension(VkPhysicalDevice d, const char* name) {
-  std::uint32_t n = 0;
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(d, nullptr, &n, nullptr));
-  std::vector<VkExtensionProperties> ext(n);
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(d, nullptr, &n, ext.data()));
-  for (const auto& e : ext)
-    if (std::strcmp(e.extensionName, name) == 0) return true;
-  return false;
-}
-
 bool format_has(VkPhysicalDevice d, VkFormat f, VkFormatFeatureFlags need) {
   VkFormatProperties p;
   vkGetPhysicalDeviceFormatProperties(d, f, &p);
@@ -66,7 +56,7 @@ VkRasterDevice::VkRasterDevice(int device_index, bool validation)
   lines.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT;
   VkPhysicalDeviceFeatures2 features{};
   features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
-  if (has_extension(physical_device(), VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
+  if (has_device_extension(physical_device(), VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
     features.pNext = &lines;
     vkGetPhysicalDeviceFeatures2(physical_device(), &features);
     bresenham_ = lines.bresenhamLines == VK_TRUE;
