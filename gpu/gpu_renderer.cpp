@@ -25,10 +25,11 @@ namespace {
 // The frame plan's bits (common.glsl's PLAN_*, specialization constant 5).
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
-                        PLAN_TILED_RESOLVE = 256, PLAN_ALL = 0x1ff;
+                        PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
+                        PLAN_ALL = 0x7ff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
-         (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
+         (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
          (p.write_ids ? PLAN_WRITE_IDS : 0) | (p.write_texels ? PLAN_WRITE_TEXELS : 0) |
          (p.barycentrics ? PLAN_BARYCENTRICS : 0) | PLAN_EDGES64;
 }
@@ -264,7 +265,9 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
+                               : s == SETUP ? PLAN_FACE_LIGHTING
                                : s == BINNING ? PLAN_TILED_RESOLVE
+                               : s == WIREFRAME ? PLAN_WIRE_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE
@@ -545,8 +548,16 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool tiled = !request.full && contract && !wireframe;
   const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
   b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
+  // Wireframe without a resolve: with no ids to return and one outline colour, which outline
+  // wrote a pixel last does not change its colour.
+  const bool wire_direct = wireframe && !request.full && contract && !plan.write_ids &&
+                           std::all_of(objects.begin(), objects.end(),
+                                       [&](const GpuObject& o) { return o.wire_colour == objects[0].wire_colour; });
+  // The buffers the resolve would have written everywhere are filled before the frame instead.
+  const bool prefilled = tiled || wire_direct;
+  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE);
   Pipelines& p = *pipelines_;
-  p.set_plan(plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0));
+  p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
 
   // First submission: clear, vertex stage, triangle setup, binning. Repeated with a larger
@@ -567,10 +578,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     p.begin();
     p.reset_timestamps();
     vkCmdFillBuffer(p.cmd, b.b[BINDING_COUNTERS].buffer, 0, VK_WHOLE_SIZE, 0);
-    if (wireframe) {
+    if (wireframe && !wire_direct) {
       vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
       vkCmdFillBuffer(p.cmd, b.b[BINDING_WIRE_LAST].buffer, 0, pixels * 4, 0);
-    } else {
+    } else if (!wireframe) {
       // All ones: index ID_NONE, and above every fragment's key, since fragments have z < 1.
       vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
     }
@@ -583,6 +594,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       vkCmdFillBuffer(p.cmd, tiles, 4, 4, std::uint32_t(TILE_SIZE * TILE_SIZE) / LOCAL_SIZE);
       vkCmdFillBuffer(p.cmd, tiles, 8, 4, 1);
       vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
+    }
+    if (prefilled) {
       vkCmdFillBuffer(p.cmd, b.b[BINDING_COLOUR].buffer, 0, pixels * 4, params.background);
       if (plan.write_depth) vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH].buffer, 0, pixels * 4, 0x3f800000u);  // 1.0f
       if (plan.write_ids) vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
@@ -631,11 +644,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
-  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0);
   const bool small_edges = !request.full && contract && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
+  if (wire_direct)
+    s.left_out.push_back({"wireframe resolve",
+                          "no triangle ids were asked for and every object outlines in one colour: the outlines store it directly"});
   if (small_edges) {
     p.set_plan(bits & ~PLAN_EDGES64);
     s.left_out.push_back({"64-bit edge functions",
@@ -649,9 +664,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
   p.barrier();
   p.timestamp(5);
-  const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
-  if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
-  else p.dispatch_pixels(resolve, params);
+  if (!wire_direct) {
+    const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
+    if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
+    else p.dispatch_pixels(resolve, params);
+  }
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();

@@ -41,7 +41,10 @@ layout(constant_id = 5) const uint PLAN = 0x7fu;
 const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, PLAN_WRITE_DEPTH = 8u,
            PLAN_WRITE_IDS = 16u, PLAN_WRITE_TEXELS = 32u, PLAN_BARYCENTRICS = 64u,
            PLAN_EDGES64 = 128u,  // cleared when every kept triangle is small (gpu_shared.h)
-           PLAN_TILED_RESOLVE = 256u;  // resolve only the tiles binning touched (gpu_shared.h)
+           PLAN_TILED_RESOLVE = 256u,  // resolve only the tiles binning touched (gpu_shared.h)
+           PLAN_WIRE_RESOLVE = 512u,  // wireframe ids and last writers, resolved to colour (cleared:
+                                      // one outline colour, stored directly)
+           PLAN_FACE_LIGHTING = 1024u;
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

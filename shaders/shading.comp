@@ -110,13 +110,14 @@ void main() {
     return;
   }
   // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
-  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign.
-  // The barycentrics are recomputed when shading needs them (smooth and texture modes).
+  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign, and
+  // only for the depth buffer (both zeros give the same colour). The barycentrics are recomputed
+  // when shading needs them (smooth and texture modes).
   const uint t = key_low >> KEY_PART_BITS;
   const uint z_bits = uint(key >> 32);
   float z = uintBitsToFloat(z_bits);
   vec3 w = vec3(0.0);
-  if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || z_bits == 0u)) {
+  if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (depth_wanted && z_bits == 0u))) {
     w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
     z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
   }

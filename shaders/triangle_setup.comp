@@ -154,7 +154,9 @@ void main() {
     triangles[t].v[i] = vi[i];
     triangles[t].z[i] = w[i].z;
   }
-  if (params.mode == 2u || params.mode == 5u) {  // faceted, texture-faceted
+  // Faceted and texture-faceted only: a specialization constant, not the mode, decides, since
+  // llvmpipe runs the inside of an `if` under a mask even when no lane takes it.
+  if (planned(PLAN_FACE_LIGHTING)) {
     vec3 p[3];
     for (int i = 0; i < 3; ++i) {
       const uint k = vi[i];

@@ -5,12 +5,18 @@
 // (line_clip_major). A clipped triangle's edge is first clipped to the guard band, as on the CPU.
 // Where outlines cross, the id buffer keeps the smallest global index (atomicMin); the colour is
 // the CPU's last writer, the largest index (atomicMax into wire_last), resolved to its object's
-// colour in shading.comp. No depth test.
+// colour in shading.comp. No depth test. When the plan has no ids to return and every object
+// outlines in one colour (PLAN_WIRE_RESOLVE cleared), the last writer does not matter: each
+// outline pixel gets that colour by a plain store, and there is no resolve.
 #include "common.glsl"
 
 void plot(int x, int y, uint t) {
   if (x < 0 || y < 0 || x >= int(params.width) || y >= int(params.height)) return;
   const uint p = uint(y) * params.width + uint(x);
+  if (!planned(PLAN_WIRE_RESOLVE)) {
+    colour_out[p] = objects[0].wire_colour;
+    return;
+  }
   atomicMin(id_out[p], t);
   atomicMax(wire_last[p], t);
 }

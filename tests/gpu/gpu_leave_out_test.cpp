@@ -3,6 +3,7 @@
 // whole pipeline, on every bundled scene, the cube, the stiff set and the shared meshes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "../frame_plan_scenes.h"
@@ -19,7 +20,8 @@ bool has(const RenderStats& s, const std::string& item) {
 
 TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
-  size_t small_edge_frames = 0, depth_tests_left_out = 0;
+  size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
+         wire_resolves_kept = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -38,6 +40,16 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
         EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
         EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
+        // One outline colour and no ids asked for: the wireframe stores colour, no resolve.
+        // Scenes whose objects outline in several colours (the multi-object scene) keep it.
+        const bool wire_direct = has(colour_only.stats, "wireframe resolve");
+        const bool one_colour = std::all_of(loaded.objects.begin(), loaded.objects.end(), [&](const LoadedObject& o) {
+          return pack_rgb(o.desc.diffuse) == pack_rgb(loaded.objects[0].desc.diffuse);
+        });
+        EXPECT_EQ(wire_direct, mode == Mode::wireframe && one_colour) << what;
+        wire_resolves_kept += mode == Mode::wireframe && !one_colour;
+        EXPECT_FALSE(has(planned.stats, "wireframe resolve")) << what << ": ids were asked for";
+        wire_resolves_left_out += wire_direct;
         small_edge_frames += has(planned.stats, "64-bit edge functions");
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
       }
@@ -45,6 +57,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   }
   EXPECT_GT(small_edge_frames, 100u);  // the 32-bit path ran, and was checked
   EXPECT_GE(depth_tests_left_out, 14u);  // the cube, every filled mode, both angles
+  EXPECT_GE(wire_resolves_left_out, 20u);  // the direct wireframe ran, and was checked
+  EXPECT_GE(wire_resolves_kept, 2u);       // and the resolved one, with several colours
 }
 
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
