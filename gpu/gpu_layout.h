@@ -28,7 +28,6 @@ static_assert(offsetof(GpuTriangle, y) == 24 && offsetof(GpuTriangle, area2) == 
 static_assert(offsetof(GpuTriangle, bias) == 56 && offsetof(GpuTriangle, min_x) == 68);
 static_assert(offsetof(GpuTriangle, flags) == 84 && offsetof(GpuTriangle, clip_first) == 88);
 static_assert(offsetof(GpuTriangle, v) == 92 && offsetof(GpuTriangle, z) == 104);
-static_assert(offsetof(GpuTriangle, faceted) == 116);
 static_assert(sizeof(GpuTriangle) == 128);  // a multiple of 8, the std430 alignment of int64
 
 static_assert(offsetof(GpuClipPart, y) == 24 && offsetof(GpuClipPart, area2) == 48);

@@ -26,10 +26,11 @@ namespace {
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
-                        PLAN_ALL = 0x7ff;
+                        PLAN_TEXTURE = 2048, PLAN_ALL = 0xfff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
-         (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
+         (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
+         (p.texture ? PLAN_TEXTURE : 0) | (p.write_depth ? PLAN_WRITE_DEPTH : 0) |
          (p.write_ids ? PLAN_WRITE_IDS : 0) | (p.write_texels ? PLAN_WRITE_TEXELS : 0) |
          (p.barycentrics ? PLAN_BARYCENTRICS : 0) | PLAN_EDGES64;
 }
@@ -50,6 +51,10 @@ struct Buffers {
   const GpuContext* context;
   std::array<MappedBuffer, BINDING_COUNT> b;
   bool changed = true;  // a buffer was (re)created: rewrite the descriptor set
+  // Every depth key is all ones (as the fill leaves them): the resolve puts each key it reads
+  // back, so after a whole frame the next one needs no fill. False for a new buffer and while a
+  // frame is between its raster and its resolve.
+  bool depth_keys_cleared = false;
 
   ~Buffers() {
     for (MappedBuffer& x : b) destroy_mapped_buffer(context->device(), x);
@@ -64,6 +69,7 @@ struct Buffers {
                         " bytes, more than this device's maxStorageBufferRange (" +
                         std::to_string(limits.maxStorageBufferRange) + "); use a smaller size or mesh");
     destroy_mapped_buffer(context->device(), b[i]);
+    if (i == BINDING_DEPTH_KEYS) depth_keys_cleared = false;
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
         VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;  // the tile list's dispatch command
@@ -265,7 +271,7 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
-                               : s == SETUP ? PLAN_FACE_LIGHTING
+                               : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS
                                : s == BINNING ? PLAN_TILED_RESOLVE
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
@@ -536,6 +542,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
 
   b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
   b.ensure(BINDING_SETUP, std::uint64_t(params.triangle_count) * sizeof(GpuTriangle), "triangle setup");
+  b.ensure(BINDING_SHADE, std::uint64_t(params.triangle_count) * SHADE_RECORD * 16, "shade records");
   b.ensure(BINDING_COUNTERS, COUNTER_COUNT * sizeof(std::uint64_t), "counters");
   b.ensure(BINDING_DEPTH_KEYS, pixels * sizeof(std::uint64_t), "depth keys");
   b.ensure(BINDING_COLOUR, pixels * 4, "colour");
@@ -581,7 +588,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     if (wireframe && !wire_direct) {
       vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
       vkCmdFillBuffer(p.cmd, b.b[BINDING_WIRE_LAST].buffer, 0, pixels * 4, 0);
-    } else if (!wireframe) {
+    } else if (!wireframe && (request.full || !b.depth_keys_cleared)) {
       // All ones: index ID_NONE, and above every fragment's key, since fragments have z < 1.
       vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
     }
@@ -658,6 +665,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   }
 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
+  if (!wireframe) b.depth_keys_cleared = false;  // until the resolve has put them back
   p.begin();
   p.timestamp(4);
   if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
@@ -672,6 +680,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();
+  if (!wireframe) b.depth_keys_cleared = true;
 
   std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
   if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);

@@ -44,7 +44,7 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_TILED_RESOLVE = 256u,  // resolve only the tiles binning touched (gpu_shared.h)
            PLAN_WIRE_RESOLVE = 512u,  // wireframe ids and last writers, resolved to colour (cleared:
                                       // one outline colour, stored directly)
-           PLAN_FACE_LIGHTING = 1024u;
+           PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u;
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -109,7 +109,9 @@ layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions
 layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Uvs { float uvs[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Indices { uint indices[]; };
-layout(std430, set = 0, binding = 5) buffer VerticesOut { GpuVertex vertices[]; };
+// GpuVertex as two uvec4 words, window xyz and colour r | colour gb and uv, so that reading or
+// writing a vertex is two vector accesses (llvmpipe walks the lanes once per access).
+layout(std430, set = 0, binding = 5) buffer VerticesOut { uvec4 vertex_words[]; };
 layout(std430, set = 0, binding = 6) buffer Setup { GpuTriangle triangles[]; };
 layout(std430, set = 0, binding = 7) buffer Counters { uint64_t counters[]; };
 layout(std430, set = 0, binding = 8) buffer Work { uint work[]; };
@@ -122,6 +124,7 @@ layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
 layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
+layout(std430, set = 0, binding = 18) buffer Shade { uvec4 shade[]; };
 
 // The tile buffer's flags and list (gpu_shared.h's BINDING_TILES).
 uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }
@@ -155,3 +158,5 @@ uint object_of_triangle(uint t) {
   while (o + 1u < params.object_count && t >= objects[o + 1u].first_triangle) ++o;
   return o;
 }
+
+vec3 vertex_window(uint v) { return uintBitsToFloat(vertex_words[2u * v].xyz); }

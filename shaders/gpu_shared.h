@@ -47,7 +47,15 @@ RO_CONST uint BINDING_WIRE_LAST = 14u;    // uint[pixels]: largest global index 
 RO_CONST uint BINDING_TEXEL = 15u;        // uint[pixels]: the winner's texel T*width + S, or ID_NONE
 RO_CONST uint BINDING_CLIP_PARTS = 16u;   // GpuClipPart[clip_capacity]: fan triangles of clipped triangles
 RO_CONST uint BINDING_TILES = 17u;        // uint[TILES_HEADER + 2 * tiles]: the touched tiles (below)
-RO_CONST uint BINDING_COUNT = 18u;
+RO_CONST uint BINDING_SHADE = 18u;        // uvec4[SHADE_RECORD * triangles]: what the resolve reads (below)
+RO_CONST uint BINDING_COUNT = 19u;
+
+// The resolve's per-triangle record, SHADE_RECORD uvec4s written by setup: llvmpipe loads a
+// storage buffer lane by lane, one loop per load instruction, so a vector load of four values
+// costs about what one scalar load does. [0] x0 y0 x1 y1 and [1] x2 y2 area2 as 32-bit
+// integers (read only where every triangle is small), [2] u0 v0 u1 v1, [3] u2 v2, [4..6] the
+// vertex colours, [7] the faceted colour (floats as their bits).
+RO_CONST uint SHADE_RECORD = 8u;
 
 // The tiled resolve (PLAN_TILED_RESOLVE): binning marks each TILE_SIZE^2 tile a work item lands
 // in and lists it once; the resolve then runs one workgroup row per listed tile, by an indirect
@@ -145,7 +153,7 @@ struct GpuTriangle {
   uint clip_first;  // clipped: its first GpuClipPart
   uint v[3];     // global vertex indices
   float z[3];    // window depth of the vertices
-  float faceted[3];  // Lambert at the centroid (faceted modes)
+  uint pad[3];   // (the faceted colour is in the shade record)
 };
 
 // One fan triangle of a triangle clipped to the guard band (cpu/triangle_setup.h's ClippedSetup).

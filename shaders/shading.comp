@@ -23,16 +23,20 @@ vec3 texel_at(uint o, vec2 uv, inout uint index) {
   return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
 }
 
+// The vertices' texture coordinates and colours and the face's colour come from triangle t's
+// shade record (gpu_shared.h's SHADE_RECORD), a few vector loads.
 vec2 uv_at(uint t, vec3 w) {
-  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
-  return vec2(interpolate(vertices[v0].uv[0], vertices[v1].uv[0], vertices[v2].uv[0], w),
-              interpolate(vertices[v0].uv[1], vertices[v1].uv[1], vertices[v2].uv[1], w));
+  const vec4 a = uintBitsToFloat(shade[SHADE_RECORD * t + 2u]);
+  const vec2 b = uintBitsToFloat(shade[SHADE_RECORD * t + 3u].xy);
+  return vec2(interpolate(a.x, a.z, b.x, w), interpolate(a.y, a.w, b.y, w));
 }
 
 vec3 gouraud_at(uint t, vec3 w) {
-  const uint v0 = triangles[t].v[0], v1 = triangles[t].v[1], v2 = triangles[t].v[2];
-  return interpolate3(vec3_of(vertices[v0].colour), vec3_of(vertices[v1].colour), vec3_of(vertices[v2].colour), w);
+  const uint r = SHADE_RECORD * t + 4u;
+  return interpolate3(uintBitsToFloat(shade[r].xyz), uintBitsToFloat(shade[r + 1u].xyz), uintBitsToFloat(shade[r + 2u].xyz), w);
 }
+
+vec3 faceted_of(uint t) { return uintBitsToFloat(shade[SHADE_RECORD * t + 7u].xyz); }
 
 // The source triangle's weights at pixel (x, y) of triangle t, or of its clipped part fan_index:
 // the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped
@@ -48,9 +52,9 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   }
   if (!planned(PLAN_EDGES64)) {  // every triangle small: the same edge values in 32 bits
     const ivec2 c = ivec2(int(pixel_centre(x)), int(pixel_centre(y)));
-    ivec2 s[3];
-    for (int k = 0; k < 3; ++k) s[k] = ivec2(int(triangles[t].x[k]), int(triangles[t].y[k]));
-    const float area = float(int(triangles[t].area2));
+    const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
+    const ivec2 s[3] = ivec2[3](r0.xy, r0.zw, r1.xy);
+    const float area = float(r1.z);
     int e[3];
     for (int k = 0; k < 3; ++k) {
       const ivec2 a = s[(k + 1) % 3], b = s[(k + 2) % 3];
@@ -101,6 +105,9 @@ void main() {
     return;
   }
   const uint64_t key = depth_keys[p];
+  // Put the cleared key back: the raster wrote only pixels of the tiles this resolve visits, so
+  // the next frame finds every key cleared and needs no fill (gpu_renderer.cpp).
+  depth_keys[p] = ~uint64_t(0);
   const uint key_low = uint(key & uint64_t(0xffffffffu));
   if (key_low == ID_NONE) {
     colour_out[p] = params.background;
@@ -127,10 +134,10 @@ void main() {
   uint texel = ID_NONE;
   switch (MODE) {
     case 1u: colour = vec3(z); break;                                                 // depth
-    case 2u: colour = vec3_of(triangles[t].faceted); break;                           // faceted
+    case 2u: colour = faceted_of(t); break;                                           // faceted
     case 3u: colour = gouraud_at(t, w); break;                                        // smooth
     case 4u: colour = texel_at(o, uv_at(t, w), texel); break;                                // texture
-    case 5u: colour = modulate(texel_at(o, uv_at(t, w), texel), vec3_of(triangles[t].faceted)); break;
+    case 5u: colour = modulate(texel_at(o, uv_at(t, w), texel), faceted_of(t)); break;
     case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w), texel), gouraud_at(t, w)); break;
   }
   colour_out[p] = pack_rgb(colour);

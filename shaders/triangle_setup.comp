@@ -128,7 +128,12 @@ void main() {
   const GpuObject o = objects[oi];
   uint vi[3] = uint[3](indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
   vec3 w[3];
-  for (int i = 0; i < 3; ++i) w[i] = vec3_of(vertices[vi[i]].window);
+  uvec4 first[3], second[3];  // common.glsl's vertex words; the second only where the mode reads it
+  for (int i = 0; i < 3; ++i) {
+    first[i] = vertex_words[2u * vi[i]];
+    w[i] = uintBitsToFloat(first[i].xyz);
+    if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING)) second[i] = vertex_words[2u * vi[i] + 1u];
+  }
   triangles[t].flags = 0u;
   triangles[t].clip_first = 0u;
   // non-finite: a window coordinate is NaN or infinite (an overflowing transform)
@@ -154,6 +159,21 @@ void main() {
     triangles[t].v[i] = vi[i];
     triangles[t].z[i] = w[i].z;
   }
+  // The resolve's record (gpu_shared.h's SHADE_RECORD): what this frame's mode reads.
+  const uint r = SHADE_RECORD * t;
+  if (FLOAT_EDGES == 0u && planned(PLAN_BARYCENTRICS)) {
+    shade[r] = uvec4(uint(triangles[t].x[0]), uint(triangles[t].y[0]), uint(triangles[t].x[1]), uint(triangles[t].y[1]));
+    shade[r + 1u] = uvec4(uint(triangles[t].x[2]), uint(triangles[t].y[2]), uint(triangles[t].area2), 0u);
+  }
+  if (planned(PLAN_TEXTURE)) {
+    vec2 uv[3];
+    for (int i = 0; i < 3; ++i) uv[i] = uintBitsToFloat(second[i].zw);
+    shade[r + 2u] = floatBitsToUint(vec4(uv[0], uv[1]));
+    shade[r + 3u] = floatBitsToUint(vec4(uv[2], 0.0, 0.0));
+  }
+  if (planned(PLAN_VERTEX_LIGHTING))
+    for (uint i = 0u; i < 3u; ++i)
+      shade[r + 4u + i] = uvec4(first[i].w, second[i].xy, 0u);
   // Faceted and texture-faceted only: a specialization constant, not the mode, decides, since
   // llvmpipe runs the inside of an `if` under a mask even when no lane takes it.
   if (planned(PLAN_FACE_LIGHTING)) {
@@ -164,8 +184,6 @@ void main() {
     }
     const vec3 c = faceted_lambert(o.to_light_frame, vec3_of4(o.light_position), vec3_of4(o.diffuse),
                                    vec3_of4(o.intensity), p[0], p[1], p[2]);
-    triangles[t].faceted[0] = c.x;
-    triangles[t].faceted[1] = c.y;
-    triangles[t].faceted[2] = c.z;
+    shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
   }
 }

@@ -11,16 +11,10 @@ void main() {
   const vec3 p = vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
   const vec3 n = vec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
   const vec3 w = transform_point(o.model_to_window, p);
-  vertices[i].window[0] = w.x;
-  vertices[i].window[1] = w.y;
-  vertices[i].window[2] = w.z;
-  if (planned(PLAN_VERTEX_LIGHTING)) {  // only the smooth modes read the colours
-    const vec3 c = vertex_lambert(o.to_light_frame, o.normal_to_light_frame, vec3_of4(o.light_position),
-                                  vec3_of4(o.diffuse), vec3_of4(o.intensity), p, n);
-    vertices[i].colour[0] = c.x;
-    vertices[i].colour[1] = c.y;
-    vertices[i].colour[2] = c.z;
-  }
-  vertices[i].uv[0] = uvs[2 * i];
-  vertices[i].uv[1] = uvs[2 * i + 1];
+  vec3 c = vec3(0.0);
+  if (planned(PLAN_VERTEX_LIGHTING))  // only the smooth modes read the colours
+    c = vertex_lambert(o.to_light_frame, o.normal_to_light_frame, vec3_of4(o.light_position), vec3_of4(o.diffuse),
+                       vec3_of4(o.intensity), p, n);
+  vertex_words[2 * i] = floatBitsToUint(vec4(w, c.x));
+  vertex_words[2 * i + 1] = floatBitsToUint(vec4(c.y, c.z, uvs[2 * i], uvs[2 * i + 1]));
 }
