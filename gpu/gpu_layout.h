@@ -24,11 +24,7 @@ static_assert(sizeof(GpuObject) == 272);  // a multiple of 16, the std430 alignm
 static_assert(offsetof(GpuVertex, colour) == 12 && offsetof(GpuVertex, uv) == 24);
 static_assert(sizeof(GpuVertex) == 32);
 
-static_assert(offsetof(GpuTriangle, y) == 24 && offsetof(GpuTriangle, area2) == 48);
-static_assert(offsetof(GpuTriangle, bias) == 56 && offsetof(GpuTriangle, min_x) == 68);
-static_assert(offsetof(GpuTriangle, flags) == 84 && offsetof(GpuTriangle, clip_first) == 88);
-static_assert(offsetof(GpuTriangle, v) == 92 && offsetof(GpuTriangle, z) == 104);
-static_assert(sizeof(GpuTriangle) == 128);  // a multiple of 8, the std430 alignment of int64
+static_assert(sizeof(GpuTriangle) == 128);  // TRIANGLE_WORDS uvec4
 
 static_assert(offsetof(GpuClipPart, y) == 24 && offsetof(GpuClipPart, area2) == 48);
 static_assert(offsetof(GpuClipPart, bias) == 56 && offsetof(GpuClipPart, min_x) == 68);

@@ -36,13 +36,15 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
 void main() {
   const uint t = linear_id();
   if (t >= params.triangle_count) return;
-  const uint flags = triangles[t].flags;
+  const uvec4 word = triangle_flags_word(t);
+  const uint flags = word.x;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
-    bin(t, triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
+    const ivec4 box = triangle_box(t);
+    bin(t, box.x, box.z, box.y, box.w);
     return;
   }
-  const uint first = triangles[t].clip_first, parts = flags >> TRIANGLE_PARTS_SHIFT;
+  const uint first = word.y, parts = flags >> TRIANGLE_PARTS_SHIFT;
   if (uint64_t(first) + uint64_t(parts) > uint64_t(params.clip_capacity)) return;  // setup ran out: re-run
   for (uint p = first; p < first + parts; ++p)
     bin(WORK_CLIP_PART | p, clip_parts[p].min_x, clip_parts[p].max_x, clip_parts[p].min_y, clip_parts[p].max_y);

@@ -112,7 +112,7 @@ layout(std430, set = 0, binding = 4) readonly buffer Indices { uint indices[]; }
 // GpuVertex as two uvec4 words, window xyz and colour r | colour gb and uv, so that reading or
 // writing a vertex is two vector accesses (llvmpipe walks the lanes once per access).
 layout(std430, set = 0, binding = 5) buffer VerticesOut { uvec4 vertex_words[]; };
-layout(std430, set = 0, binding = 6) buffer Setup { GpuTriangle triangles[]; };
+layout(std430, set = 0, binding = 6) buffer Setup { uvec4 triangle_words[]; };  // gpu_shared.h's GpuTriangle
 layout(std430, set = 0, binding = 7) buffer Counters { uint64_t counters[]; };
 layout(std430, set = 0, binding = 8) buffer Work { uint work[]; };
 layout(std430, set = 0, binding = 9) buffer DepthKeys { uint64_t depth_keys[]; };
@@ -138,8 +138,6 @@ uint linear_id() {
 
 vec3 vec3_of(float a[3]) { return vec3(a[0], a[1], a[2]); }
 
-// A float variant's triangle record's vertex k (window x, y).
-EDGE_V2 record_vertex(uint t, int k) { return EDGE_V2(record_float(triangles[t].x[k]), record_float(triangles[t].y[k])); }
 
 // A clipped part's source weights at its vertex i.
 vec3 part_weights(uint part, int i) {
@@ -160,3 +158,67 @@ uint object_of_triangle(uint t) {
 }
 
 vec3 vertex_window(uint v) { return uintBitsToFloat(vertex_words[2u * v].xyz); }
+
+// Triangle setup's record (gpu_shared.h's GpuTriangle words), whole in registers.
+struct Triangle {
+  int64_t x[3], y[3];  // snapped window positions (a float variant: the coordinates' bits)
+  int64_t area2;
+  int bias[3];
+  int min_x, min_y, max_x, max_y;
+  uint flags, clip_first;
+  uint v[3];
+  float z[3];
+};
+uvec2 split64(int64_t a) { return uvec2(uint(uint64_t(a) & 0xffffffffUL), uint(uint64_t(a) >> 32)); }
+int64_t join64(uvec2 w) { return int64_t(uint64_t(w.x) | (uint64_t(w.y) << 32)); }
+uint triangle_word(uint t, uint k) { return TRIANGLE_WORDS * t + k; }
+
+void store_triangle(uint t, Triangle r) {
+  const uint i = triangle_word(t, 0u);
+  triangle_words[i] = uvec4(split64(r.x[0]), split64(r.x[1]));
+  triangle_words[i + 1u] = uvec4(split64(r.x[2]), split64(r.y[0]));
+  triangle_words[i + 2u] = uvec4(split64(r.y[1]), split64(r.y[2]));
+  triangle_words[i + 3u] = uvec4(split64(r.area2), uint(r.bias[0]), uint(r.bias[1]));
+  triangle_words[i + 4u] = uvec4(uint(r.min_x), uint(r.min_y), uint(r.max_x), uint(r.max_y));
+  triangle_words[i + 5u] = uvec4(r.flags, r.clip_first, uint(r.bias[2]), r.v[0]);
+  triangle_words[i + 6u] = uvec4(r.v[1], r.v[2], floatBitsToUint(r.z[0]), floatBitsToUint(r.z[1]));
+  triangle_words[i + 7u] = uvec4(floatBitsToUint(r.z[2]), 0u, 0u, 0u);
+}
+Triangle empty_triangle() {
+  const int64_t zero = int64_t(0);
+  return Triangle(int64_t[3](zero, zero, zero), int64_t[3](zero, zero, zero), zero, int[3](0, 0, 0), 0, 0, 0, 0, 0u, 0u,
+                  uint[3](0u, 0u, 0u), float[3](0.0, 0.0, 0.0));
+}
+// A culled triangle: flags 0, nothing else is read.
+void store_culled(uint t) { triangle_words[triangle_word(t, 5u)] = uvec4(0u); }
+
+// The parts of a record a stage reads, each in as few loads as the layout allows.
+void triangle_xy(uint t, out i64vec2 v[3]) {
+  const uvec4 a = triangle_words[triangle_word(t, 0u)], b = triangle_words[triangle_word(t, 1u)],
+              c = triangle_words[triangle_word(t, 2u)];
+  v[0] = i64vec2(join64(a.xy), join64(b.zw));
+  v[1] = i64vec2(join64(a.zw), join64(c.xy));
+  v[2] = i64vec2(join64(b.xy), join64(c.zw));
+}
+// flags, clip_first, bias2, v0
+uvec4 triangle_flags_word(uint t) { return triangle_words[triangle_word(t, 5u)]; }
+// min_x, min_y, max_x, max_y
+ivec4 triangle_box(uint t) { return ivec4(triangle_words[triangle_word(t, 4u)]); }
+// area2 and the three biases
+void triangle_area_bias(uint t, out int64_t area2, out int bias[3]) {
+  const uvec4 a = triangle_words[triangle_word(t, 3u)];
+  area2 = join64(a.xy);
+  bias = int[3](int(a.z), int(a.w), int(triangle_flags_word(t).z));
+}
+int64_t triangle_area2(uint t) { return join64(triangle_words[triangle_word(t, 3u)].xy); }
+vec3 triangle_z(uint t) {
+  return vec3(uintBitsToFloat(triangle_words[triangle_word(t, 6u)].zw), uintBitsToFloat(triangle_words[triangle_word(t, 7u)].x));
+}
+uvec3 triangle_vertices(uint t) { return uvec3(triangle_flags_word(t).w, triangle_words[triangle_word(t, 6u)].xy); }
+
+// A float variant's triangle record's vertex k (window x, y).
+EDGE_V2 record_vertex(uint t, int k) {
+  i64vec2 v[3];
+  triangle_xy(t, v);
+  return EDGE_V2(record_float(v[k].x), record_float(v[k].y));
+}

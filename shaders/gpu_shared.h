@@ -139,21 +139,18 @@ struct GpuVertex {
   float uv[2];
 };
 
-// Triangle setup output, as cpu/triangle_setup.h's TriangleSetup plus what shading needs.
+// Triangle setup output, as cpu/triangle_setup.h's TriangleSetup plus what shading needs:
+// common.glsl's Triangle, stored as TRIANGLE_WORDS uvec4 words, so that each stage reads what
+// it needs in a few vector loads (llvmpipe walks the lanes once per load instruction):
+//   [0] x0 x1  [1] x2 y0  [2] y1 y2  (int64 each: low, high word; snapped, SUBPIXEL_BITS fraction)
+//   [3] area2 (int64), bias0, bias1  (edge i covers a sample when e_i >= bias[i])
+//   [4] min_x, min_y, max_x, max_y   (the pixel bounding box clamped to the target)
+//   [5] flags, clip_first, bias2, v0 (TRIANGLE_KEPT, ...; clipped: its first GpuClipPart)
+//   [6] v1, v2, z0, z1               (global vertex indices, window depths as float bits)
+//   [7] z2
+RO_CONST uint TRIANGLE_WORDS = 8u;
 struct GpuTriangle {
-  int64_t x[3];  // snapped window positions, SUBPIXEL_BITS fraction bits
-  int64_t y[3];
-  int64_t area2;
-  int bias[3];   // edge i covers a sample when e_i >= bias[i]
-  int min_x;     // pixel bounding box clamped to the target
-  int min_y;
-  int max_x;
-  int max_y;
-  uint flags;    // TRIANGLE_KEPT, TRIANGLE_CLIPPED, parts << TRIANGLE_PARTS_SHIFT
-  uint clip_first;  // clipped: its first GpuClipPart
-  uint v[3];     // global vertex indices
-  float z[3];    // window depth of the vertices
-  uint pad[3];   // (the faceted colour is in the shade record)
+  uint words[4 * TRIANGLE_WORDS];
 };
 
 // One fan triangle of a triangle clipped to the guard band (cpu/triangle_setup.h's ClippedSetup).

@@ -15,14 +15,13 @@
 // A float variant's work item (FLOAT_EDGES): float32 edge values at the pixel centres, directly
 // or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
 // unsnapped coordinates.
-void raster_float(uint t, int x0, int x1, int y0, int y1) {
+void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int by0, vec3 z, int x0, int x1, int y0, int y1) {
   EDGE_V2 v[3];
   bool tl[3];
-  for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);
+  for (int k = 0; k < 3; ++k) v[k] = EDGE_V2(record_float(record[k].x), record_float(record[k].y));
   for (int k = 0; k < 3; ++k) tl[k] = float_top_left(v[(k + 1) % 3], v[(k + 2) % 3]);
-  const EDGE_T area2 = record_float(triangles[t].area2);
-  const int bx0 = triangles[t].min_x, by0 = triangles[t].min_y;
-  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  const EDGE_T area2 = record_float(area_record);
+  const float z0 = z.x, z1 = z.y, z2 = z.z;
   for (int y = y0; y <= y1; ++y) {
     EDGE_T e[3];
     for (int k = 0; k < 3; ++k) e[k] = float_edge_at(v, k, bx0, by0, x0, y);
@@ -53,15 +52,15 @@ void raster_float(uint t, int x0, int x1, int y0, int y1) {
 
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
-void raster_small(uint t, uint key_low, int x0, int x1, int y0, int y1) {
+void raster_small(uint key_low, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
   ivec2 v[3];
   int bias[3];
   for (int k = 0; k < 3; ++k) {
-    v[k] = ivec2(int(triangles[t].x[k]), int(triangles[t].y[k]));
-    bias[k] = triangles[t].bias[k];
+    v[k] = ivec2(int(v64[k].x), int(v64[k].y));
+    bias[k] = int(bias64[k]);
   }
-  const float area = float(int(triangles[t].area2));
-  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  const float area = float(int(area2));
+  const float z0 = z.x, z1 = z.y, z2 = z.z;
   const ivec2 first = ivec2(int(pixel_centre(x0)), int(pixel_centre(y0)));
   int row[3], step_x[3], step_y[3];
   for (int k = 0; k < 3; ++k) {
@@ -119,26 +118,27 @@ void main() {
     area2 = clip_parts[part].area2;
     box = int[4](clip_parts[part].min_x, clip_parts[part].max_x, clip_parts[part].min_y, clip_parts[part].max_y);
   } else {
-    for (int k = 0; k < 3; ++k) {
-      v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-      bias[k] = int64_t(triangles[t].bias[k]);
-    }
-    area2 = triangles[t].area2;
-    box = int[4](triangles[t].min_x, triangles[t].max_x, triangles[t].min_y, triangles[t].max_y);
+    triangle_xy(t, v);
+    int b32[3];
+    triangle_area_bias(t, area2, b32);
+    for (int k = 0; k < 3; ++k) bias[k] = int64_t(b32[k]);
+    const ivec4 bb = triangle_box(t);  // min_x, min_y, max_x, max_y
+    box = int[4](bb.x, bb.z, bb.y, bb.w);
   }
+  const vec3 z = triangle_z(t);
   const int x0 = max(box[0], tx << TILE_SHIFT);
   const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
   const int y0 = max(box[2], ty << TILE_SHIFT);
   const int y1 = min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
   if (FLOAT_EDGES != 0u) {
-    raster_float(t, x0, x1, y0, y1);
+    raster_float(t, v, area2, box[0], box[2], z, x0, x1, y0, y1);
     return;
   }
   if (!planned(PLAN_EDGES64)) {
-    raster_small(t, key_low, x0, x1, y0, y1);
+    raster_small(key_low, v, bias, area2, z, x0, x1, y0, y1);
     return;
   }
-  const float z0 = triangles[t].z[0], z1 = triangles[t].z[1], z2 = triangles[t].z[2];
+  const float z0 = z.x, z1 = z.y, z2 = z.z;
   const i64vec2 first = i64vec2(pixel_centre(x0), pixel_centre(y0));
   int64_t row[3], step_x[3], step_y[3];
   for (int k = 0; k < 3; ++k) {

@@ -45,8 +45,9 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   if (FLOAT_EDGES != 0u) {  // a float variant: the rasterizer's float32 edge values again
     EDGE_V2 v[3];
     for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);
-    const EDGE_T area2 = record_float(triangles[t].area2);
-    const int bx0 = triangles[t].min_x, by0 = triangles[t].min_y;
+    const EDGE_T area2 = record_float(triangle_area2(t));
+    const ivec4 box = triangle_box(t);
+    const int bx0 = box.x, by0 = box.y;
     return vec3(float(float_edge_at(v, 0, bx0, by0, x, y) / area2), float(float_edge_at(v, 1, bx0, by0, x, y) / area2),
                 float(float_edge_at(v, 2, bx0, by0, x, y) / area2));
   }
@@ -64,12 +65,12 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   }
   const i64vec2 c = i64vec2(pixel_centre(x), pixel_centre(y));
   i64vec2 v[3];
-  if (!CLIPPING || (triangles[t].flags & TRIANGLE_CLIPPED) == 0u) {
-    for (int k = 0; k < 3; ++k) v[k] = i64vec2(triangles[t].x[k], triangles[t].y[k]);
-    return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c),
-                       triangles[t].area2);
+  const uvec4 word = triangle_flags_word(t);
+  if (!CLIPPING || (word.x & TRIANGLE_CLIPPED) == 0u) {
+    triangle_xy(t, v);
+    return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c), triangle_area2(t));
   }
-  const uint first = triangles[t].clip_first, parts = triangles[t].flags >> TRIANGLE_PARTS_SHIFT;
+  const uint first = word.y, parts = word.x >> TRIANGLE_PARTS_SHIFT;
   uint p = first;
   while (p + 1u < first + parts && clip_parts[p].fan_index != fan_index) ++p;
   for (int k = 0; k < 3; ++k) v[k] = i64vec2(clip_parts[p].x[k], clip_parts[p].y[k]);
@@ -126,7 +127,8 @@ void main() {
   vec3 w = vec3(0.0);
   if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (depth_wanted && z_bits == 0u))) {
     w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
-    z = interpolate(triangles[t].z[0], triangles[t].z[1], triangles[t].z[2], w);
+    const vec3 zs = triangle_z(t);
+    z = interpolate(zs.x, zs.y, zs.z, w);
   }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
   const uint o = object_of_triangle(t);

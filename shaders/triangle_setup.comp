@@ -10,7 +10,7 @@
 void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
 
 // Writes triangle t's parts; false when it is culled (counted).
-bool setup_clipped(uint t, vec3 w[3]) {
+bool setup_clipped(uint t, vec3 w[3], inout Triangle tr) {
   ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
   if (EDGE32) {  // the polygon's area in wrapping 32-bit arithmetic, as the cpu's Fixed32
     c.area2 = int64_t(0);
@@ -32,8 +32,8 @@ bool setup_clipped(uint t, vec3 w[3]) {
   uint parts = 0u;
   for (int k = 0; k + 2 < c.n; ++k) parts += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]) > 0 ? 1u : 0u;
   const uint64_t first = atomicAdd(counters[COUNTER_CLIP_PARTS], uint64_t(parts));
-  triangles[t].clip_first = uint(min(first, uint64_t(0xffffffffu)));
-  triangles[t].flags = TRIANGLE_KEPT | TRIANGLE_CLIPPED | (parts << TRIANGLE_PARTS_SHIFT);
+  tr.clip_first = uint(min(first, uint64_t(0xffffffffu)));
+  tr.flags = TRIANGLE_KEPT | TRIANGLE_CLIPPED | (parts << TRIANGLE_PARTS_SHIFT);
   if (first + uint64_t(parts) > uint64_t(params.clip_capacity)) return true;  // the host grows the buffer
   uint r = uint(first);
   for (int k = 0; k + 2 < c.n; ++k) {
@@ -65,7 +65,7 @@ bool setup_clipped(uint t, vec3 w[3]) {
 
 // A float variant's triangle t (FLOAT_EDGES): culled on its float32 area, no snapping, no
 // clipping (floats do not overflow), the box in float (raster_shared.h's float_box_first/last).
-bool setup_float(uint t, vec3 w[3]) {
+bool setup_float(vec3 w[3], inout Triangle tr) {
   EDGE_V2 p[3];
   for (int i = 0; i < 3; ++i) p[i] = EDGE_V2(w[i].xy);
   const EDGE_T area2 = edge_f(p[0], p[1], p[2]);
@@ -78,20 +78,21 @@ bool setup_float(uint t, vec3 w[3]) {
     return false;
   }
   for (int i = 0; i < 3; ++i) {
-    triangles[t].x[i] = float_record(p[i].x);
-    triangles[t].y[i] = float_record(p[i].y);
+    tr.x[i] = float_record(p[i].x);
+    tr.y[i] = float_record(p[i].y);
+    tr.bias[i] = 0;
   }
-  triangles[t].area2 = float_record(area2);
-  triangles[t].min_x = edge_box_first(min(min(p[0].x, p[1].x), p[2].x));
-  triangles[t].min_y = edge_box_first(min(min(p[0].y, p[1].y), p[2].y));
-  triangles[t].max_x = edge_box_last(max(max(p[0].x, p[1].x), p[2].x), int(params.width));
-  triangles[t].max_y = edge_box_last(max(max(p[0].y, p[1].y), p[2].y), int(params.height));
-  triangles[t].flags = TRIANGLE_KEPT;
+  tr.area2 = float_record(area2);
+  tr.min_x = edge_box_first(min(min(p[0].x, p[1].x), p[2].x));
+  tr.min_y = edge_box_first(min(min(p[0].y, p[1].y), p[2].y));
+  tr.max_x = edge_box_last(max(max(p[0].x, p[1].x), p[2].x), int(params.width));
+  tr.max_y = edge_box_last(max(max(p[0].y, p[1].y), p[2].y), int(params.height));
+  tr.flags = TRIANGLE_KEPT;
   return true;
 }
 
 // Triangle t inside the guard band; false when it is culled (counted).
-bool setup_unclipped(uint t, vec3 w[3]) {
+bool setup_unclipped(vec3 w[3], inout Triangle tr) {
   i64vec2 v[3];
   for (int i = 0; i < 3; ++i) v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
   const int64_t area2 = edge_value(v[0], v[1], v[2]);
@@ -104,17 +105,17 @@ bool setup_unclipped(uint t, vec3 w[3]) {
     return false;
   }
   for (int i = 0; i < 3; ++i) {
-    triangles[t].x[i] = v[i].x;
-    triangles[t].y[i] = v[i].y;
+    tr.x[i] = v[i].x;
+    tr.y[i] = v[i].y;
     // edge i runs from v[i+1] to v[i+2], so e_i is the weight of vertex i
-    triangles[t].bias[i] = int(edge_bias(v[(i + 1) % 3], v[(i + 2) % 3]));
+    tr.bias[i] = int(edge_bias(v[(i + 1) % 3], v[(i + 2) % 3]));
   }
-  triangles[t].area2 = area2;
-  triangles[t].min_x = box_first(v[0].x, v[1].x, v[2].x);
-  triangles[t].min_y = box_first(v[0].y, v[1].y, v[2].y);
-  triangles[t].max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
-  triangles[t].max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
-  triangles[t].flags = TRIANGLE_KEPT;
+  tr.area2 = area2;
+  tr.min_x = box_first(v[0].x, v[1].x, v[2].x);
+  tr.min_y = box_first(v[0].y, v[1].y, v[2].y);
+  tr.max_x = box_last(v[0].x, v[1].x, v[2].x, int(params.width));
+  tr.max_y = box_last(v[0].y, v[1].y, v[2].y, int(params.height));
+  tr.flags = TRIANGLE_KEPT;
   const int64_t extent_x = max(v[0].x, max(v[1].x, v[2].x)) - min(v[0].x, min(v[1].x, v[2].x));
   const int64_t extent_y = max(v[0].y, max(v[1].y, v[2].y)) - min(v[0].y, min(v[1].y, v[2].y));
   if (extent_x > int64_t(SMALL_EDGE_EXTENT) || extent_y > int64_t(SMALL_EDGE_EXTENT)) count(COUNTER_LARGE_EDGES);
@@ -134,36 +135,39 @@ void main() {
     w[i] = uintBitsToFloat(first[i].xyz);
     if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING)) second[i] = vertex_words[2u * vi[i] + 1u];
   }
-  triangles[t].flags = 0u;
-  triangles[t].clip_first = 0u;
+  Triangle tr = empty_triangle();  // filled by the setup_* functions, stored once below
   // non-finite: a window coordinate is NaN or infinite (an overflowing transform)
   if (!finite_xy(w[0]) || !finite_xy(w[1]) || !finite_xy(w[2])) {
     count(COUNTER_NON_FINITE);
+    store_culled(t);
     return;
   }
   bool kept;
   const float band = params.guard_band;
   if (FLOAT_EDGES != 0u) {
-    kept = setup_float(t, w);
+    kept = setup_float(w, tr);
   } else if (!(abs(w[0].x) <= band && abs(w[0].y) <= band && abs(w[1].x) <= band && abs(w[1].y) <= band &&
                abs(w[2].x) <= band && abs(w[2].y) <= band)) {
     // clip: beyond the guard band the edge products could overflow int64
     count(COUNTER_CLIPPED);
-    if (!CLIPPING) return;  // the host runs this again with the clipping pipelines
-    kept = setup_clipped(t, w);
+    kept = CLIPPING && setup_clipped(t, w, tr);  // without: the host runs this again with clipping
   } else {
-    kept = setup_unclipped(t, w);
+    kept = setup_unclipped(w, tr);
   }
-  if (!kept) return;
+  if (!kept) {
+    store_culled(t);
+    return;
+  }
   for (int i = 0; i < 3; ++i) {
-    triangles[t].v[i] = vi[i];
-    triangles[t].z[i] = w[i].z;
+    tr.v[i] = vi[i];
+    tr.z[i] = w[i].z;
   }
+  store_triangle(t, tr);
   // The resolve's record (gpu_shared.h's SHADE_RECORD): what this frame's mode reads.
   const uint r = SHADE_RECORD * t;
   if (FLOAT_EDGES == 0u && planned(PLAN_BARYCENTRICS)) {
-    shade[r] = uvec4(uint(triangles[t].x[0]), uint(triangles[t].y[0]), uint(triangles[t].x[1]), uint(triangles[t].y[1]));
-    shade[r + 1u] = uvec4(uint(triangles[t].x[2]), uint(triangles[t].y[2]), uint(triangles[t].area2), 0u);
+    shade[r] = uvec4(uint(tr.x[0]), uint(tr.y[0]), uint(tr.x[1]), uint(tr.y[1]));
+    shade[r + 1u] = uvec4(uint(tr.x[2]), uint(tr.y[2]), uint(tr.area2), 0u);
   }
   if (planned(PLAN_TEXTURE)) {
     vec2 uv[3];

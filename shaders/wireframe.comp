@@ -41,21 +41,25 @@ void main() {
   if (i >= 3u * params.triangle_count) return;
   const uint t = i / 3u;
   const int e = int(i % 3u);
-  const uint flags = triangles[t].flags;
+  const uint flags = triangle_flags_word(t).x;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
   if (FLOAT_EDGES != 0u) {  // a float variant: the unsnapped ends, clipped to the band, floored
-    ClipVertex a = clip_vertex(vertex_window(triangles[t].v[s]), vec3(0.0));
-    ClipVertex b = clip_vertex(vertex_window(triangles[t].v[f]), vec3(0.0));
+    const uvec3 vi = triangle_vertices(t);
+    ClipVertex a = clip_vertex(vertex_window(vi[s]), vec3(0.0));
+    ClipVertex b = clip_vertex(vertex_window(vi[f]), vec3(0.0));
     if (clip_segment_to_band(a, b, GUARD_BAND_PIXELS))
       draw_pixels(int(floor(a.x)), int(floor(a.y)), int(floor(b.x)), int(floor(b.y)), t);
     return;
   }
   if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
-    draw_line(i64vec2(triangles[t].x[s], triangles[t].y[s]), i64vec2(triangles[t].x[f], triangles[t].y[f]), t);
+    i64vec2 v[3];
+    triangle_xy(t, v);
+    draw_line(v[s], v[f], t);
     return;
   }
-  ClipVertex a = clip_vertex(vertex_window(triangles[t].v[s]), vec3(0.0));
-  ClipVertex b = clip_vertex(vertex_window(triangles[t].v[f]), vec3(0.0));
+  const uvec3 vi = triangle_vertices(t);
+  ClipVertex a = clip_vertex(vertex_window(vi[s]), vec3(0.0));
+  ClipVertex b = clip_vertex(vertex_window(vi[f]), vec3(0.0));
   if (clip_segment_to_band(a, b, params.guard_band)) draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
 }
