@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <vector>
 
 #include "parallel.h"
 #include "quad_shading.h"
@@ -119,13 +120,23 @@ void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffe
   }
 }
 
+// Where a band tests depth: pixel i's depth is data[i - offset]. The framebuffer's depth where
+// depth is returned, else a band-sized buffer of the thread's, which stays in cache from the
+// band's clear to its last fragment (a whole depth buffer at 3840x2160 is 33 MB).
+struct DepthRows {
+  float* data = nullptr;
+  size_t offset = 0;
+  float& operator[](size_t i) const { return data[i - offset]; }
+};
+
 // Fills a triangle, or one fan triangle of a clipped one, in the band's rows; `source_weights`
 // (clipped only) maps the fan triangle's weights to the source triangle's, whose vertices hold
 // the attributes. What the plan leaves out is not done; what it keeps is done exactly as the
 // full pipeline does.
 template <bool Clipped>
 void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mode, const FramePlan& plan,
-                   std::uint32_t global, Framebuffer& fb, Rows rows, const glm::vec3* source_weights = nullptr) {
+                   std::uint32_t global, Framebuffer& fb, DepthRows depth, Rows rows,
+                   const glm::vec3* source_weights = nullptr) {
   const bool depth_test = plan.depth_test, near_far = plan.near_far_test, write_depth = plan.write_depth;
   const bool ids = plan.write_ids, texels = plan.write_texels;
   if (!plan.barycentrics) {  // faceted, one colour: only coverage is needed
@@ -144,8 +155,8 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     // fails the test against the cleared 1.0
     if (near_far && !(z >= 0.0f && (depth_test ? z <= 1.0f : z < 1.0f))) return;
     const size_t i = fb.index(x, y);
-    if (depth_test && !(z < fb.depth[i])) return;  // strictly less: the earlier triangle wins a tie
-    if (depth_test || write_depth) fb.depth[i] = z;
+    if (depth_test && !(z < depth[i])) return;  // strictly less: the earlier triangle wins a tie
+    if (depth_test || write_depth) depth[i] = z;
     if (ids) fb.id[i] = global;
     std::uint32_t texel = ID_NONE;
     fb.colour[i] = pack_rgb(shade(mode, a, w, z, texel));
@@ -155,7 +166,7 @@ void fill_triangle(const TriangleSetup& t, const TriangleAttributes& a, Mode mod
     rasterize_quads(t, rows.y0, rows.y1, z0, z1, z2, [&](int x, int y, int mask, const FragmentQuad& q) {
       const size_t i0 = fb.index(x, y);
       const bool whole = x + 4 <= fb.width;  // the four pixels are in the row (quad_store.h)
-      const int kept = depth_test_quad(depth_test || write_depth ? &fb.depth[i0] : nullptr, q, mask, near_far,
+      const int kept = depth_test_quad(depth_test || write_depth ? &depth[i0] : nullptr, q, mask, near_far,
                                        depth_test, write_depth, whole);
       if (!kept) return;
       std::uint32_t colour[4], texel[4];
@@ -247,6 +258,14 @@ void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>
                const FramePlan& plan, std::uint32_t background, const Bands& bands, int band, Framebuffer& fb) {
   const Rows rows{bands.first_row(band), bands.last_row(band, fb.height)};
   fb.clear_rows(background, rows.y0, rows.y1);
+  DepthRows depth{fb.depth.data(), 0};
+  if (fb.depth.empty() && plan.depth_test && mode != Mode::wireframe) {
+    thread_local std::vector<float> band_depth;
+    const size_t n = size_t(rows.y1 - rows.y0 + 1) * size_t(fb.width);
+    if (band_depth.size() < n) band_depth.resize(n);
+    std::fill_n(band_depth.begin(), n, 1.0f);
+    depth = {band_depth.data(), fb.index(0, rows.y0)};
+  }
   for (const Chunk& c : chunks) {
     const ObjectFrame& o = objects[size_t(c.object)];
     const Mesh& mesh = *o.object->mesh;
@@ -264,8 +283,8 @@ void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>
       }
       const glm::uvec3 tri = mesh.triangles[it.local];
       const TriangleAttributes a{{&o.vertices[tri.x], &o.vertices[tri.y], &o.vertices[tri.z]}, it.faceted, o.texture};
-      if (it.weights < 0) fill_triangle<false>(it.setup, a, mode, plan, it.global, fb, rows);
-      else fill_triangle<true>(it.setup, a, mode, plan, it.global, fb, rows, c.weights[size_t(it.weights)].data());
+      if (it.weights < 0) fill_triangle<false>(it.setup, a, mode, plan, it.global, fb, depth, rows);
+      else fill_triangle<true>(it.setup, a, mode, plan, it.global, fb, depth, rows, c.weights[size_t(it.weights)].data());
     }
   }
 }
@@ -287,7 +306,7 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
   RenderStats& s = r.stats;
   s.left_out = plan.left_out;
   Framebuffer& fb = r.framebuffer;
-  fit_framebuffer(scene, fb, plan);
+  fit_framebuffer(scene, fb, plan, false);  // depth is tested by band (draw_band)
 
   const FrameTransforms frame = frame_transforms(scene);
   std::vector<ObjectFrame> objects;

@@ -22,8 +22,8 @@ void clear_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& pla
   fb.clear(pack_rgb(scene.background));
 }
 
-void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan) {
-  const bool depth = plan.depth_test || plan.write_depth;
+void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan, bool test_in_framebuffer) {
+  const bool depth = (plan.depth_test && test_in_framebuffer) || plan.write_depth;
   if (fb.width != scene.width || fb.height != scene.height || fb.has_depth() != depth ||
       fb.has_ids() != plan.write_ids || fb.has_texels() != plan.write_texels)
     fb.resize(scene.width, scene.height, depth, plan.write_ids, plan.write_texels);

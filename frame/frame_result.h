@@ -70,7 +70,9 @@ void add_object(const LoadedObject& object, std::uint32_t first_triangle, Render
 // with a plan, only the buffers it keeps (depth where it tests or returns depth).
 void clear_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan = FramePlan{});
 // The same buffers at the scene's size, not cleared (the threaded cpu renderer clears by band).
-void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan);
+// `test_in_framebuffer` false: the renderer keeps its depth test's buffer itself (by band), so
+// the framebuffer holds depth only where it is returned.
+void fit_framebuffer(const Scene& scene, Framebuffer& fb, const FramePlan& plan, bool test_in_framebuffer = true);
 
 // What a caller asks of a frame: the outputs it reads, whether to run the whole pipeline, and
 // the cpu reference's thread count (0: every core; the result is the same for any count).
