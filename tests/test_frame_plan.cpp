@@ -50,6 +50,7 @@ TEST(FramePlan, EveryCaseEveryModeIsBitIdenticalWithAndWithoutLeavingOut) {
         const RenderResult colour_only = render_cpu(loaded, mode, angle, {FrameOutputs::colour_only(), false});
         expect_same_frame(full, colour_only, false, what + " (colour only)");
         EXPECT_FALSE(colour_only.framebuffer.has_ids()) << what;
+        EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what << ": the depth test runs in band buffers";
         const FramePlan plan = plan_frame(loaded, mode, angle, FrameOutputs::all(), false);
         depth_tests_left_out += mode != Mode::wireframe && !plan.depth_test;
         near_far_left_out += mode != Mode::wireframe && !plan.near_far_test;
