@@ -27,8 +27,7 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
   for (uint k = 0u; k < room; ++k) {
     const uint item = uint(base) + k;
     const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
-    work[2u * item] = ref;
-    work[2u * item + 1u] = (ty << 16) | tx;
+    work[item] = uvec2(ref, (ty << 16) | tx);
     if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty);
   }
 }

@@ -114,7 +114,7 @@ layout(std430, set = 0, binding = 4) readonly buffer Indices { uint indices[]; }
 layout(std430, set = 0, binding = 5) buffer VerticesOut { uvec4 vertex_words[]; };
 layout(std430, set = 0, binding = 6) buffer Setup { uvec4 triangle_words[]; };  // gpu_shared.h's GpuTriangle
 layout(std430, set = 0, binding = 7) buffer Counters { uint64_t counters[]; };
-layout(std430, set = 0, binding = 8) buffer Work { uint work[]; };
+layout(std430, set = 0, binding = 8) buffer Work { uvec2 work[]; };  // (triangle, tile): one access each
 layout(std430, set = 0, binding = 9) buffer DepthKeys { uint64_t depth_keys[]; };
 layout(std430, set = 0, binding = 10) buffer ColourOut { uint colour_out[]; };
 layout(std430, set = 0, binding = 11) buffer DepthOut { float depth_out[]; };

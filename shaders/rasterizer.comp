@@ -96,8 +96,8 @@ void raster_small(uint key_low, i64vec2 v64[3], int64_t bias64[3], int64_t area2
 void main() {
   const uint i = linear_id();
   if (i >= params.work_count) return;
-  const uint ref = work[2u * i];
-  const uint tile = work[2u * i + 1u];
+  const uint ref = work[i].x;
+  const uint tile = work[i].y;
   const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
   const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;
