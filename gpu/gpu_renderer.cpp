@@ -26,7 +26,7 @@ namespace {
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
-                        PLAN_TEXTURE = 2048, PLAN_ALL = 0xfff;
+                        PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_ALL = 0x1fff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -274,7 +274,7 @@ class Pipelines {
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS
                                : s == BINNING ? PLAN_TILED_RESOLVE
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
-                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64
+                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE
                                               : 0u;
@@ -550,19 +550,22 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_ID, pixels * 4, "id");
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
-  // The resolve only where binning put work (wireframe has no binning; --full and the study's
-  // variants resolve every pixel).
-  const bool tiled = !request.full && contract && !wireframe;
+  // No resolve at all where a fragment's colour is its triangle's and nothing else is returned
+  // (faceted, with the depth test and barycentrics left out: one fragment a pixel).
+  const bool raster_colours = !request.full && contract && !wireframe && !plan.barycentrics && !plan.write_ids &&
+                              !plan.write_texels && !plan.write_depth;
+  // Else the resolve only where binning put work (wireframe has no binning; --full and the
+  // study's variants resolve every pixel).
+  const bool tiled = !request.full && contract && !wireframe && !raster_colours;
   const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
   b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
-  // Wireframe without a resolve: with no ids to return and one outline colour, which outline
-  // wrote a pixel last does not change its colour.
-  const bool wire_direct = wireframe && !request.full && contract && !plan.write_ids &&
-                           std::all_of(objects.begin(), objects.end(),
-                                       [&](const GpuObject& o) { return o.wire_colour == objects[0].wire_colour; });
+  // Wireframe without a resolve where no ids are returned: the outlines object by object, each
+  // storing its colour, so the last object drawn at a pixel gives its colour, as on the CPU.
+  const bool wire_direct = wireframe && !request.full && contract && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
-  const bool prefilled = tiled || wire_direct;
-  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE);
+  const bool prefilled = tiled || wire_direct || raster_colours;
+  const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
+                             (raster_colours ? 0 : PLAN_RESOLVE);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -655,9 +658,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
+  if (raster_colours)
+    s.left_out.push_back({"resolve", "one faceted colour a triangle, one fragment a pixel and only colour asked for: the raster stores it"});
   if (wire_direct)
     s.left_out.push_back({"wireframe resolve",
-                          "no triangle ids were asked for and every object outlines in one colour: the outlines store it directly"});
+                          "no triangle ids were asked for: the outlines are drawn object by object, storing their colour"});
   if (small_edges) {
     p.set_plan(bits & ~PLAN_EDGES64);
     s.left_out.push_back({"64-bit edge functions",
@@ -668,11 +673,22 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (!wireframe) b.depth_keys_cleared = false;  // until the resolve has put them back
   p.begin();
   p.timestamp(4);
-  if (wireframe) p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
-  else p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
+  if (wire_direct) {
+    for (const GpuObject& o : objects) {  // in draw order; each object's stores before the next's
+      GpuParams object_params = params;
+      object_params.first_triangle = o.first_triangle;
+      object_params.triangle_count = o.triangle_count;
+      p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, object_params, 3ull * o.triangle_count);
+      p.barrier();
+    }
+  } else if (wireframe) {
+    p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
+  } else {
+    p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
+  }
   p.barrier();
   p.timestamp(5);
-  if (!wire_direct) {
+  if (!wire_direct && !raster_colours) {
     const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
     if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
     else p.dispatch_pixels(resolve, params);

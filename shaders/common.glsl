@@ -44,7 +44,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_TILED_RESOLVE = 256u,  // resolve only the tiles binning touched (gpu_shared.h)
            PLAN_WIRE_RESOLVE = 512u,  // wireframe ids and last writers, resolved to colour (cleared:
                                       // one outline colour, stored directly)
-           PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u;
+           PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u,
+           PLAN_RESOLVE = 4096u;  // cleared: the raster stores each fragment's (faceted) colour itself
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -125,6 +126,7 @@ layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
 layout(std430, set = 0, binding = 18) buffer Shade { uvec4 shade[]; };
+vec3 faceted_of(uint t) { return uintBitsToFloat(shade[SHADE_RECORD * t + 7u].xyz); }
 
 // The tile buffer's flags and list (gpu_shared.h's BINDING_TILES).
 uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }

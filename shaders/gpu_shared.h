@@ -111,6 +111,7 @@ struct GpuParams {
   uint background;      // pack_rgb(scene background)
   uint clip_capacity;   // GpuClipPart records the clip buffer holds
   float guard_band;     // pixels: GUARD_BAND_PIXELS in the contract; the fixed variants' own otherwise
+  uint first_triangle;  // wireframe: its dispatch's first triangle (outlines drawn object by object)
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

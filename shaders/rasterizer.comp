@@ -52,7 +52,7 @@ void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int b
 
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
-void raster_small(uint key_low, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
+void raster_small(uint key_low, uint flat_colour, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
   ivec2 v[3];
   int bias[3];
   for (int k = 0; k < 3; ++k) {
@@ -75,7 +75,8 @@ void raster_small(uint key_low, i64vec2 v64[3], int64_t bias64[3], int64_t area2
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
-          depth_keys[p] = uint64_t(key_low);
+          if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
+          else colour_out[p] = flat_colour;
         } else {
           const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
           const float z = interpolate(z0, z1, z2, w);
@@ -126,6 +127,7 @@ void main() {
     box = int[4](bb.x, bb.z, bb.y, bb.w);
   }
   const vec3 z = triangle_z(t);
+  const uint flat_colour = planned(PLAN_RESOLVE) ? 0u : pack_rgb(faceted_of(t));
   const int x0 = max(box[0], tx << TILE_SHIFT);
   const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
   const int y0 = max(box[2], ty << TILE_SHIFT);
@@ -135,7 +137,7 @@ void main() {
     return;
   }
   if (!planned(PLAN_EDGES64)) {
-    raster_small(key_low, v, bias, area2, z, x0, x1, y0, y1);
+    raster_small(key_low, flat_colour, v, bias, area2, z, x0, x1, y0, y1);
     return;
   }
   const float z0 = z.x, z1 = z.y, z2 = z.z;
@@ -153,7 +155,10 @@ void main() {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
-          depth_keys[p] = uint64_t(key_low);  // one constant colour a triangle, no depth: the id is all
+          // one constant colour a triangle, no depth: the id is all, or the colour where nothing
+          // else is returned (the plan proved one fragment a pixel)
+          if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
+          else colour_out[p] = flat_colour;
         } else {
           vec3 w = barycentric(e0, e1, e2, area2);
           if (is_part) w = source_barycentric(b[0], b[1], b[2], w);

@@ -36,7 +36,6 @@ vec3 gouraud_at(uint t, vec3 w) {
   return interpolate3(uintBitsToFloat(shade[r].xyz), uintBitsToFloat(shade[r + 1u].xyz), uintBitsToFloat(shade[r + 2u].xyz), w);
 }
 
-vec3 faceted_of(uint t) { return uintBitsToFloat(shade[SHADE_RECORD * t + 7u].xyz); }
 
 // The source triangle's weights at pixel (x, y) of triangle t, or of its clipped part fan_index:
 // the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped

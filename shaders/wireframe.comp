@@ -5,16 +5,19 @@
 // (line_clip_major). A clipped triangle's edge is first clipped to the guard band, as on the CPU.
 // Where outlines cross, the id buffer keeps the smallest global index (atomicMin); the colour is
 // the CPU's last writer, the largest index (atomicMax into wire_last), resolved to its object's
-// colour in shading.comp. No depth test. When the plan has no ids to return and every object
-// outlines in one colour (PLAN_WIRE_RESOLVE cleared), the last writer does not matter: each
-// outline pixel gets that colour by a plain store, and there is no resolve.
+// colour in shading.comp. No depth test. When the plan has no ids to return (PLAN_WIRE_RESOLVE
+// cleared), the host dispatches the outlines object by object, in draw order, and each outline
+// pixel gets its object's colour by a plain store: within an object every outline has the same
+// colour, so the last object wins as on the CPU, and there is no resolve.
 #include "common.glsl"
+
+uint direct_colour;  // PLAN_WIRE_RESOLVE cleared: this thread's object's colour
 
 void plot(int x, int y, uint t) {
   if (x < 0 || y < 0 || x >= int(params.width) || y >= int(params.height)) return;
   const uint p = uint(y) * params.width + uint(x);
   if (!planned(PLAN_WIRE_RESOLVE)) {
-    colour_out[p] = objects[0].wire_colour;
+    colour_out[p] = direct_colour;
     return;
   }
   atomicMin(id_out[p], t);
@@ -39,10 +42,11 @@ void draw_line(i64vec2 a, i64vec2 b, uint t) {
 void main() {
   const uint i = linear_id();
   if (i >= 3u * params.triangle_count) return;
-  const uint t = i / 3u;
+  const uint t = params.first_triangle + i / 3u;
   const int e = int(i % 3u);
   const uint flags = triangle_flags_word(t).x;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
+  if (!planned(PLAN_WIRE_RESOLVE)) direct_colour = objects[object_of_triangle(t)].wire_colour;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
   if (FLOAT_EDGES != 0u) {  // a float variant: the unsnapped ends, clipped to the band, floored
     const uvec3 vi = triangle_vertices(t);

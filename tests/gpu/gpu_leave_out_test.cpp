@@ -21,7 +21,7 @@ bool has(const RenderStats& s, const std::string& item) {
 TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
-         wire_resolves_kept = 0;
+         several_colour_wireframes = 0, resolves_left_out = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -40,16 +40,19 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
         EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
         EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
-        // One outline colour and no ids asked for: the wireframe stores colour, no resolve.
-        // Scenes whose objects outline in several colours (the multi-object scene) keep it.
+        // No ids asked for: the outlines are drawn object by object, storing colour, no resolve;
+        // scenes whose objects outline in several colours (the multi-object scene) check the order.
         const bool wire_direct = has(colour_only.stats, "wireframe resolve");
+        EXPECT_EQ(wire_direct, mode == Mode::wireframe) << what;
         const bool one_colour = std::all_of(loaded.objects.begin(), loaded.objects.end(), [&](const LoadedObject& o) {
           return pack_rgb(o.desc.diffuse) == pack_rgb(loaded.objects[0].desc.diffuse);
         });
-        EXPECT_EQ(wire_direct, mode == Mode::wireframe && one_colour) << what;
-        wire_resolves_kept += mode == Mode::wireframe && !one_colour;
+        several_colour_wireframes += mode == Mode::wireframe && !one_colour;
         EXPECT_FALSE(has(planned.stats, "wireframe resolve")) << what << ": ids were asked for";
         wire_resolves_left_out += wire_direct;
+        // Faceted without depth test or barycentrics, colour only: the raster stores the colours.
+        resolves_left_out += has(colour_only.stats, "resolve");
+        EXPECT_FALSE(has(planned.stats, "resolve")) << what << ": ids were asked for";
         small_edge_frames += has(planned.stats, "64-bit edge functions");
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
       }
@@ -58,7 +61,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GT(small_edge_frames, 100u);  // the 32-bit path ran, and was checked
   EXPECT_GE(depth_tests_left_out, 14u);  // the cube, every filled mode, both angles
   EXPECT_GE(wire_resolves_left_out, 20u);  // the direct wireframe ran, and was checked
-  EXPECT_GE(wire_resolves_kept, 2u);       // and the resolved one, with several colours
+  EXPECT_GE(several_colour_wireframes, 2u);  // including outlines of several colours, in order
+  EXPECT_GE(resolves_left_out, 2u);        // the cube's faceted frames, at least
 }
 
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
