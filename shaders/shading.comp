@@ -11,15 +11,17 @@
 // branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
 layout(constant_id = 0) const uint MODE = 1u;  // (constant 1, CLIPPING, is in common.glsl)
 
-// Point-sampled texel of object o (cpu/shading.h's texel_at, texel_colour); white without a
-// texture. `index` gets the texel's T*width + S, or stays ID_NONE.
-vec3 texel_at(uint o, vec2 uv, inout uint index) {
-  const uint width = objects[o].texture_width, height = objects[o].texture_height;
+// Point-sampled texel of triangle t's object (cpu/shading.h's texel_at, texel_colour), whose
+// texture's width, height and offset are in t's shade record; white without a texture.
+// `index` gets the texel's T*width + S, or stays ID_NONE.
+vec3 texel_at(uint t, vec2 uv, inout uint index) {
+  const uvec2 size = shade[SHADE_RECORD * t + 3u].zw;
+  const uint width = size.x, height = size.y;
   if (width == 0u) return vec3(1.0);
   const int s = texel_index(uv.x, int(width));
-  const int t = texel_index(uv.y, int(height));
-  index = uint(t) * width + uint(s);
-  const uint c = texels[objects[o].texel_offset + index];
+  const int tt = texel_index(uv.y, int(height));
+  index = uint(tt) * width + uint(s);
+  const uint c = texels[shade[SHADE_RECORD * t + 1u].w + index];
   return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
 }
 
@@ -130,16 +132,15 @@ void main() {
     z = interpolate(zs.x, zs.y, zs.z, w);
   }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
-  const uint o = object_of_triangle(t);
   vec3 colour = vec3(1.0);
   uint texel = ID_NONE;
   switch (MODE) {
     case 1u: colour = vec3(z); break;                                                 // depth
     case 2u: colour = faceted_of(t); break;                                           // faceted
     case 3u: colour = gouraud_at(t, w); break;                                        // smooth
-    case 4u: colour = texel_at(o, uv_at(t, w), texel); break;                                // texture
-    case 5u: colour = modulate(texel_at(o, uv_at(t, w), texel), faceted_of(t)); break;
-    case 6u: case 7u: colour = modulate(texel_at(o, uv_at(t, w), texel), gouraud_at(t, w)); break;
+    case 4u: colour = texel_at(t, uv_at(t, w), texel); break;                                // texture
+    case 5u: colour = modulate(texel_at(t, uv_at(t, w), texel), faceted_of(t)); break;
+    case 6u: case 7u: colour = modulate(texel_at(t, uv_at(t, w), texel), gouraud_at(t, w)); break;
   }
   colour_out[p] = pack_rgb(colour);
   if (depth_wanted) depth_out[p] = z;

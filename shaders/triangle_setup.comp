@@ -165,15 +165,15 @@ void main() {
   store_triangle(t, tr);
   // The resolve's record (gpu_shared.h's SHADE_RECORD): what this frame's mode reads.
   const uint r = SHADE_RECORD * t;
-  if (FLOAT_EDGES == 0u && planned(PLAN_BARYCENTRICS)) {
+  if (FLOAT_EDGES == 0u && planned(PLAN_BARYCENTRICS))
     shade[r] = uvec4(uint(tr.x[0]), uint(tr.y[0]), uint(tr.x[1]), uint(tr.y[1]));
-    shade[r + 1u] = uvec4(uint(tr.x[2]), uint(tr.y[2]), uint(tr.area2), 0u);
-  }
+  if ((FLOAT_EDGES == 0u && planned(PLAN_BARYCENTRICS)) || planned(PLAN_TEXTURE))
+    shade[r + 1u] = uvec4(uint(tr.x[2]), uint(tr.y[2]), uint(tr.area2), o.texel_offset);
   if (planned(PLAN_TEXTURE)) {
     vec2 uv[3];
     for (int i = 0; i < 3; ++i) uv[i] = uintBitsToFloat(second[i].zw);
     shade[r + 2u] = floatBitsToUint(vec4(uv[0], uv[1]));
-    shade[r + 3u] = floatBitsToUint(vec4(uv[2], 0.0, 0.0));
+    shade[r + 3u] = uvec4(floatBitsToUint(uv[2]), o.texture_width, o.texture_height);
   }
   if (planned(PLAN_VERTEX_LIGHTING))
     for (uint i = 0u; i < 3u; ++i)
