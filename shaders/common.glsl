@@ -43,7 +43,7 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_EDGES64 = 128u,  // cleared when every kept triangle is small (gpu_shared.h)
            PLAN_TILED_RESOLVE = 256u,  // resolve only the tiles binning touched (gpu_shared.h)
            PLAN_WIRE_RESOLVE = 512u,  // wireframe ids and last writers, resolved to colour (cleared:
-                                      // one outline colour, stored directly)
+                                      // outlines object by object, colour stored directly)
            PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u,
            PLAN_RESOLVE = 4096u;  // cleared: the raster stores each fragment's (faceted) colour itself
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
@@ -139,7 +139,6 @@ uint linear_id() {
 }
 
 vec3 vec3_of(float a[3]) { return vec3(a[0], a[1], a[2]); }
-
 
 // A clipped part's source weights at its vertex i.
 vec3 part_weights(uint part, int i) {
