@@ -502,7 +502,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const Scene& scene = loaded.scene;
   // The plan applies to the contract's arithmetic; the study's variants run whole.
   const bool contract = subpixel_bits_ == SUBPIXEL_BITS && !edge32_ && float_edges_ == 0;
-  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full || !contract);
+  // The plan, and the gpu's own left-out items below, apply to planned frames of the contract.
+  const bool leaving_out = !request.full && contract;
+  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, !leaving_out);
   begin_frame(mode, r);
   Framebuffer& fb = r.framebuffer;
   if (fb.width != scene.width || fb.height != scene.height || fb.has_depth() != plan.write_depth ||
@@ -552,16 +554,16 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
   // No resolve at all where a fragment's colour is its triangle's and nothing else is returned
   // (faceted, with the depth test and barycentrics left out: one fragment a pixel).
-  const bool raster_colours = !request.full && contract && !wireframe && !plan.barycentrics && !plan.write_ids &&
+  const bool raster_colours = leaving_out && !wireframe && !plan.barycentrics && !plan.write_ids &&
                               !plan.write_texels && !plan.write_depth;
   // Else the resolve only where binning put work (wireframe has no binning; --full and the
   // study's variants resolve every pixel).
-  const bool tiled = !request.full && contract && !wireframe && !raster_colours;
+  const bool tiled = leaving_out && !wireframe && !raster_colours;
   const std::uint64_t tile_count = std::uint64_t(params.tiles_x) * ((params.height + TILE_SIZE - 1) / TILE_SIZE);
   b.ensure(BINDING_TILES, (TILES_HEADER + 2 * tile_count) * 4, "tiles");
   // Wireframe without a resolve where no ids are returned: the outlines object by object, each
   // storing its colour, so the last object drawn at a pixel gives its colour, as on the CPU.
-  const bool wire_direct = wireframe && !request.full && contract && !plan.write_ids;
+  const bool wire_direct = leaving_out && wireframe && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
   const bool prefilled = tiled || wire_direct || raster_colours;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
@@ -654,7 +656,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
-  const bool small_edges = !request.full && contract && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
+  const bool small_edges = leaving_out && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
