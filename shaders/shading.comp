@@ -68,8 +68,13 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   i64vec2 v[3];
   const uvec4 word = triangle_flags_word(t);
   if (!CLIPPING || (word.x & TRIANGLE_CLIPPED) == 0u) {
-    triangle_xy(t, v);
-    return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c), triangle_area2(t));
+    // The shade record's 32-bit vertices, widened: inside the guard band a snapped coordinate is
+    // at most 2^29 (docs/numerics.md), so they are the setup record's exactly, in two loads rather
+    // than four; the twice-area is setup's own edge_value of them.
+    const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
+    v = i64vec2[3](i64vec2(r0.xy), i64vec2(r0.zw), i64vec2(r1.xy));
+    return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c),
+                       edge_value(v[0], v[1], v[2]));
   }
   const uint first = word.y, parts = word.x >> TRIANGLE_PARTS_SHIFT;
   uint p = first;
