@@ -53,7 +53,8 @@ RO_CONST uint BINDING_COUNT = 19u;
 // The resolve's per-triangle record, SHADE_RECORD uvec4s written by setup: llvmpipe loads a
 // storage buffer lane by lane, one loop per load instruction, so a vector load of four values
 // costs about what one scalar load does. [0] x0 y0 x1 y1 and [1] x2 y2 area2 as 32-bit
-// integers (read only where every triangle is small) and the texture's texel offset, [2] u0 v0
+// integers (snapped coordinates in the guard band fit; the area2 is read only where every triangle
+// is small, the 64-bit path recomputes it) and the texture's texel offset, [2] u0 v0
 // u1 v1, [3] u2 v2 and the texture's width and height (0: none), [4..6] the vertex colours, [7]
 // the faceted colour (floats as their bits).
 RO_CONST uint SHADE_RECORD = 8u;
