@@ -39,6 +39,14 @@ vec3 gouraud_at(uint t, vec3 w) {
 }
 
 
+// Triangle t's snapped vertices from its shade record, exact in 32 bits (inside the guard band a
+// snapped coordinate is at most 2^29, docs/numerics.md), and its twice-area's low 32 bits.
+void shade_vertices(uint t, out ivec2 s[3], out int area2_low) {
+  const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
+  s = ivec2[3](r0.xy, r0.zw, r1.xy);
+  area2_low = r1.z;
+}
+
 // The source triangle's weights at pixel (x, y) of triangle t, or of its clipped part fan_index:
 // the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped
 // values, being exact integers).
@@ -54,9 +62,10 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   }
   if (!planned(PLAN_EDGES64)) {  // every triangle small: the same edge values in 32 bits
     const ivec2 c = ivec2(int(pixel_centre(x)), int(pixel_centre(y)));
-    const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
-    const ivec2 s[3] = ivec2[3](r0.xy, r0.zw, r1.xy);
-    const float area = float(r1.z);
+    ivec2 s[3];
+    int area2;
+    shade_vertices(t, s, area2);
+    const float area = float(area2);
     int e[3];
     for (int k = 0; k < 3; ++k) {
       const ivec2 a = s[(k + 1) % 3], b = s[(k + 2) % 3];
@@ -68,11 +77,12 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   i64vec2 v[3];
   const uvec4 word = triangle_flags_word(t);
   if (!CLIPPING || (word.x & TRIANGLE_CLIPPED) == 0u) {
-    // The shade record's 32-bit vertices, widened: inside the guard band a snapped coordinate is
-    // at most 2^29 (docs/numerics.md), so they are the setup record's exactly, in two loads rather
-    // than four; the twice-area is setup's own edge_value of them.
-    const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
-    v = i64vec2[3](i64vec2(r0.xy), i64vec2(r0.zw), i64vec2(r1.xy));
+    // The shade record's vertices widened (two loads, not the setup record's four); the
+    // twice-area, too large for its 32 bits, is setup's own edge_value of them.
+    ivec2 s[3];
+    int area2_low;
+    shade_vertices(t, s, area2_low);
+    for (int k = 0; k < 3; ++k) v[k] = i64vec2(s[k]);
     return barycentric(edge_value(v[1], v[2], c), edge_value(v[2], v[0], c), edge_value(v[0], v[1], c),
                        edge_value(v[0], v[1], v[2]));
   }
