@@ -162,6 +162,10 @@ class Pipelines {
   VkPipeline stage(Stage s, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
     return specialised(s, 0, clipping, bits, edge32, float_edges);
   }
+  // The raster pipeline; where it shades the fragments itself (PLAN_RESOLVE cleared), of a mode.
+  VkPipeline raster(Mode mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
+    return specialised(RASTER, (plan_ & PLAN_RESOLVE) ? 0u : std::uint32_t(mode), clipping, bits, edge32, float_edges);
+  }
   // The resolve pipeline of a mode (specialization constant 0, MODE), likewise.
   VkPipeline resolve(Mode mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
     return specialised(RESOLVE, std::uint32_t(mode), clipping, bits, edge32, float_edges);
@@ -552,9 +556,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_ID, pixels * 4, "id");
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
-  // No resolve at all where a fragment's colour is its triangle's and nothing else is returned
-  // (faceted, with the depth test and barycentrics left out: one fragment a pixel).
-  const bool raster_colours = leaving_out && !wireframe && !plan.barycentrics && !plan.write_ids &&
+  // No resolve at all where the plan proved one fragment a pixel (the depth test left out) and
+  // only colour is returned: the raster shades each fragment with the resolve's functions.
+  const bool raster_colours = leaving_out && !wireframe && !plan.depth_test && !plan.write_ids &&
                               !plan.write_texels && !plan.write_depth;
   // Else the resolve only where binning put work (wireframe has no binning; --full and the
   // study's variants resolve every pixel).
@@ -661,7 +665,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
   if (raster_colours)
-    s.left_out.push_back({"resolve", "one faceted colour a triangle, one fragment a pixel and only colour asked for: the raster stores it"});
+    s.left_out.push_back({"resolve", "one fragment a pixel (no depth test) and only colour asked for: the raster shades each fragment and stores its colour"});
   if (wire_direct)
     s.left_out.push_back({"wireframe resolve",
                           "no triangle ids were asked for: the outlines are drawn object by object, storing their colour"});
@@ -686,7 +690,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   } else if (wireframe) {
     p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
   } else {
-    p.dispatch(RASTER, clipping, subpixel_bits_, edge32_, float_edges_, params, params.work_count);
+    p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
   }
   p.barrier();
   p.timestamp(5);

@@ -45,7 +45,7 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_WIRE_RESOLVE = 512u,  // wireframe ids and last writers, resolved to colour (cleared:
                                       // outlines object by object, colour stored directly)
            PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u,
-           PLAN_RESOLVE = 4096u;  // cleared: the raster stores each fragment's (faceted) colour itself
+           PLAN_RESOLVE = 4096u;  // cleared: the raster shades each fragment and stores its colour (shade.glsl)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

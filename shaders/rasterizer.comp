@@ -10,7 +10,11 @@
 // CPU's strictly-less test treats as equal); ties go to the smaller index, which is the
 // earlier triangle, as the CPU's strictly-less test in draw order. The result therefore does
 // not depend on the order the threads run in.
+// Where the plan proved one fragment a pixel (no depth test) and only colour is asked for, there
+// is no resolve (PLAN_RESOLVE cleared): each fragment is shaded here, with the resolve's own
+// functions (shade.glsl), from the triangle's shade inputs loaded once a work item.
 #include "common.glsl"
+#include "shade.glsl"
 
 // A float variant's work item (FLOAT_EDGES): float32 edge values at the pixel centres, directly
 // or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
@@ -52,7 +56,7 @@ void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int b
 
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
-void raster_small(uint key_low, uint flat_colour, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
+void raster_small(uint key_low, uint flat_colour, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
   ivec2 v[3];
   int bias[3];
   for (int k = 0; k < 3; ++k) {
@@ -80,7 +84,12 @@ void raster_small(uint key_low, uint flat_colour, i64vec2 v64[3], int64_t bias64
         } else {
           const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
           const float z = interpolate(z0, z1, z2, w);
-          if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+          if (!planned(PLAN_RESOLVE)) {
+            if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+              uint texel = ID_NONE;
+              colour_out[p] = pack_rgb(shade_fragment(inputs, w, z, texel));
+            }
+          } else if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
             const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
             const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
             if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
@@ -128,6 +137,8 @@ void main() {
   }
   const vec3 z = triangle_z(t);
   const uint flat_colour = planned(PLAN_RESOLVE) ? 0u : pack_rgb(faceted_of(t));
+  ShadeInputs inputs;
+  if (!planned(PLAN_RESOLVE)) inputs = shade_inputs(t);
   const int x0 = max(box[0], tx << TILE_SHIFT);
   const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
   const int y0 = max(box[2], ty << TILE_SHIFT);
@@ -137,7 +148,7 @@ void main() {
     return;
   }
   if (!planned(PLAN_EDGES64)) {
-    raster_small(key_low, flat_colour, v, bias, area2, z, x0, x1, y0, y1);
+    raster_small(key_low, flat_colour, inputs, v, bias, area2, z, x0, x1, y0, y1);
     return;
   }
   const float z0 = z.x, z1 = z.y, z2 = z.z;
@@ -165,7 +176,12 @@ void main() {
           const float z = interpolate(z0, z1, z2, w);
           // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0 (left out
           // where the plan proved every z in [0, 1))
-          if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+          if (!planned(PLAN_RESOLVE)) {
+            if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
+              uint texel = ID_NONE;
+              colour_out[p] = pack_rgb(shade_fragment(inputs, w, z, texel));
+            }
+          } else if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
             const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
             const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
             // Without the depth test the plan proved one fragment a pixel: a plain store.

@@ -6,38 +6,7 @@
 // write colour, depth and id.
 // Wireframe: colour of the last (largest-index) outline drawn, id from the atomicMin, depth 1.
 #include "common.glsl"
-
-// The mode is a specialization constant, one pipeline per mode: llvmpipe runs both sides of a
-// branch under a mask, so a run-time mode switch would cost every mode's shading at every pixel.
-layout(constant_id = 0) const uint MODE = 1u;  // (constant 1, CLIPPING, is in common.glsl)
-
-// Point-sampled texel of triangle t's object (cpu/shading.h's texel_at, texel_colour), whose
-// texture's width, height and offset are in t's shade record; white without a texture.
-// `index` gets the texel's T*width + S, or stays ID_NONE.
-vec3 texel_at(uint t, vec2 uv, inout uint index) {
-  const uvec2 size = shade[SHADE_RECORD * t + 3u].zw;
-  const uint width = size.x, height = size.y;
-  if (width == 0u) return vec3(1.0);
-  const int s = texel_index(uv.x, int(width));
-  const int tt = texel_index(uv.y, int(height));
-  index = uint(tt) * width + uint(s);
-  const uint c = texels[shade[SHADE_RECORD * t + 1u].w + index];
-  return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
-}
-
-// The vertices' texture coordinates and colours and the face's colour come from triangle t's
-// shade record (gpu_shared.h's SHADE_RECORD), a few vector loads.
-vec2 uv_at(uint t, vec3 w) {
-  const vec4 a = uintBitsToFloat(shade[SHADE_RECORD * t + 2u]);
-  const vec2 b = uintBitsToFloat(shade[SHADE_RECORD * t + 3u].xy);
-  return vec2(interpolate(a.x, a.z, b.x, w), interpolate(a.y, a.w, b.y, w));
-}
-
-vec3 gouraud_at(uint t, vec3 w) {
-  const uint r = SHADE_RECORD * t + 4u;
-  return interpolate3(uintBitsToFloat(shade[r].xyz), uintBitsToFloat(shade[r + 1u].xyz), uintBitsToFloat(shade[r + 2u].xyz), w);
-}
-
+#include "shade.glsl"
 
 // Triangle t's snapped vertices from its shade record, exact in 32 bits (inside the guard band a
 // snapped coordinate is at most 2^29, docs/numerics.md), and its twice-area's low 32 bits.
@@ -147,16 +116,8 @@ void main() {
     z = interpolate(zs.x, zs.y, zs.z, w);
   }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
-  vec3 colour = vec3(1.0);
   uint texel = ID_NONE;
-  switch (MODE) {
-    case 1u: colour = vec3(z); break;                                                 // depth
-    case 2u: colour = faceted_of(t); break;                                           // faceted
-    case 3u: colour = gouraud_at(t, w); break;                                        // smooth
-    case 4u: colour = texel_at(t, uv_at(t, w), texel); break;                                // texture
-    case 5u: colour = modulate(texel_at(t, uv_at(t, w), texel), faceted_of(t)); break;
-    case 6u: case 7u: colour = modulate(texel_at(t, uv_at(t, w), texel), gouraud_at(t, w)); break;
-  }
+  const vec3 colour = shade_fragment(shade_inputs(t), w, z, texel);
   colour_out[p] = pack_rgb(colour);
   if (depth_wanted) depth_out[p] = z;
   if (ids_wanted) id_out[p] = t;

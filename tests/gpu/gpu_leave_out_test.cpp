@@ -50,8 +50,11 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         several_colour_wireframes += mode == Mode::wireframe && !one_colour;
         EXPECT_FALSE(has(planned.stats, "wireframe resolve")) << what << ": ids were asked for";
         wire_resolves_left_out += wire_direct;
-        // Faceted without depth test or barycentrics, colour only: the raster stores the colours.
-        resolves_left_out += has(colour_only.stats, "resolve");
+        // One fragment a pixel (no depth test), colour only: the raster shades and stores the
+        // colours, in every filled mode, and in no other frame.
+        const bool raster_shades = has(colour_only.stats, "resolve");
+        EXPECT_EQ(raster_shades, mode != Mode::wireframe && has(colour_only.stats, "depth test")) << what;
+        resolves_left_out += raster_shades;
         EXPECT_FALSE(has(planned.stats, "resolve")) << what << ": ids were asked for";
         small_edge_frames += has(planned.stats, "64-bit edge functions");
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
@@ -62,7 +65,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(depth_tests_left_out, 14u);  // the cube, every filled mode, both angles
   EXPECT_GE(wire_resolves_left_out, 20u);  // the direct wireframe ran, and was checked
   EXPECT_GE(several_colour_wireframes, 2u);  // including outlines of several colours, in order
-  EXPECT_GE(resolves_left_out, 2u);        // the cube's faceted frames, at least
+  EXPECT_GE(resolves_left_out, 14u);       // the cube, every filled mode, both angles
 }
 
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
