@@ -9,6 +9,10 @@ set -euo pipefail
 rounds=${1:-5}
 old=${2:-/tmp/before-plan}
 here=$(pwd)
+# The old binary finds the shared meshes (the ogre) only beside its worktree, or here.
+if [ -z "${RASTER_SHARED_ASSETS:-}" ] && [ -d "$here/../shared/assets" ]; then
+  export RASTER_SHARED_ASSETS="$(cd "$here/../shared/assets" && pwd)"
+fi
 if [ ! -x "$old/build/release/bench/bench_gpu" ]; then
   [ -d "$old" ] || git worktree add -f "$old" c1dd99e
   python3 - "$old/bench/bench_gpu.cpp" <<'EOF'
