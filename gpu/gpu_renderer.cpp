@@ -56,7 +56,20 @@ struct Buffers {
   // frame is between its raster and its resolve.
   bool depth_keys_cleared = false;
 
+  // Read-only views of three buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
+  static constexpr std::array<std::uint32_t, VIEW_COUNT> VIEW_BINDINGS = {
+      BINDING_SHADE, BINDING_SETUP, BINDING_TEXELS, BINDING_VERTICES_OUT, BINDING_WORK, BINDING_INDICES};
+  static constexpr std::array<VkFormat, VIEW_COUNT> VIEW_FORMATS = {
+      VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32_UINT,
+      VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32G32_UINT,       VK_FORMAT_R32_UINT};
+  static VkDeviceSize texel_bytes(VkFormat f) {
+    return f == VK_FORMAT_R32_UINT ? 4 : f == VK_FORMAT_R32G32_UINT ? 8 : 16;
+  }
+  std::array<VkBufferView, VIEW_COUNT> views{};
+
   ~Buffers() {
+    for (VkBufferView& v : views)
+      if (v) vkDestroyBufferView(context->device(), v, nullptr);
     for (MappedBuffer& x : b) destroy_mapped_buffer(context->device(), x);
   }
   // Makes binding `i` hold at least `bytes`; a new buffer does not keep the old contents.
@@ -68,13 +81,38 @@ struct Buffers {
       throw DeviceError(std::string("the ") + what + " buffer needs " + std::to_string(bytes) +
                         " bytes, more than this device's maxStorageBufferRange (" +
                         std::to_string(limits.maxStorageBufferRange) + "); use a smaller size or mesh");
+    const int view = view_of(i);
+    if (view >= 0) {
+      const VkDeviceSize texel = texel_bytes(VIEW_FORMATS[view]);
+      bytes = (bytes + texel - 1) / texel * texel;
+      if (bytes / texel > limits.maxTexelBufferElements)
+        throw DeviceError(std::string("the ") + what + " buffer needs " + std::to_string(bytes / texel) +
+                          " texel-buffer elements, more than this device's maxTexelBufferElements (" +
+                          std::to_string(limits.maxTexelBufferElements) + "); use a smaller mesh or texture");
+      if (views[view]) vkDestroyBufferView(context->device(), views[view], nullptr), views[view] = VK_NULL_HANDLE;
+    }
     destroy_mapped_buffer(context->device(), b[i]);
     if (i == BINDING_DEPTH_KEYS) depth_keys_cleared = false;
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-        VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;  // the tile list's dispatch command
+        VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |  // the tile list's dispatch command
+        (view >= 0 ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0);
     b[i] = create_mapped_buffer(context->device(), context->memory_properties(), bytes, usage, true, what);
+    if (view >= 0) {
+      VkBufferViewCreateInfo info{};
+      info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
+      info.buffer = b[i].buffer;
+      info.format = VIEW_FORMATS[view];
+      info.offset = 0;
+      info.range = VK_WHOLE_SIZE;
+      VK_CHECK(vkCreateBufferView(context->device(), &info, nullptr, &views[view]));
+    }
     changed = true;
+  }
+  static int view_of(std::uint32_t binding) {
+    for (std::uint32_t k = 0; k < VIEW_COUNT; ++k)
+      if (VIEW_BINDINGS[k] == binding) return int(k);
+    return -1;
   }
   template <class T>
   void upload(std::uint32_t i, const std::vector<T>& data, const char* what) {
@@ -92,12 +130,14 @@ class Pipelines {
   explicit Pipelines(const GpuContext& c) : c_(c) {
     VkDevice d = c.device();
     try {
-      std::array<VkDescriptorSetLayoutBinding, BINDING_COUNT> bindings{};
+      std::array<VkDescriptorSetLayoutBinding, BINDING_COUNT + VIEW_COUNT> bindings{};
       for (std::uint32_t i = 0; i < BINDING_COUNT; ++i)
         bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+      for (std::uint32_t k = 0; k < VIEW_COUNT; ++k)
+        bindings[BINDING_COUNT + k] = {BINDING_COUNT + k, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
       VkDescriptorSetLayoutCreateInfo set_info{};
       set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-      set_info.bindingCount = BINDING_COUNT;
+      set_info.bindingCount = std::uint32_t(bindings.size());
       set_info.pBindings = bindings.data();
       VK_CHECK(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout));
       VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams)};
@@ -112,12 +152,13 @@ class Pipelines {
       // The float64 variant's stages, only where the device can run them.
       if (c.has_float64())
         for (Stage s : {SETUP, RASTER, RESOLVE}) modules_f64[s] = create_shader_module(d, std::string(SHADER_NAMES[s]) + "_f64");
-      VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT};
+      const VkDescriptorPoolSize pool_sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, BINDING_COUNT},
+                                                  {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VIEW_COUNT}};
       VkDescriptorPoolCreateInfo pool_info{};
       pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
       pool_info.maxSets = 1;
-      pool_info.poolSizeCount = 1;
-      pool_info.pPoolSizes = &pool_size;
+      pool_info.poolSizeCount = 2;
+      pool_info.pPoolSizes = pool_sizes;
       VK_CHECK(vkCreateDescriptorPool(d, &pool_info, nullptr, &descriptor_pool));
       VkDescriptorSetAllocateInfo alloc{};
       alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
@@ -173,13 +214,16 @@ class Pipelines {
 
   void write_descriptors(const Buffers& buffers) {
     std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
-    std::array<VkWriteDescriptorSet, BINDING_COUNT> writes{};
+    std::array<VkWriteDescriptorSet, BINDING_COUNT + VIEW_COUNT> writes{};
     for (std::uint32_t i = 0; i < BINDING_COUNT; ++i) {
       infos[i] = {buffers.b[i].buffer, 0, VK_WHOLE_SIZE};
       writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, i, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                    nullptr, &infos[i], nullptr};
     }
-    vkUpdateDescriptorSets(c_.device(), BINDING_COUNT, writes.data(), 0, nullptr);
+    for (std::uint32_t k = 0; k < VIEW_COUNT; ++k)
+      writes[BINDING_COUNT + k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, BINDING_COUNT + k, 0, 1,
+                                   VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, nullptr, nullptr, &buffers.views[k]};
+    vkUpdateDescriptorSets(c_.device(), std::uint32_t(writes.size()), writes.data(), 0, nullptr);
   }
 
   void begin() {

@@ -126,7 +126,22 @@ layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
 layout(std430, set = 0, binding = 18) buffer Shade { uvec4 shade[]; };
-vec3 faceted_of(uint t) { return uintBitsToFloat(shade[SHADE_RECORD * t + 7u].xyz); }
+// Six buffers again, read-only, as uniform texel buffers (gpu_shared.h's VIEW_*, bindings 19 + k):
+// llvmpipe fetches those with one gather for all lanes, where it walks a storage buffer's load
+// lane by lane. Every stage after the one that writes a buffer reads it through its view.
+layout(set = 0, binding = 19) uniform usamplerBuffer shade_view;
+layout(set = 0, binding = 20) uniform usamplerBuffer setup_view;
+layout(set = 0, binding = 21) uniform usamplerBuffer texels_view;
+layout(set = 0, binding = 22) uniform usamplerBuffer vertices_view;
+layout(set = 0, binding = 23) uniform usamplerBuffer work_view;
+layout(set = 0, binding = 24) uniform usamplerBuffer indices_view;
+uvec4 shade_word(uint i) { return texelFetch(shade_view, int(i)); }
+uvec4 setup_word(uint i) { return texelFetch(setup_view, int(i)); }
+uint texel_word(uint i) { return texelFetch(texels_view, int(i)).x; }
+uvec4 vertex_word(uint i) { return texelFetch(vertices_view, int(i)); }
+uvec2 work_item(uint i) { return texelFetch(work_view, int(i)).xy; }
+uint index_word(uint i) { return texelFetch(indices_view, int(i)).x; }
+vec3 faceted_of(uint t) { return uintBitsToFloat(shade_word(SHADE_RECORD * t + 7u).xyz); }
 
 // The tile buffer's flags and list (gpu_shared.h's BINDING_TILES).
 uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }
@@ -158,7 +173,7 @@ uint object_of_triangle(uint t) {
   return o;
 }
 
-vec3 vertex_window(uint v) { return uintBitsToFloat(vertex_words[2u * v].xyz); }
+vec3 vertex_window(uint v) { return uintBitsToFloat(vertex_word(2u * v).xyz); }
 
 // Triangle setup's record (gpu_shared.h's GpuTriangle words), whole in registers.
 struct Triangle {
@@ -195,27 +210,27 @@ void store_culled(uint t) { triangle_words[triangle_word(t, 5u)] = uvec4(0u); }
 
 // The parts of a record a stage reads, each in as few loads as the layout allows.
 void triangle_xy(uint t, out i64vec2 v[3]) {
-  const uvec4 a = triangle_words[triangle_word(t, 0u)], b = triangle_words[triangle_word(t, 1u)],
-              c = triangle_words[triangle_word(t, 2u)];
+  const uvec4 a = setup_word(triangle_word(t, 0u)), b = setup_word(triangle_word(t, 1u)),
+              c = setup_word(triangle_word(t, 2u));
   v[0] = i64vec2(join64(a.xy), join64(b.zw));
   v[1] = i64vec2(join64(a.zw), join64(c.xy));
   v[2] = i64vec2(join64(b.xy), join64(c.zw));
 }
 // flags, clip_first, bias2, v0
-uvec4 triangle_flags_word(uint t) { return triangle_words[triangle_word(t, 5u)]; }
+uvec4 triangle_flags_word(uint t) { return setup_word(triangle_word(t, 5u)); }
 // min_x, min_y, max_x, max_y
-ivec4 triangle_box(uint t) { return ivec4(triangle_words[triangle_word(t, 4u)]); }
+ivec4 triangle_box(uint t) { return ivec4(setup_word(triangle_word(t, 4u))); }
 // area2 and the three biases
 void triangle_area_bias(uint t, out int64_t area2, out int bias[3]) {
-  const uvec4 a = triangle_words[triangle_word(t, 3u)];
+  const uvec4 a = setup_word(triangle_word(t, 3u));
   area2 = join64(a.xy);
   bias = int[3](int(a.z), int(a.w), int(triangle_flags_word(t).z));
 }
-int64_t triangle_area2(uint t) { return join64(triangle_words[triangle_word(t, 3u)].xy); }
+int64_t triangle_area2(uint t) { return join64(setup_word(triangle_word(t, 3u)).xy); }
 vec3 triangle_z(uint t) {
-  return vec3(uintBitsToFloat(triangle_words[triangle_word(t, 6u)].zw), uintBitsToFloat(triangle_words[triangle_word(t, 7u)].x));
+  return vec3(uintBitsToFloat(setup_word(triangle_word(t, 6u)).zw), uintBitsToFloat(setup_word(triangle_word(t, 7u)).x));
 }
-uvec3 triangle_vertices(uint t) { return uvec3(triangle_flags_word(t).w, triangle_words[triangle_word(t, 6u)].xy); }
+uvec3 triangle_vertices(uint t) { return uvec3(triangle_flags_word(t).w, setup_word(triangle_word(t, 6u)).xy); }
 
 // A float variant's triangle record's vertex k (window x, y).
 EDGE_V2 record_vertex(uint t, int k) {

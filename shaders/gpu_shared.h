@@ -49,6 +49,17 @@ RO_CONST uint BINDING_CLIP_PARTS = 16u;   // GpuClipPart[clip_capacity]: fan tri
 RO_CONST uint BINDING_TILES = 17u;        // uint[TILES_HEADER + 2 * tiles]: the touched tiles (below)
 RO_CONST uint BINDING_SHADE = 18u;        // uvec4[SHADE_RECORD * triangles]: what the resolve reads (below)
 RO_CONST uint BINDING_COUNT = 19u;
+// Six of them again, read-only, as uniform texel buffers (set 0, bindings BINDING_COUNT + k):
+// llvmpipe fetches a texel buffer for all lanes with one vector gather, where it walks a storage
+// buffer's load lane by lane (docs/gpu.md). Written through the storage binding (setup), read
+// through the view (raster, resolve) in a later dispatch.
+RO_CONST uint VIEW_SHADE = 0u;   // BINDING_SHADE as R32G32B32A32_UINT: one shade word a texel
+RO_CONST uint VIEW_SETUP = 1u;   // BINDING_SETUP as R32G32B32A32_UINT: one GpuTriangle word a texel
+RO_CONST uint VIEW_TEXELS = 2u;  // BINDING_TEXELS as R32_UINT: one texel a texel
+RO_CONST uint VIEW_VERTICES = 3u;  // BINDING_VERTICES_OUT as R32G32B32A32_UINT: one vertex word a texel
+RO_CONST uint VIEW_WORK = 4u;    // BINDING_WORK as R32G32_UINT: one work item a texel
+RO_CONST uint VIEW_INDICES = 5u;  // BINDING_INDICES as R32_UINT
+RO_CONST uint VIEW_COUNT = 6u;
 
 // The resolve's per-triangle record, SHADE_RECORD uvec4s written by setup: llvmpipe loads a
 // storage buffer lane by lane, one loop per load instruction, so a vector load of four values

@@ -106,8 +106,9 @@ void raster_small(uint key_low, uint flat_colour, ShadeInputs inputs, i64vec2 v6
 void main() {
   const uint i = linear_id();
   if (i >= params.work_count) return;
-  const uint ref = work[i].x;
-  const uint tile = work[i].y;
+  const uvec2 item = work_item(i);
+  const uint ref = item.x;
+  const uint tile = item.y;
   const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
   const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;

@@ -27,14 +27,14 @@ ShadeInputs shade_inputs(uint t) {
   ShadeInputs s;
   const uint r = SHADE_RECORD * t;
   if (mode_textured()) {
-    s.texture_offset = shade[r + 1u].w;
-    s.uv01 = uintBitsToFloat(shade[r + 2u]);
-    const uvec4 w3 = shade[r + 3u];
+    s.texture_offset = shade_word(r + 1u).w;
+    s.uv01 = uintBitsToFloat(shade_word(r + 2u));
+    const uvec4 w3 = shade_word(r + 3u);
     s.uv2 = uintBitsToFloat(w3.xy);
     s.texture_size = w3.zw;
   }
   if (mode_gouraud())
-    for (uint k = 0u; k < 3u; ++k) s.colour[k] = uintBitsToFloat(shade[r + 4u + k].xyz);
+    for (uint k = 0u; k < 3u; ++k) s.colour[k] = uintBitsToFloat(shade_word(r + 4u + k).xyz);
   if (mode_faceted()) s.faceted = faceted_of(t);
   return s;
 }
@@ -48,7 +48,7 @@ vec3 texel_at(ShadeInputs s, vec3 w, inout uint index) {
   const int si = texel_index(uv.x, int(width));
   const int ti = texel_index(uv.y, int(height));
   index = uint(ti) * width + uint(si);
-  const uint c = texels[s.texture_offset + index];
+  const uint c = texel_word(s.texture_offset + index);
   return vec3(texel_channel(c & 0xffu), texel_channel((c >> 8) & 0xffu), texel_channel((c >> 16) & 0xffu));
 }
 

@@ -11,7 +11,7 @@
 // Triangle t's snapped vertices from its shade record, exact in 32 bits (inside the guard band a
 // snapped coordinate is at most 2^29, docs/numerics.md), and its twice-area's low 32 bits.
 void shade_vertices(uint t, out ivec2 s[3], out int area2_low) {
-  const ivec4 r0 = ivec4(shade[SHADE_RECORD * t]), r1 = ivec4(shade[SHADE_RECORD * t + 1u]);
+  const ivec4 r0 = ivec4(shade_word(SHADE_RECORD * t)), r1 = ivec4(shade_word(SHADE_RECORD * t + 1u));
   s = ivec2[3](r0.xy, r0.zw, r1.xy);
   area2_low = r1.z;
 }

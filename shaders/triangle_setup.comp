@@ -127,13 +127,13 @@ void main() {
   if (t >= params.triangle_count) return;
   const uint oi = object_of_triangle(t);
   const GpuObject o = objects[oi];
-  uint vi[3] = uint[3](indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
+  uint vi[3] = uint[3](index_word(3u * t), index_word(3u * t + 1u), index_word(3u * t + 2u));
   vec3 w[3];
   uvec4 first[3], second[3];  // common.glsl's vertex words; the second only where the mode reads it
   for (int i = 0; i < 3; ++i) {
-    first[i] = vertex_words[2u * vi[i]];
+    first[i] = vertex_word(2u * vi[i]);
     w[i] = uintBitsToFloat(first[i].xyz);
-    if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING)) second[i] = vertex_words[2u * vi[i] + 1u];
+    if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING)) second[i] = vertex_word(2u * vi[i] + 1u);
   }
   Triangle tr = empty_triangle();  // filled by the setup_* functions, stored once below
   // non-finite: a window coordinate is NaN or infinite (an overflowing transform)
