@@ -56,7 +56,7 @@ struct Buffers {
   // frame is between its raster and its resolve.
   bool depth_keys_cleared = false;
 
-  // Read-only views of three buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
+  // Read-only views of six buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
   static constexpr std::array<std::uint32_t, VIEW_COUNT> VIEW_BINDINGS = {
       BINDING_SHADE, BINDING_SETUP, BINDING_TEXELS, BINDING_VERTICES_OUT, BINDING_WORK, BINDING_INDICES};
   static constexpr std::array<VkFormat, VIEW_COUNT> VIEW_FORMATS = {

@@ -109,7 +109,7 @@ layout(std430, set = 0, binding = 0) readonly buffer Objects { GpuObject objects
 layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Uvs { float uvs[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Indices { uint indices[]; };
+// binding 4, the indices: read through indices_view (below)
 // GpuVertex as two uvec4 words, window xyz and colour r | colour gb and uv, so that reading or
 // writing a vertex is two vector accesses (llvmpipe walks the lanes once per access).
 layout(std430, set = 0, binding = 5) buffer VerticesOut { uvec4 vertex_words[]; };
@@ -120,7 +120,7 @@ layout(std430, set = 0, binding = 9) buffer DepthKeys { uint64_t depth_keys[]; }
 layout(std430, set = 0, binding = 10) buffer ColourOut { uint colour_out[]; };
 layout(std430, set = 0, binding = 11) buffer DepthOut { float depth_out[]; };
 layout(std430, set = 0, binding = 12) buffer IdOut { uint id_out[]; };
-layout(std430, set = 0, binding = 13) readonly buffer Texels { uint texels[]; };
+// binding 13, the texels: read through texels_view (below)
 layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
 layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };

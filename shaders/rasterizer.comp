@@ -54,9 +54,34 @@ void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int b
   }
 }
 
+// A covered fragment of the barycentric path, at pixel p with weights w and depth z: dropped
+// outside the near/far planes (z == 1.0 never beats the cleared depth 1.0; the test is left out
+// where the plan proved every z in [0, 1)); else shaded and stored where there is no resolve
+// (the plan proved one fragment a pixel), or keyed for the resolve: a 64-bit atomicMin, or a
+// plain store without the depth test.
+void fragment(uint p, uint key_low, ShadeInputs inputs, vec3 w, float z) {
+  if (planned(PLAN_NEAR_FAR) && !(z >= 0.0 && z < 1.0)) return;
+  if (!planned(PLAN_RESOLVE)) {
+    uint texel = ID_NONE;
+    colour_out[p] = pack_rgb(shade_fragment(inputs, w, z, texel));
+    return;
+  }
+  const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
+  const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
+  if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
+  else depth_keys[p] = key;
+}
+
+// A covered fragment without barycentrics (one constant colour a triangle, no depth, the plan
+// proved one fragment a pixel): the id is all, or the colour where nothing else is returned.
+void flat_fragment(uint p, uint key_low, ShadeInputs inputs) {
+  if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
+  else colour_out[p] = pack_rgb(inputs.faceted);
+}
+
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
-void raster_small(uint key_low, uint flat_colour, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
+void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
   ivec2 v[3];
   int bias[3];
   for (int k = 0; k < 3; ++k) {
@@ -79,22 +104,10 @@ void raster_small(uint key_low, uint flat_colour, ShadeInputs inputs, i64vec2 v6
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
-          if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
-          else colour_out[p] = flat_colour;
+          flat_fragment(p, key_low, inputs);
         } else {
           const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
-          const float z = interpolate(z0, z1, z2, w);
-          if (!planned(PLAN_RESOLVE)) {
-            if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
-              uint texel = ID_NONE;
-              colour_out[p] = pack_rgb(shade_fragment(inputs, w, z, texel));
-            }
-          } else if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
-            const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
-            const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
-            if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
-            else depth_keys[p] = key;
-          }
+          fragment(p, key_low, inputs, w, interpolate(z0, z1, z2, w));
         }
       }
       e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
@@ -137,8 +150,7 @@ void main() {
     box = int[4](bb.x, bb.z, bb.y, bb.w);
   }
   const vec3 z = triangle_z(t);
-  const uint flat_colour = planned(PLAN_RESOLVE) ? 0u : pack_rgb(faceted_of(t));
-  ShadeInputs inputs;
+  ShadeInputs inputs;  // what the raster shades with, where it shades (once a work item)
   if (!planned(PLAN_RESOLVE)) inputs = shade_inputs(t);
   const int x0 = max(box[0], tx << TILE_SHIFT);
   const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
@@ -149,7 +161,7 @@ void main() {
     return;
   }
   if (!planned(PLAN_EDGES64)) {
-    raster_small(key_low, flat_colour, inputs, v, bias, area2, z, x0, x1, y0, y1);
+    raster_small(key_low, inputs, v, bias, area2, z, x0, x1, y0, y1);
     return;
   }
   const float z0 = z.x, z1 = z.y, z2 = z.z;
@@ -167,28 +179,11 @@ void main() {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
-          // one constant colour a triangle, no depth: the id is all, or the colour where nothing
-          // else is returned (the plan proved one fragment a pixel)
-          if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
-          else colour_out[p] = flat_colour;
+          flat_fragment(p, key_low, inputs);
         } else {
           vec3 w = barycentric(e0, e1, e2, area2);
           if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
-          const float z = interpolate(z0, z1, z2, w);
-          // near/far clipping, per fragment; z == 1.0 never beats the cleared depth 1.0 (left out
-          // where the plan proved every z in [0, 1))
-          if (!planned(PLAN_RESOLVE)) {
-            if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
-              uint texel = ID_NONE;
-              colour_out[p] = pack_rgb(shade_fragment(inputs, w, z, texel));
-            }
-          } else if (!planned(PLAN_NEAR_FAR) || (z >= 0.0 && z < 1.0)) {
-            const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
-            const uint64_t key = (uint64_t(bits) << 32) | uint64_t(key_low);
-            // Without the depth test the plan proved one fragment a pixel: a plain store.
-            if (planned(PLAN_DEPTH_TEST)) atomicMin(depth_keys[p], key);
-            else depth_keys[p] = key;
-          }
+          fragment(p, key_low, inputs, w, interpolate(z0, z1, z2, w));
         }
       }
       e0 = wrap_edge(e0 + step_x[0]);
