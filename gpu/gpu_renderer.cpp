@@ -8,7 +8,6 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
-#include <thread>
 #include <tuple>
 #include <memory>
 #include <vector>
@@ -96,6 +95,7 @@ struct Buffers {
     if (i == BINDING_DEPTH_KEYS) depth_keys_cleared = false;
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+        VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |  // the tile list's dispatch command
         (view >= 0 ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0);
     b[i] = create_mapped_buffer(context->device(), context->memory_properties(), bytes, usage, true, what);
     if (view >= 0) {
@@ -123,26 +123,11 @@ struct Buffers {
   const T* view(std::uint32_t i) const { return static_cast<const T*>(b[i].mapped); }
 };
 
-// Workgroups per core a stage may start on a CPU device (Pipelines::grid_groups).
-constexpr std::uint64_t CPU_GROUPS_PER_CORE = 16;
-// Loop iterations an invocation may run on llvmpipe, a quarter of its silent limit (grid_groups).
-constexpr std::uint64_t LOOP_BUDGET = 16384;
-// Loop iterations of one item, at most: a vertex's and a triangle's search for its object, a
-// triangle's guard-band clipping (four planes of at most seven vertices, a fan of five), a work
-// item's pixels (its rows, and each row's pixels) and the fan parts a clipped pixel's resolve
-// searches.
-std::uint64_t vertex_loops(const GpuParams& p) { return p.object_count + 1; }
-std::uint64_t setup_loops(const GpuParams& p) { return p.object_count + 64; }
-constexpr std::uint64_t RASTER_LOOPS = TILE_SIZE * (TILE_SIZE + 1) + 8;
-constexpr std::uint64_t MAX_CLIP_PARTS = 8;
-
 // Shader modules, the one descriptor set and pipeline layout, the pipelines, and the command
 // buffer, fence and timestamp pool of the frame.
 class Pipelines {
  public:
-  Pipelines(const GpuContext& c, std::uint32_t cpu_workgroups)
-      : c_(c), cpu_workgroups_(cpu_workgroups > 0 ? cpu_workgroups
-                                                  : CPU_GROUPS_PER_CORE * std::max(1u, std::thread::hardware_concurrency())) {
+  explicit Pipelines(const GpuContext& c) : c_(c) {
     VkDevice d = c.device();
     try {
       std::array<VkDescriptorSetLayoutBinding, BINDING_COUNT + VIEW_COUNT> bindings{};
@@ -281,50 +266,34 @@ class Pipelines {
   }
   // n invocations of stage s, laid out as gpu_shared.h's DISPATCH_ROW_GROUPS rows.
   void dispatch(Stage s, bool clipping, int bits, bool edge32, std::uint32_t float_edges, const GpuParams& params,
-                std::uint64_t n, std::uint64_t loops) {
-    dispatch(stage(s, clipping, bits, edge32, float_edges), params, n, loops);
+                std::uint64_t n) {
+    dispatch(stage(s, clipping, bits, edge32, float_edges), params, n);
   }
   void bind(VkPipeline pipeline, const GpuParams& params) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(GpuParams), &params);
   }
-  // n items of a grid-stride stage, each running at most `loops` loop iterations (0: no bound):
-  // invocation i takes items i, i + the grid's invocations, ...
-  void dispatch(VkPipeline pipeline, GpuParams params, std::uint64_t n, std::uint64_t loops) {
-    const std::uint64_t groups = grid_groups((n + LOCAL_SIZE - 1) / LOCAL_SIZE, loops);
+  void dispatch(VkPipeline pipeline, const GpuParams& params, std::uint64_t n) {
+    bind(pipeline, params);
+    if (n == 0) return;
+    const std::uint64_t groups = (n + LOCAL_SIZE - 1) / LOCAL_SIZE;
     const std::uint64_t rows = (groups + DISPATCH_ROW_GROUPS - 1) / DISPATCH_ROW_GROUPS;
     const std::uint32_t max_rows = c_.properties().limits.maxComputeWorkGroupCount[1];
     if (rows > max_rows) throw DeviceError("dispatch of " + std::to_string(n) + " invocations exceeds the device's workgroup count limit");
-    const std::uint64_t x = rows == 1 ? groups : DISPATCH_ROW_GROUPS;
-    params.grid_invocations = std::uint32_t(x * rows * LOCAL_SIZE);
-    bind(pipeline, params);
-    if (n > 0) vkCmdDispatch(cmd, std::uint32_t(x), std::uint32_t(rows), 1);
-  }
-  // Workgroups to start for `wanted` (one an item's worth), each item at most `loops` loop
-  // iterations (0: no bound). A GPU gets them all. On a CPU device (llvmpipe) each workgroup
-  // started costs a lock in the driver's thread pool, so a few per core take the items in turn
-  // (the ogre's resolve at 1600x900: 6.2 -> 2.6 ms). But llvmpipe silently ends every loop of an
-  // invocation once its loops together have run 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS),
-  // so an invocation takes at most LOOP_BUDGET / loops items, and an item whose loops have no
-  // bound (a triangle's tiles, an outline's pixels) has an invocation to itself.
-  std::uint64_t grid_groups(std::uint64_t wanted, std::uint64_t loops) const {
-    if (loops == 0 || c_.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return wanted;
-    const std::uint64_t items = std::max<std::uint64_t>(1, LOOP_BUDGET / loops);  // an invocation's
-    return std::min(wanted, std::max<std::uint64_t>((wanted + items - 1) / items, cpu_workgroups_));
+    vkCmdDispatch(cmd, std::uint32_t(rows == 1 ? groups : DISPATCH_ROW_GROUPS), std::uint32_t(rows), 1);
   }
   // One invocation per pixel: rows of ceil(width / LOCAL_SIZE) workgroups, one row per pixel row.
   void dispatch_pixels(VkPipeline pipeline, const GpuParams& params) {
     bind(pipeline, params);
     vkCmdDispatch(cmd, (params.width + LOCAL_SIZE - 1) / LOCAL_SIZE, params.height, 1);  // height <= 16384
   }
-  // The tiled resolve: a workgroup for each of the `listed` tiles binning listed (gpu_shared.h's
-  // BINDING_TILES), or fewer that take them in turn (grid_groups: a tile's pixels, each at most
-  // a clipped triangle's parts in the loop that finds its part).
-  void dispatch_tiles(VkPipeline pipeline, const GpuParams& params, std::uint32_t listed) {
+  // The tiled resolve: one invocation per pixel of each tile binning listed, the command read
+  // from the tile buffer's head (gpu_shared.h's BINDING_TILES), written by an earlier dispatch.
+  void dispatch_tiles(VkPipeline pipeline, const GpuParams& params, VkBuffer tiles) {
+    memory_barrier(VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT, VK_ACCESS_INDIRECT_COMMAND_READ_BIT);
     bind(pipeline, params);
-    const std::uint64_t groups = grid_groups(listed, (TILE_SIZE * TILE_SIZE / LOCAL_SIZE) * (2 + MAX_CLIP_PARTS));
-    if (groups > 0) vkCmdDispatch(cmd, std::uint32_t(groups), 1, 1);
+    vkCmdDispatchIndirect(cmd, tiles, 0);
   }
   // Stage times in ms from the timestamps, or empty when the queue has none.
   std::vector<std::pair<std::string, double>> stage_ms(bool wireframe) {
@@ -414,7 +383,6 @@ class Pipelines {
   VkCommandPool command_pool = VK_NULL_HANDLE;
   VkFence fence = VK_NULL_HANDLE;
   VkQueryPool queries = VK_NULL_HANDLE;
-  std::uint64_t cpu_workgroups_;  // grid_groups' least count on a CPU device
 };
 
 namespace {
@@ -534,7 +502,7 @@ using namespace gpu;
 
 GpuRenderer::GpuRenderer(const GpuOptions& options)
     : context_(std::make_unique<GpuContext>(options.device, options.validation.value_or(validation_requested()))),
-      pipelines_(std::make_unique<Pipelines>(*context_, options.cpu_workgroups)),
+      pipelines_(std::make_unique<Pipelines>(*context_)),
       buffers_(std::make_unique<Buffers>(*context_)),
       work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))),
       clip_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_clip_parts, 1), max_clip_parts()))) {}
@@ -678,9 +646,14 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
     }
     if (tiled) {
-      // No tile listed yet. The pixels the resolve will not visit get what it writes for an
-      // empty pixel (shading.comp).
-      vkCmdFillBuffer(p.cmd, b.b[BINDING_TILES].buffer, 0, (TILES_HEADER + tile_count) * 4, 0);
+      // No tile listed yet; the dispatch command's y and z. The pixels the resolve will not
+      // visit get what it writes for an empty pixel (shading.comp).
+      VkBuffer tiles = b.b[BINDING_TILES].buffer;
+      // (Disjoint ranges: transfers without a barrier between them must not overlap.)
+      vkCmdFillBuffer(p.cmd, tiles, 0, 4, 0);
+      vkCmdFillBuffer(p.cmd, tiles, 4, 4, std::uint32_t(TILE_SIZE * TILE_SIZE) / LOCAL_SIZE);
+      vkCmdFillBuffer(p.cmd, tiles, 8, 4, 1);
+      vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
     }
     if (prefilled) {
       vkCmdFillBuffer(p.cmd, b.b[BINDING_COLOUR].buffer, 0, pixels * 4, params.background);
@@ -690,13 +663,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     }
     p.barrier();
     p.timestamp(0);
-    p.dispatch(VERTEX, clipping, subpixel_bits_, edge32_, float_edges_, params, params.vertex_count, vertex_loops(params));
+    p.dispatch(VERTEX, clipping, subpixel_bits_, edge32_, float_edges_, params, params.vertex_count);
     p.barrier();
     p.timestamp(1);
-    p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count, setup_loops(params));
+    p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count, 0);
+    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -755,21 +728,19 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       GpuParams object_params = params;
       object_params.first_triangle = o.first_triangle;
       object_params.triangle_count = o.triangle_count;
-      p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, object_params, 3ull * o.triangle_count, 0);
+      p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, object_params, 3ull * o.triangle_count);
       p.barrier();
     }
   } else if (wireframe) {
-    p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count, 0);
+    p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
   } else {
-    // (A float variant's pixel steps again from its box's corner: no bound.)
-    p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count,
-               float_edges_ == 0 ? RASTER_LOOPS : 0);
+    p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
   }
   p.barrier();
   p.timestamp(5);
   if (!wire_direct && !raster_colours) {
     const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
-    if (tiled) p.dispatch_tiles(resolve, params, b.view<std::uint32_t>(BINDING_TILES)[0]);
+    if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
     else p.dispatch_pixels(resolve, params);
   }
   p.host_barrier();

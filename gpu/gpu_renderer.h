@@ -17,7 +17,6 @@ struct GpuOptions {
   std::optional<bool> validation;        // unset: RASTER_VALIDATION=1 in the environment
   std::uint32_t initial_work_items = 1u << 16;  // (triangle, tile) items; grown and re-run on overflow
   std::uint32_t initial_clip_parts = 1u << 10;  // fan triangles of clipped triangles; grown likewise
-  std::uint32_t cpu_workgroups = 0;  // a CPU device's workgroups a dispatch starts at least (0: 16 a core)
 };
 
 namespace gpu {

@@ -32,7 +32,9 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
   }
 }
 
-void bin_triangle(uint t) {
+void main() {
+  const uint t = linear_id();
+  if (t >= params.triangle_count) return;
   const uvec4 word = triangle_flags_word(t);
   const uint flags = word.x;
   if ((flags & TRIANGLE_KEPT) == 0u) return;
@@ -45,9 +47,4 @@ void bin_triangle(uint t) {
   if (uint64_t(first) + uint64_t(parts) > uint64_t(params.clip_capacity)) return;  // setup ran out: re-run
   for (uint p = first; p < first + parts; ++p)
     bin(WORK_CLIP_PART | p, clip_parts[p].min_x, clip_parts[p].max_x, clip_parts[p].min_y, clip_parts[p].max_y);
-}
-
-// A grid-stride loop (common.glsl).
-void main() {
-  for (uint t = linear_id(); t < params.triangle_count; t += params.grid_invocations) bin_triangle(t);
 }

@@ -149,9 +149,6 @@ uint tile_flag_index(uint tx, uint ty) { return TILES_HEADER + ty * params.tiles
 uint tile_list_index(uint i) { return TILES_HEADER + tile_count() + i; }
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
-// Every 1-D stage is a grid-stride loop: invocation i takes items i, i + params.grid_invocations,
-// ... A GPU gets an invocation an item (one pass of the loop); on llvmpipe the host starts fewer
-// workgroups, since each costs a lock in its thread pool (gpu_renderer.cpp, grid_groups).
 uint linear_id() {
   return gl_GlobalInvocationID.y * (DISPATCH_ROW_GROUPS * LOCAL_SIZE) + gl_GlobalInvocationID.x;
 }

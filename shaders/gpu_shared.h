@@ -71,10 +71,11 @@ RO_CONST uint VIEW_COUNT = 6u;
 RO_CONST uint SHADE_RECORD = 8u;
 
 // The tiled resolve (PLAN_TILED_RESOLVE): binning marks each TILE_SIZE^2 tile a work item lands
-// in and lists it once; the resolve's workgroups then take the listed tiles in turn, and every
-// other pixel keeps the background the host filled in. Words: [0] listed tiles, [1..3] unused;
-// then one flag per tile (row-major, tiles_x a row), then the list, each entry
-// tile_y << 16 | tile_x.
+// in and lists it once; the resolve then runs one workgroup row per listed tile, by an indirect
+// dispatch whose command is the buffer's first three words, and every other pixel keeps the
+// background the host filled in. Words: [0] listed tiles (the command's x), [1] TILE_SIZE^2 /
+// LOCAL_SIZE (its y), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
+// row), then the list, each entry tile_y << 16 | tile_x.
 RO_CONST uint TILES_HEADER = 4u;
 
 // Device counters (BINDING_COUNTERS). WORK_ITEMS and CLIP_PARTS count every item the binning and
@@ -124,7 +125,6 @@ struct GpuParams {
   uint clip_capacity;   // GpuClipPart records the clip buffer holds
   float guard_band;     // pixels: GUARD_BAND_PIXELS in the contract; the fixed variants' own otherwise
   uint first_triangle;  // wireframe: its dispatch's first triangle (outlines drawn object by object)
-  uint grid_invocations;  // invocations in this dispatch: invocation i takes items i, i + this, ...
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

@@ -116,7 +116,9 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
   }
 }
 
-void raster_item(uint i) {
+void main() {
+  const uint i = linear_id();
+  if (i >= params.work_count) return;
   const uvec2 item = work_item(i);
   const uint ref = item.x;
   const uint tile = item.y;
@@ -192,9 +194,4 @@ void raster_item(uint i) {
     row[1] = wrap_edge(row[1] + step_y[1]);
     row[2] = wrap_edge(row[2] + step_y[2]);
   }
-}
-
-// A grid-stride loop (common.glsl).
-void main() {
-  for (uint i = linear_id(); i < params.work_count; i += params.grid_invocations) raster_item(i);
 }

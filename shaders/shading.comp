@@ -64,8 +64,21 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   return source_barycentric(part_weights(p, 0), part_weights(p, 1), part_weights(p, 2), w);
 }
 
-// Resolve pixel (x, y): the depth test's winner shaded (or the wireframe's outline colour).
-void resolve_pixel(int x, int y) {
+void main() {
+  int x, y;
+  if (planned(PLAN_TILED_RESOLVE)) {
+    // An indirect dispatch: workgroup (i, j) is part j of listed tile i; pixels outside the frame
+    // (the last row and column of tiles) do nothing.
+    const uint tile = tiles[tile_list_index(gl_WorkGroupID.x)];
+    const uint local = gl_WorkGroupID.y * LOCAL_SIZE + gl_LocalInvocationID.x;
+    x = int((tile & 0xffffu) << TILE_SHIFT) + int(local & uint(TILE_SIZE - 1));
+    y = int((tile >> 16) << TILE_SHIFT) + int(local >> TILE_SHIFT);
+    if (y >= int(params.height)) return;
+  } else {
+    // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
+    x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
+  }
+  if (x >= int(params.width)) return;
   const uint p = uint(y) * params.width + uint(x);
   // Buffers the plan does not return are not written (nor read back).
   const bool depth_wanted = planned(PLAN_WRITE_DEPTH), ids_wanted = planned(PLAN_WRITE_IDS);
@@ -109,24 +122,4 @@ void resolve_pixel(int x, int y) {
   if (depth_wanted) depth_out[p] = z;
   if (ids_wanted) id_out[p] = t;
   if (texels_wanted) texel_out[p] = texel;
-}
-
-void main() {
-  if (planned(PLAN_TILED_RESOLVE)) {
-    // Workgroup k resolves listed tiles k, k + groups, ...; each invocation TILE_SIZE^2 / LOCAL_SIZE
-    // pixels of a tile, one a row apart (llvmpipe pays for each workgroup it starts: a lock in its
-    // thread pool); pixels outside the frame (the last row and column of tiles) do nothing.
-    const uint listed = tiles[0];
-    for (uint k = gl_WorkGroupID.x; k < listed; k += gl_NumWorkGroups.x) {
-      const uint tile = tiles[tile_list_index(k)];
-      const int x = int((tile & 0xffffu) << TILE_SHIFT) + int(gl_LocalInvocationID.x & uint(TILE_SIZE - 1));
-      const int y0 = int((tile >> 16) << TILE_SHIFT) + int(gl_LocalInvocationID.x >> TILE_SHIFT);
-      if (x >= int(params.width)) continue;
-      for (int y = y0; y < y0 + TILE_SIZE && y < int(params.height); y += int(LOCAL_SIZE) / TILE_SIZE) resolve_pixel(x, y);
-    }
-    return;
-  }
-  // A 2-D dispatch: one row of workgroups per pixel row (no integer division per pixel).
-  const int x = int(gl_GlobalInvocationID.x), y = int(gl_WorkGroupID.y);
-  if (x < int(params.width)) resolve_pixel(x, y);
 }

@@ -122,7 +122,9 @@ bool setup_unclipped(vec3 w[3], inout Triangle tr) {
   return true;
 }
 
-void setup_triangle(uint t) {
+void main() {
+  const uint t = linear_id();
+  if (t >= params.triangle_count) return;
   const uint oi = object_of_triangle(t);
   const GpuObject o = objects[oi];
   uint vi[3] = uint[3](index_word(3u * t), index_word(3u * t + 1u), index_word(3u * t + 2u));
@@ -188,9 +190,4 @@ void setup_triangle(uint t) {
                                    vec3_of4(o.intensity), p[0], p[1], p[2]);
     shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
   }
-}
-
-// A grid-stride loop (common.glsl).
-void main() {
-  for (uint t = linear_id(); t < params.triangle_count; t += params.grid_invocations) setup_triangle(t);
 }

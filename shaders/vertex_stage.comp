@@ -4,7 +4,9 @@
 // model-to-window matrix, and the Gouraud colour of each vertex, by the shared equations.
 #include "common.glsl"
 
-void transform_vertex(uint i) {
+void main() {
+  const uint i = linear_id();
+  if (i >= params.vertex_count) return;
   const GpuObject o = objects[object_of_vertex(i)];
   const vec3 p = vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
   const vec3 n = vec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
@@ -15,9 +17,4 @@ void transform_vertex(uint i) {
                        vec3_of4(o.intensity), p, n);
   vertex_words[2 * i] = floatBitsToUint(vec4(w, c.x));
   vertex_words[2 * i + 1] = floatBitsToUint(vec4(c.y, c.z, uvs[2 * i], uvs[2 * i + 1]));
-}
-
-// A grid-stride loop (common.glsl).
-void main() {
-  for (uint i = linear_id(); i < params.vertex_count; i += params.grid_invocations) transform_vertex(i);
 }

@@ -39,7 +39,9 @@ void draw_line(i64vec2 a, i64vec2 b, uint t) {
   draw_pixels(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS), int(b.y >> SUBPIXEL_BITS), t);
 }
 
-void draw_edge(uint i) {
+void main() {
+  const uint i = linear_id();
+  if (i >= 3u * params.triangle_count) return;
   const uint t = params.first_triangle + i / 3u;
   const int e = int(i % 3u);
   const uint flags = triangle_flags_word(t).x;
@@ -64,9 +66,4 @@ void draw_edge(uint i) {
   ClipVertex a = clip_vertex(vertex_window(vi[s]), vec3(0.0));
   ClipVertex b = clip_vertex(vertex_window(vi[f]), vec3(0.0));
   if (clip_segment_to_band(a, b, params.guard_band)) draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
-}
-
-// A grid-stride loop (common.glsl).
-void main() {
-  for (uint i = linear_id(); i < 3u * params.triangle_count; i += params.grid_invocations) draw_edge(i);
 }

@@ -100,30 +100,6 @@ TEST(WorkBufferOverflow, GrowsAndRetries) {
   EXPECT_EQ(renderer.last_work_regrows(), 0u);
 }
 
-// One workgroup per dispatch on lavapipe: each invocation takes many items in turn (grid-stride
-// loops), which llvmpipe would cut short, silently, once an invocation's loops ran 65535
-// iterations; the host gives each invocation only as many items as stay well inside that
-// (gpu_renderer.cpp, grid_groups), so nothing may be missing.
-TEST(GridStride, FewWorkgroupsTakeEveryItem) {
-  GpuOptions options;
-  options.validation = true;
-  options.cpu_workgroups = 1;
-  GpuRenderer renderer(options);
-  Scene cube = with_mesh(asset_dir() + "/meshes/cube.obj", asset_dir() + "/textures/checker.tex");
-  cube.width = 3840, cube.height = 2160;  // tens of thousands of work items of up to 256 pixels
-  Scene ogre = with_mesh(shared_asset_dir() + "/meshes/ogre.obj", shared_asset_dir() + "/textures/ogre.png");
-  for (const Scene& scene : {cube, ogre}) {
-    const LoadedScene loaded = load_scene(scene);
-    for (Mode mode : {Mode::depth, Mode::texture_smooth}) {
-      const ro::test::Agreement a = compare(render_cpu(loaded, mode, 30.0f), renderer.render(loaded, mode, 30.0f));
-      EXPECT_TRUE(a.counts_equal);
-      EXPECT_EQ(a.id_differ, 0u) << mode_name(mode) << " " << a.where;
-      EXPECT_EQ(a.depth_differ, 0u) << mode_name(mode) << " " << a.where;
-      EXPECT_EQ(a.colour_differ, 0u) << mode_name(mode) << " " << a.where;
-    }
-  }
-}
-
 // Stage timestamps are reported for the stats JSON.
 TEST(GpuStats, StageTimesPresent) {
   Scene scene = default_scene();
