@@ -26,7 +26,7 @@ namespace {
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
-                        PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_ALL = 0x1fff;
+                        PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_ALL = 0x3fff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -320,7 +320,7 @@ class Pipelines {
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS
-                               : s == BINNING ? PLAN_TILED_RESOLVE
+                               : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
@@ -614,8 +614,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool wire_direct = leaving_out && wireframe && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
   const bool prefilled = tiled || wire_direct || raster_colours;
+  // A triangle whose box fits a tile's size is one work item, whatever tiles it straddles.
+  const bool whole_boxes = leaving_out && !wireframe;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
-                             (raster_colours ? 0 : PLAN_RESOLVE);
+                             (raster_colours ? 0 : PLAN_RESOLVE) | (whole_boxes ? PLAN_WHOLE_BOXES : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -708,6 +710,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
+  if (whole_boxes)
+    s.left_out.push_back({"binning of small triangles by tile",
+                          "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
   if (raster_colours)
     s.left_out.push_back({"resolve", "one fragment a pixel (no depth test) and only colour asked for: the raster shades each fragment and stores its colour"});
   if (wire_direct)

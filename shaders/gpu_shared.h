@@ -105,6 +105,10 @@ RO_CONST uint TRIANGLE_PARTS_SHIFT = 8u;  // flags >> TRIANGLE_PARTS_SHIFT: its 
 
 // A work item's triangle field: a triangle index, or with this bit a GpuClipPart index.
 RO_CONST uint WORK_CLIP_PART = 0x80000000u;
+// A work item's tile field (tile_y << 16 | tile_x) with this bit: the box's first tile, and the
+// raster walks the whole box, at most TILE_SIZE x TILE_SIZE pixels, whatever tiles it straddles
+// (PLAN_WHOLE_BOXES: a small triangle is one work item, not one in each of up to four tiles).
+RO_CONST uint WORK_WHOLE_BOX = 0x80000000u;
 // The depth key's low word is (triangle << KEY_PART_BITS) | fan index, so ties go to the earlier
 // triangle and, within a clipped one, the earlier fan triangle, as the CPU's drawing order.
 RO_CONST uint KEY_PART_BITS = 3u;  // CLIP_MAX_TRIANGLES <= 8

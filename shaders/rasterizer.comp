@@ -122,7 +122,8 @@ void main() {
   const uvec2 item = work_item(i);
   const uint ref = item.x;
   const uint tile = item.y;
-  const int tx = int(tile & 0xffffu), ty = int(tile >> 16);
+  const bool whole = (tile & WORK_WHOLE_BOX) != 0u;  // the whole box, whatever its tiles
+  const int tx = int(tile & 0xffffu), ty = int((tile & ~WORK_WHOLE_BOX) >> 16);
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
   const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;
   const uint part = ref & ~WORK_CLIP_PART;
@@ -152,10 +153,10 @@ void main() {
   const vec3 z = triangle_z(t);
   ShadeInputs inputs;  // what the raster shades with, where it shades (once a work item)
   if (!planned(PLAN_RESOLVE)) inputs = shade_inputs(t);
-  const int x0 = max(box[0], tx << TILE_SHIFT);
-  const int x1 = min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
-  const int y0 = max(box[2], ty << TILE_SHIFT);
-  const int y1 = min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
+  const int x0 = whole ? box[0] : max(box[0], tx << TILE_SHIFT);
+  const int x1 = whole ? box[1] : min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
+  const int y0 = whole ? box[2] : max(box[2], ty << TILE_SHIFT);
+  const int y1 = whole ? box[3] : min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
   if (FLOAT_EDGES != 0u) {
     raster_float(t, v, area2, box[0], box[2], z, x0, x1, y0, y1);
     return;
