@@ -7,7 +7,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(RASTER_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(RASTER_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 set(RASTER_SHADER_HEADERS ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/gpu_shared.h
-    ${RASTER_SHADER_DIR}/common.glsl ${RASTER_SHADER_DIR}/shade.glsl)
+    ${RASTER_SHADER_DIR}/common.glsl ${RASTER_SHADER_DIR}/shade.glsl
+    ${RASTER_SHADER_DIR}/binning.glsl)
 set(RASTER_SPIRV_FILES)
 foreach(stage vertex_stage triangle_setup binning rasterizer wireframe shading)
   set(spv ${RASTER_SPIRV_DIR}/${stage}.spv)

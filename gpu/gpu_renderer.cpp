@@ -26,7 +26,8 @@ namespace {
 constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGHTING = 4, PLAN_WRITE_DEPTH = 8,
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
-                        PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_ALL = 0x3fff;
+                        PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
+                        PLAN_ALL = 0x7fff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -296,7 +297,7 @@ class Pipelines {
     vkCmdDispatchIndirect(cmd, tiles, 0);
   }
   // Stage times in ms from the timestamps, or empty when the queue has none.
-  std::vector<std::pair<std::string, double>> stage_ms(bool wireframe) {
+  std::vector<std::pair<std::string, double>> stage_ms(bool wireframe, bool fused_binning) {
     if (!queries) return {};
     std::array<std::uint64_t, TIMESTAMPS> t{};
     VK_CHECK(vkGetQueryPoolResults(c_.device(), queries, 0, TIMESTAMPS, sizeof t, t.data(), sizeof(std::uint64_t),
@@ -306,6 +307,7 @@ class Pipelines {
     const std::uint64_t mask = bits >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << bits) - 1;
     auto d = [&](int a, int b) { return double((t[b] - t[a]) & mask) * ms; };  // modulo the valid bits
     if (wireframe) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"wireframe", d(4, 5)}, {"resolve", d(5, 6)}};
+    if (fused_binning) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};  // binning in setup
     return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"binning", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
   }
 
@@ -319,7 +321,8 @@ class Pipelines {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
-                               : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS
+                               : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS |
+                                                 PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
                                : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE
@@ -614,10 +617,12 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool wire_direct = leaving_out && wireframe && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
   const bool prefilled = tiled || wire_direct || raster_colours;
-  // A triangle whose box fits a tile's size is one work item, whatever tiles it straddles.
-  const bool whole_boxes = leaving_out && !wireframe;
+  // A triangle whose box fits a tile's size is one work item, whatever tiles it straddles; and
+  // setup bins each triangle it keeps, with no binning pass.
+  const bool whole_boxes = leaving_out && !wireframe, fused_binning = leaving_out && !wireframe;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
-                             (raster_colours ? 0 : PLAN_RESOLVE) | (whole_boxes ? PLAN_WHOLE_BOXES : 0);
+                             (raster_colours ? 0 : PLAN_RESOLVE) | (whole_boxes ? PLAN_WHOLE_BOXES : 0) |
+                             (fused_binning ? PLAN_FUSED_BINNING : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -671,7 +676,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
+    if (!wireframe && !fused_binning) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -710,6 +715,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
+  if (fused_binning)
+    s.left_out.push_back({"binning pass", "setup bins each triangle it keeps, from the box in its registers"});
   if (whole_boxes)
     s.left_out.push_back({"binning of small triangles by tile",
                           "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
@@ -757,7 +764,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
   if (plan.write_ids) std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
   if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);
-  s.stage_ms = p.stage_ms(wireframe);
+  s.stage_ms = p.stage_ms(wireframe, fused_binning);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   context_->throw_on_validation_messages();
 }

@@ -5,49 +5,12 @@
 // buffer. The counter counts every item wanted, also those beyond the capacity; the host then
 // grows the buffer and runs again.
 #include "common.glsl"
-
-// Lists the tile for the resolve the first time an item lands in it (the plain read first saves
-// most of the atomics: a tile is usually touched by many triangles).
-void mark_tile(uint tx, uint ty) {
-  const uint flag = tile_flag_index(tx, ty);
-  if (tiles[flag] != 0u || atomicExchange(tiles[flag], 1u) != 0u) return;
-  tiles[tile_list_index(atomicAdd(tiles[0], 1u))] = (ty << 16) | tx;
-}
-
-// `ref`: a triangle index, or WORK_CLIP_PART | a part index.
-void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
-  if (min_x > max_x || min_y > max_y) return;  // outside: no pixel centre on screen
-  const int tx0 = min_x >> TILE_SHIFT, tx1 = max_x >> TILE_SHIFT;
-  const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
-  const uint nx = uint(tx1 - tx0 + 1);
-  const uint tiles = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
-  // A box of at most a tile's size is one item, walked whole, in up to four tiles.
-  const bool whole = planned(PLAN_WHOLE_BOXES) && max_x - min_x < TILE_SIZE && max_y - min_y < TILE_SIZE;
-  const uint n = whole ? 1u : tiles;
-  const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
-  if (base >= uint64_t(params.work_capacity)) return;
-  const uint room = whole ? tiles : uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
-  for (uint k = 0u; k < room; ++k) {
-    const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
-    if (!whole) work[uint(base) + k] = uvec2(ref, (ty << 16) | tx);
-    if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty);
-  }
-  if (whole) work[uint(base)] = uvec2(ref, WORK_WHOLE_BOX | (uint(ty0) << 16) | uint(tx0));
-}
+#include "binning.glsl"
 
 void main() {
   const uint t = linear_id();
   if (t >= params.triangle_count) return;
   const uvec4 word = triangle_flags_word(t);
-  const uint flags = word.x;
-  if ((flags & TRIANGLE_KEPT) == 0u) return;
-  if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
-    const ivec4 box = triangle_box(t);
-    bin(t, box.x, box.z, box.y, box.w);
-    return;
-  }
-  const uint first = word.y, parts = flags >> TRIANGLE_PARTS_SHIFT;
-  if (uint64_t(first) + uint64_t(parts) > uint64_t(params.clip_capacity)) return;  // setup ran out: re-run
-  for (uint p = first; p < first + parts; ++p)
-    bin(WORK_CLIP_PART | p, clip_parts[p].min_x, clip_parts[p].max_x, clip_parts[p].min_y, clip_parts[p].max_y);
+  if ((word.x & TRIANGLE_KEPT) == 0u) return;
+  bin_triangle(t, word.x, word.y, triangle_box(t));
 }

@@ -46,7 +46,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
                                       // outlines object by object, colour stored directly)
            PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u,
            PLAN_RESOLVE = 4096u,  // cleared: the raster shades each fragment and stores its colour (shade.glsl)
-           PLAN_WHOLE_BOXES = 8192u;  // a box of at most a tile's size is one work item (gpu_shared.h)
+           PLAN_WHOLE_BOXES = 8192u,  // a box of at most a tile's size is one work item (gpu_shared.h)
+           PLAN_FUSED_BINNING = 16384u;  // setup bins each triangle it keeps (binning.glsl): no binning pass
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

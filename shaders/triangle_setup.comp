@@ -6,6 +6,7 @@
 // fan triangles of positive area written as GpuClipPart records, in a bounded buffer whose
 // counter the host checks (grow and re-run, as for the work items).
 #include "common.glsl"
+#include "binning.glsl"
 
 void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
 
@@ -190,4 +191,6 @@ void main() {
                                    vec3_of4(o.intensity), p[0], p[1], p[2]);
     shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
   }
+  // Binning fused into setup (the plan): the box is in registers, and one dispatch fewer.
+  if (planned(PLAN_FUSED_BINNING)) bin_triangle(t, tr.flags, tr.clip_first, ivec4(tr.min_x, tr.min_y, tr.max_x, tr.max_y));
 }

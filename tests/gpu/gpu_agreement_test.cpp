@@ -100,13 +100,22 @@ TEST(WorkBufferOverflow, GrowsAndRetries) {
   EXPECT_EQ(renderer.last_work_regrows(), 0u);
 }
 
-// Stage timestamps are reported for the stats JSON.
+// Stage timestamps are reported for the stats JSON: five stages in the whole pipeline, four where
+// the plan bins in setup (no binning pass, so no binning time).
 TEST(GpuStats, StageTimesPresent) {
   Scene scene = default_scene();
   scene.width = 160, scene.height = 90;
-  const RenderResult r = gpu_renderer().render(load_scene(scene), Mode::smooth, 0.0f);
-  ASSERT_EQ(r.stats.stage_ms.size(), 5u);
-  for (const auto& [stage, ms] : r.stats.stage_ms) EXPECT_GE(ms, 0.0) << stage;
+  const LoadedScene loaded = load_scene(scene);
+  FrameRequest full;
+  full.full = true;
+  const RenderResult whole = gpu_renderer().render(loaded, Mode::smooth, 0.0f, full);
+  const RenderResult planned = gpu_renderer().render(loaded, Mode::smooth, 0.0f);
+  ASSERT_EQ(whole.stats.stage_ms.size(), 5u);
+  ASSERT_EQ(planned.stats.stage_ms.size(), 4u);
+  for (const RenderResult* r : {&whole, &planned})
+    for (const auto& [stage, ms] : r->stats.stage_ms) EXPECT_GE(ms, 0.0) << stage;
+  EXPECT_EQ(whole.stats.stage_ms[2].first, "binning");
+  for (const auto& [stage, ms] : planned.stats.stage_ms) EXPECT_NE(stage, "binning");
 }
 
 }  // namespace
