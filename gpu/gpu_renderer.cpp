@@ -617,12 +617,12 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool wire_direct = leaving_out && wireframe && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
   const bool prefilled = tiled || wire_direct || raster_colours;
-  // A triangle whose box fits a tile's size is one work item, whatever tiles it straddles; and
-  // setup bins each triangle it keeps, with no binning pass.
-  const bool whole_boxes = leaving_out && !wireframe, fused_binning = leaving_out && !wireframe;
+  // Binning planned: setup bins each triangle it keeps (no binning pass), and a triangle whose box
+  // fits a tile's size is one work item, whatever tiles it straddles.
+  const bool planned_binning = leaving_out && !wireframe;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
-                             (raster_colours ? 0 : PLAN_RESOLVE) | (whole_boxes ? PLAN_WHOLE_BOXES : 0) |
-                             (fused_binning ? PLAN_FUSED_BINNING : 0);
+                             (raster_colours ? 0 : PLAN_RESOLVE) |
+                             (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -676,7 +676,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     p.dispatch(SETUP, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.barrier();
     p.timestamp(2);
-    if (!wireframe && !fused_binning) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
+    if (!wireframe && !planned_binning) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -715,11 +715,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
-  if (fused_binning)
+  if (planned_binning) {
     s.left_out.push_back({"binning pass", "setup bins each triangle it keeps, from the box in its registers"});
-  if (whole_boxes)
     s.left_out.push_back({"binning of small triangles by tile",
                           "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
+  }
   if (raster_colours)
     s.left_out.push_back({"resolve", "one fragment a pixel (no depth test) and only colour asked for: the raster shades each fragment and stores its colour"});
   if (wire_direct)
@@ -764,7 +764,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
   if (plan.write_ids) std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
   if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);
-  s.stage_ms = p.stage_ms(wireframe, fused_binning);
+  s.stage_ms = p.stage_ms(wireframe, planned_binning);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   context_->throw_on_validation_messages();
 }

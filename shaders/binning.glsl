@@ -15,13 +15,13 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y) {
   const int tx0 = min_x >> TILE_SHIFT, tx1 = max_x >> TILE_SHIFT;
   const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
   const uint nx = uint(tx1 - tx0 + 1);
-  const uint tiles = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
+  const uint box_tiles = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
   // A box of at most a tile's size is one item, walked whole, in up to four tiles.
   const bool whole = planned(PLAN_WHOLE_BOXES) && max_x - min_x < TILE_SIZE && max_y - min_y < TILE_SIZE;
-  const uint n = whole ? 1u : tiles;
+  const uint n = whole ? 1u : box_tiles;
   const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
   if (base >= uint64_t(params.work_capacity)) return;
-  const uint room = whole ? tiles : uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
+  const uint room = whole ? box_tiles : uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
   for (uint k = 0u; k < room; ++k) {
     const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
     if (!whole) work[uint(base) + k] = uvec2(ref, (ty << 16) | tx);
