@@ -1,7 +1,7 @@
 #!/bin/bash
 # A/B of a shader-only change: one bench_leave_out binary, two folders of compiled SPIR-V
 # (RASTER_SPIRV_DIR), the runs alternating so the host's noise falls on both alike. Prints, per
-# benchmark and folder, the frame's ms and the resolve's and raster's device ms (min and median).
+# benchmark and folder, the frame's ms (min and median) and each stage's device ms (median).
 #   cp -r build/release/gpu/spirv /tmp/spv-before   # then change a shader and build
 #   bench/ab_spirv.sh '^gpu/[12]/0/(3|6)/0$' 8 /tmp/spv-before build/release/gpu/spirv
 set -euo pipefail
@@ -20,17 +20,19 @@ for _ in $(seq "$rounds"); do
       python3 -c '
 import json, sys
 for b in json.load(sys.stdin)["benchmarks"]:
-    print(sys.argv[1], b["name"], b["real_time"], b.get("resolve", 0), b.get("raster", 0))' "$dir" >>"$raw"
+    stages = ",".join(f"{k}={b[k]}" for k in ("vertex", "setup", "binning", "raster", "resolve") if k in b)
+    print(sys.argv[1], b["name"], b["real_time"], stages or "-")' "$dir" >>"$raw"
   done
 done
 python3 - "$raw" <<'EOF'
 import collections, statistics, sys
 runs = collections.defaultdict(list)
 for line in open(sys.argv[1]):
-    folder, name, total, resolve, raster = line.split()
-    runs[(name, folder)].append((float(total), float(resolve), float(raster)))
+    folder, name, total, stages = line.split()
+    st = dict((k, float(v)) for k, v in (kv.split("=") for kv in stages.split(","))) if stages != "-" else {}
+    runs[(name, folder)].append((float(total), st))
 for (name, folder), v in sorted(runs.items()):
-    col = lambda i: [r[i] for r in v]
-    print(f"{name} {folder}: frame min {min(col(0)):.1f} median {statistics.median(col(0)):.1f} ms | "
-          f"resolve min {min(col(1)):.1f} median {statistics.median(col(1)):.1f} | raster median {statistics.median(col(2)):.1f}")
+    frames = [r[0] for r in v]
+    stage_text = " ".join(f"{k} {statistics.median(r[1][k] for r in v):.2f}" for k in v[0][1])
+    print(f"{name} {folder}: frame min {min(frames):.1f} median {statistics.median(frames):.1f} ms | {stage_text}")
 EOF

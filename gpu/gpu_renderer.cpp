@@ -27,7 +27,7 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
-                        PLAN_ALL = 0x7fff;
+                        PLAN_WIDE_RESOLVE = 32768, PLAN_ALL = 0xffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -327,7 +327,7 @@ class Pipelines {
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
-                                                    PLAN_EDGES64 | PLAN_TILED_RESOLVE
+                                                    PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE
                                               : 0u;
     const std::uint32_t plan = (plan_ & mask) | (PLAN_ALL & ~mask);
     VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges, plan}];
@@ -620,9 +620,12 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Binning planned: setup bins each triangle it keeps (no binning pass), and a triangle whose box
   // fits a tile's size is one work item, whatever tiles it straddles.
   const bool planned_binning = leaving_out && !wireframe;
+  // The tiled resolve takes four pixels of a row an invocation where rows are whole groups of four.
+  const bool wide_resolve = tiled && params.width % 4 == 0;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
                              (raster_colours ? 0 : PLAN_RESOLVE) |
-                             (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES : 0);
+                             (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES : 0) |
+                             (wide_resolve ? PLAN_WIDE_RESOLVE : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -658,7 +661,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       VkBuffer tiles = b.b[BINDING_TILES].buffer;
       // (Disjoint ranges: transfers without a barrier between them must not overlap.)
       vkCmdFillBuffer(p.cmd, tiles, 0, 4, 0);
-      vkCmdFillBuffer(p.cmd, tiles, 4, 4, std::uint32_t(TILE_SIZE * TILE_SIZE) / LOCAL_SIZE);
+      vkCmdFillBuffer(p.cmd, tiles, 4, 4, std::uint32_t(TILE_SIZE * TILE_SIZE) / LOCAL_SIZE / (wide_resolve ? 4 : 1));
       vkCmdFillBuffer(p.cmd, tiles, 8, 4, 1);
       vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
     }
@@ -720,6 +723,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     s.left_out.push_back({"binning of small triangles by tile",
                           "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
   }
+  if (wide_resolve)
+    s.left_out.push_back({"one resolve invocation a pixel",
+                          "the width is a multiple of 4: each invocation resolves four pixels of a row, one vector access for the four"});
   if (raster_colours)
     s.left_out.push_back({"resolve", "one fragment a pixel (no depth test) and only colour asked for: the raster shades each fragment and stores its colour"});
   if (wire_direct)

@@ -47,7 +47,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_FACE_LIGHTING = 1024u, PLAN_TEXTURE = 2048u,
            PLAN_RESOLVE = 4096u,  // cleared: the raster shades each fragment and stores its colour (shade.glsl)
            PLAN_WHOLE_BOXES = 8192u,  // a box of at most a tile's size is one work item (gpu_shared.h)
-           PLAN_FUSED_BINNING = 16384u;  // setup bins each triangle it keeps (binning.glsl): no binning pass
+           PLAN_FUSED_BINNING = 16384u,  // setup bins each triangle it keeps (binning.glsl): no binning pass
+           PLAN_WIDE_RESOLVE = 32768u;  // the tiled resolve takes four pixels an invocation (shading.comp)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -125,6 +126,12 @@ layout(std430, set = 0, binding = 12) buffer IdOut { uint id_out[]; };
 // binding 13, the texels: read through texels_view (below)
 layout(std430, set = 0, binding = 14) buffer WireLast { uint wire_last[]; };
 layout(std430, set = 0, binding = 15) buffer TexelOut { uint texel_out[]; };
+// The resolve's buffers again, four pixels an element (PLAN_WIDE_RESOLVE): one access for four.
+layout(std430, set = 0, binding = 9) buffer DepthKeys4 { u64vec4 depth_keys4[]; };
+layout(std430, set = 0, binding = 10) buffer ColourOut4 { uvec4 colour_out4[]; };
+layout(std430, set = 0, binding = 11) buffer DepthOut4 { vec4 depth_out4[]; };
+layout(std430, set = 0, binding = 12) buffer IdOut4 { uvec4 id_out4[]; };
+layout(std430, set = 0, binding = 15) buffer TexelOut4 { uvec4 texel_out4[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
 layout(std430, set = 0, binding = 18) buffer Shade { uvec4 shade[]; };

@@ -64,6 +64,52 @@ vec3 weights_at(uint t, uint fan_index, int x, int y) {
   return source_barycentric(part_weights(p, 0), part_weights(p, 1), part_weights(p, 2), w);
 }
 
+// What the resolve writes at one pixel.
+struct PixelOut {
+  uint colour;
+  float depth;
+  uint id;
+  uint texel;
+};
+
+// Pixel (x, y) of a filled mode, from its depth test's key: the winner shaded, or the background.
+PixelOut resolve_pixel(int x, int y, uint64_t key) {
+  const uint key_low = uint(key & uint64_t(0xffffffffu));
+  if (key_low == ID_NONE) return PixelOut(params.background, 1.0, ID_NONE, ID_NONE);
+  // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
+  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign, and
+  // only for the depth buffer (both zeros give the same colour). The barycentrics are recomputed
+  // when shading needs them (smooth and texture modes).
+  const uint t = key_low >> KEY_PART_BITS;
+  const uint z_bits = uint(key >> 32);
+  float z = uintBitsToFloat(z_bits);
+  vec3 w = vec3(0.0);
+  if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (planned(PLAN_WRITE_DEPTH) && z_bits == 0u))) {
+    w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
+    const vec3 zs = triangle_z(t);
+    z = interpolate(zs.x, zs.y, zs.z, w);
+  }
+  // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
+  uint texel = ID_NONE;
+  const vec3 colour = shade_fragment(shade_inputs(t), w, z, texel);
+  return PixelOut(pack_rgb(colour), z, t, texel);
+}
+
+// PLAN_WIDE_RESOLVE: four pixels of a row an invocation, x a multiple of four and the width too,
+// so that each buffer is read or written with one vector access for the four (llvmpipe walks
+// the lanes once per access, whatever its width: a quarter of the walks).
+void resolve_four(int x, int y) {
+  const uint q = (uint(y) * params.width + uint(x)) >> 2;
+  const u64vec4 keys = depth_keys4[q];
+  depth_keys4[q] = u64vec4(~uint64_t(0));  // put back cleared, as below
+  PixelOut o[4];
+  for (int i = 0; i < 4; ++i) o[i] = resolve_pixel(x + i, y, keys[i]);
+  colour_out4[q] = uvec4(o[0].colour, o[1].colour, o[2].colour, o[3].colour);
+  if (planned(PLAN_WRITE_DEPTH)) depth_out4[q] = vec4(o[0].depth, o[1].depth, o[2].depth, o[3].depth);
+  if (planned(PLAN_WRITE_IDS)) id_out4[q] = uvec4(o[0].id, o[1].id, o[2].id, o[3].id);
+  if (planned(PLAN_WRITE_TEXELS)) texel_out4[q] = uvec4(o[0].texel, o[1].texel, o[2].texel, o[3].texel);
+}
+
 void main() {
   int x, y;
   if (planned(PLAN_TILED_RESOLVE)) {
@@ -71,6 +117,12 @@ void main() {
     // (the last row and column of tiles) do nothing.
     const uint tile = tiles[tile_list_index(gl_WorkGroupID.x)];
     const uint local = gl_WorkGroupID.y * LOCAL_SIZE + gl_LocalInvocationID.x;
+    if (planned(PLAN_WIDE_RESOLVE)) {  // one workgroup a tile, four pixels an invocation
+      x = int((tile & 0xffffu) << TILE_SHIFT) + int((local << 2) & uint(TILE_SIZE - 1));
+      y = int((tile >> 16) << TILE_SHIFT) + int(local >> (TILE_SHIFT - 2));
+      if (y < int(params.height) && x < int(params.width)) resolve_four(x, y);
+      return;
+    }
     x = int((tile & 0xffffu) << TILE_SHIFT) + int(local & uint(TILE_SIZE - 1));
     y = int((tile >> 16) << TILE_SHIFT) + int(local >> TILE_SHIFT);
     if (y >= int(params.height)) return;
@@ -94,32 +146,9 @@ void main() {
   // Put the cleared key back: the raster wrote only pixels of the tiles this resolve visits, so
   // the next frame finds every key cleared and needs no fill (gpu_renderer.cpp).
   depth_keys[p] = ~uint64_t(0);
-  const uint key_low = uint(key & uint64_t(0xffffffffu));
-  if (key_low == ID_NONE) {
-    colour_out[p] = params.background;
-    if (depth_wanted) depth_out[p] = 1.0;
-    if (ids_wanted) id_out[p] = ID_NONE;
-    if (texels_wanted) texel_out[p] = ID_NONE;
-    return;
-  }
-  // The key holds the winner's z as computed by the rasterizer, which is the CPU's z bit for bit;
-  // only a zero key (z = +0.0 or -0.0, keyed alike) must be recomputed to recover the sign, and
-  // only for the depth buffer (both zeros give the same colour). The barycentrics are recomputed
-  // when shading needs them (smooth and texture modes).
-  const uint t = key_low >> KEY_PART_BITS;
-  const uint z_bits = uint(key >> 32);
-  float z = uintBitsToFloat(z_bits);
-  vec3 w = vec3(0.0);
-  if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (depth_wanted && z_bits == 0u))) {
-    w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
-    const vec3 zs = triangle_z(t);
-    z = interpolate(zs.x, zs.y, zs.z, w);
-  }
-  // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
-  uint texel = ID_NONE;
-  const vec3 colour = shade_fragment(shade_inputs(t), w, z, texel);
-  colour_out[p] = pack_rgb(colour);
-  if (depth_wanted) depth_out[p] = z;
-  if (ids_wanted) id_out[p] = t;
-  if (texels_wanted) texel_out[p] = texel;
+  const PixelOut o = resolve_pixel(x, y, key);
+  colour_out[p] = o.colour;
+  if (depth_wanted) depth_out[p] = o.depth;
+  if (ids_wanted) id_out[p] = o.id;
+  if (texels_wanted) texel_out[p] = o.texel;
 }

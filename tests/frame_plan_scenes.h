@@ -22,6 +22,12 @@ inline std::vector<PlanCase> plan_cases(bool with_shared = true) {
   cases.push_back({"multi_object", load_scene_file(multi_object_scene_path())});
   cases.back().scene.width = 320, cases.back().scene.height = 180;
   cases.push_back({"cube", one_object_scene(asset("meshes/cube.obj"), asset("textures/checker.tex"))});
+  // Widths that are not a multiple of 16 (partial tiles) and not of 4 (the gpu's resolve then
+  // takes one pixel an invocation).
+  cases.push_back({"default 324x183", default_scene()});
+  cases.back().scene.width = 324, cases.back().scene.height = 183;
+  cases.push_back({"default 322x181", default_scene()});
+  cases.back().scene.width = 322, cases.back().scene.height = 181;
   for (const auto& entry : std::filesystem::directory_iterator(asset("scenes/stiff")))
     if (entry.path().extension() == ".json") cases.push_back({"stiff/" + entry.path().stem().string(), load_scene_file(entry.path().string())});
   if (with_shared)

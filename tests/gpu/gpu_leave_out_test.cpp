@@ -21,7 +21,7 @@ bool has(const RenderStats& s, const std::string& item) {
 TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
-         several_colour_wireframes = 0, resolves_left_out = 0;
+         several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -57,6 +57,12 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         resolves_left_out += raster_shades;
         EXPECT_FALSE(has(planned.stats, "resolve")) << what << ": ids were asked for";
         small_edge_frames += has(planned.stats, "64-bit edge functions");
+        // The tiled resolve, four pixels an invocation where the width allows, else one.
+        const bool tiled = has(planned.stats, "resolve of untouched tiles");
+        const bool wide = has(planned.stats, "one resolve invocation a pixel");
+        EXPECT_EQ(wide, tiled && c.scene.width % 4 == 0) << what;
+        wide_resolves += wide;
+        narrow_tiled_resolves += tiled && !wide;
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
       }
     }
@@ -66,6 +72,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(wire_resolves_left_out, 20u);  // the direct wireframe ran, and was checked
   EXPECT_GE(several_colour_wireframes, 2u);  // including outlines of several colours, in order
   EXPECT_GE(resolves_left_out, 14u);       // the cube, every filled mode, both angles
+  EXPECT_GE(wide_resolves, 14u);           // the default scene, every filled mode, both angles
+  EXPECT_GE(narrow_tiled_resolves, 14u);   // the default scene at 322x181 likewise
 }
 
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
