@@ -27,7 +27,8 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_WRITE_IDS = 16, PLAN_WRITE_TEXELS = 32, PLAN_BARYCENTRICS = 64, PLAN_EDGES64 = 128,
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
-                        PLAN_WIDE_RESOLVE = 32768, PLAN_ALL = 0xffff;
+                        PLAN_WIDE_RESOLVE = 32768, PLAN_ROW_RUNS = 65536,
+                        PLAN_ALL = 0x1ffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -325,7 +326,7 @@ class Pipelines {
                                                  PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
                                : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE
-                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE
+                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE
                                               : 0u;
@@ -624,7 +625,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool wide_resolve = tiled && params.width % 4 == 0;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
                              (raster_colours ? 0 : PLAN_RESOLVE) |
-                             (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES : 0) |
+                             (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES | PLAN_ROW_RUNS : 0) |
                              (wide_resolve ? PLAN_WIDE_RESOLVE : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
@@ -723,6 +724,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     s.left_out.push_back({"binning of small triangles by tile",
                           "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
   }
+  if (planned_binning)
+    s.left_out.push_back({"pixels of a row outside its covered run",
+                          "a row's covered pixels are one run (three half-lines of x meet in one interval): the raster walks from its first to its last"});
   if (wide_resolve)
     s.left_out.push_back({"one resolve invocation a pixel",
                           "the width is a multiple of 4: each invocation resolves four pixels of a row, one vector access for the four"});

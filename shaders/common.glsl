@@ -48,7 +48,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_RESOLVE = 4096u,  // cleared: the raster shades each fragment and stores its colour (shade.glsl)
            PLAN_WHOLE_BOXES = 8192u,  // a box of at most a tile's size is one work item (gpu_shared.h)
            PLAN_FUSED_BINNING = 16384u,  // setup bins each triangle it keeps (binning.glsl): no binning pass
-           PLAN_WIDE_RESOLVE = 32768u;  // the tiled resolve takes four pixels an invocation (shading.comp)
+           PLAN_WIDE_RESOLVE = 32768u,  // the tiled resolve takes four pixels an invocation (shading.comp)
+           PLAN_ROW_RUNS = 65536u;  // the raster walks each row's covered run only (rasterizer.comp)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

@@ -10,6 +10,10 @@
 // CPU's strictly-less test treats as equal); ties go to the smaller index, which is the
 // earlier triangle, as the CPU's strictly-less test in draw order. The result therefore does
 // not depend on the order the threads run in.
+// Where the plan says so (PLAN_ROW_RUNS), each row of a box is walked from its first covered
+// pixel to its last, not across the box: a row's covered pixels are one run, since each edge's
+// test is a half-line of x (its value is affine in x and exact) and three half-lines meet in one
+// interval. Only the run's pixels reach memory, which llvmpipe charges for at every step.
 // Where the plan proved one fragment a pixel (no depth test) and only colour is asked for, there
 // is no resolve (PLAN_RESOLVE cleared): each fragment is shaded here, with the resolve's own
 // functions (shade.glsl), from the triangle's shade inputs loaded once a work item.
@@ -100,7 +104,15 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
   }
   for (int y = y0; y <= y1; ++y) {
     int e0 = row[0], e1 = row[1], e2 = row[2];
-    for (int x = x0; x <= x1; ++x) {
+    int x = x0;
+    if (planned(PLAN_ROW_RUNS)) {
+      // A row's covered pixels are one run (below): step to its start without touching memory.
+      while (x <= x1 && !(e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2])) {
+        e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
+        ++x;
+      }
+    }
+    for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
@@ -109,6 +121,8 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
           const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
           fragment(p, key_low, inputs, w, interpolate(z0, z1, z2, w));
         }
+      } else if (planned(PLAN_ROW_RUNS)) {
+        break;  // the run has ended: the rest of the row is outside
       }
       e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
     }
@@ -174,9 +188,18 @@ void main() {
     step_x[k] = wrap_edge(edge_step_x(a, b));
     step_y[k] = wrap_edge(edge_step_y(a, b));
   }
+  // Where the edge values wrap (the study's fixed4-i32), a row's coverage need not be one run.
+  const bool runs = planned(PLAN_ROW_RUNS) && !EDGE32;
   for (int y = y0; y <= y1; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];
-    for (int x = x0; x <= x1; ++x) {
+    int x = x0;
+    if (runs) {
+      while (x <= x1 && !(e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2])) {
+        e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
+        ++x;
+      }
+    }
+    for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
         if (!planned(PLAN_BARYCENTRICS)) {
@@ -186,6 +209,8 @@ void main() {
           if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
           fragment(p, key_low, inputs, w, interpolate(z0, z1, z2, w));
         }
+      } else if (runs) {
+        break;
       }
       e0 = wrap_edge(e0 + step_x[0]);
       e1 = wrap_edge(e1 + step_x[1]);

@@ -57,6 +57,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         resolves_left_out += raster_shades;
         EXPECT_FALSE(has(planned.stats, "resolve")) << what << ": ids were asked for";
         small_edge_frames += has(planned.stats, "64-bit edge functions");
+        // Every planned filled frame walks only each row's covered run.
+        EXPECT_EQ(has(planned.stats, "pixels of a row outside its covered run"), mode != Mode::wireframe) << what;
         // The tiled resolve, four pixels an invocation where the width allows, else one.
         const bool tiled = has(planned.stats, "resolve of untouched tiles");
         const bool wide = has(planned.stats, "one resolve invocation a pixel");
