@@ -28,7 +28,7 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
                         PLAN_WIDE_RESOLVE = 32768, PLAN_ROW_RUNS = 65536,
-                        PLAN_ALL = 0x1ffff;
+                        PLAN_LEAN_RECORDS = 131072, PLAN_ALL = 0x3ffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -323,12 +323,13 @@ class Pipelines {
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS |
-                                                 PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
-                               : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES
-                               : s == WIREFRAME ? PLAN_WIRE_RESOLVE
-                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS
+                                                 PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
+                               : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
+                               : s == WIREFRAME ? PLAN_WIRE_RESOLVE | PLAN_LEAN_RECORDS
+                               : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS |
+                                                PLAN_LEAN_RECORDS
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
-                                                    PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE
+                                                    PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE | PLAN_LEAN_RECORDS
                                               : 0u;
     const std::uint32_t plan = (plan_ & mask) | (PLAN_ALL & ~mask);
     VkPipeline& p = pipelines[{int(s), mode, clipping, bits, edge32, float_edges, plan}];
@@ -621,12 +622,14 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Binning planned: setup bins each triangle it keeps (no binning pass), and a triangle whose box
   // fits a tile's size is one work item, whatever tiles it straddles.
   const bool planned_binning = leaving_out && !wireframe;
+  // Setup records without the snapped vertices (read from the shade record) and vertex indices.
+  const bool lean_records = planned_binning && plan.barycentrics;
   // The tiled resolve takes four pixels of a row an invocation where rows are whole groups of four.
   const bool wide_resolve = tiled && params.width % 4 == 0;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
                              (raster_colours ? 0 : PLAN_RESOLVE) |
                              (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES | PLAN_ROW_RUNS : 0) |
-                             (wide_resolve ? PLAN_WIDE_RESOLVE : 0);
+                             (wide_resolve ? PLAN_WIDE_RESOLVE : 0) | (lean_records ? PLAN_LEAN_RECORDS : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -727,6 +730,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (planned_binning)
     s.left_out.push_back({"pixels of a row outside its covered run",
                           "a row's covered pixels are one run (three half-lines of x meet in one interval): the raster walks from its first to its last"});
+  if (lean_records)
+    s.left_out.push_back({"vertex positions and indices in the setup record",
+                          "the raster reads the shade record's 32-bit copies of the snapped vertices (exact inside the guard band); only the wireframe reads the indices"});
   if (wide_resolve)
     s.left_out.push_back({"one resolve invocation a pixel",
                           "the width is a multiple of 4: each invocation resolves four pixels of a row, one vector access for the four"});

@@ -49,7 +49,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_WHOLE_BOXES = 8192u,  // a box of at most a tile's size is one work item (gpu_shared.h)
            PLAN_FUSED_BINNING = 16384u,  // setup bins each triangle it keeps (binning.glsl): no binning pass
            PLAN_WIDE_RESOLVE = 32768u,  // the tiled resolve takes four pixels an invocation (shading.comp)
-           PLAN_ROW_RUNS = 65536u;  // the raster walks each row's covered run only (rasterizer.comp)
+           PLAN_ROW_RUNS = 65536u,  // the raster walks each row's covered run only (rasterizer.comp)
+           PLAN_LEAN_RECORDS = 131072u;  // setup records without what the shade record holds (below)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -199,16 +200,25 @@ uvec2 split64(int64_t a) { return uvec2(uint(uint64_t(a) & 0xffffffffUL), uint(u
 int64_t join64(uvec2 w) { return int64_t(uint64_t(w.x) | (uint64_t(w.y) << 32)); }
 uint triangle_word(uint t, uint k) { return TRIANGLE_WORDS * t + k; }
 
+// Lean records (PLAN_LEAN_RECORDS, planned frames of the contract that interpolate): setup leaves
+// out words 0-2 and 7, and word 5 holds z2 where v0 was. The snapped vertices are read from the
+// shade record's 32-bit copies instead (exact: inside the guard band a snapped coordinate is at
+// most 2^29), and the vertex indices only the wireframe reads, which never runs lean.
+bool lean_records() { return planned(PLAN_LEAN_RECORDS) && FLOAT_EDGES == 0u; }
+
 void store_triangle(uint t, Triangle r) {
   const uint i = triangle_word(t, 0u);
-  triangle_words[i] = uvec4(split64(r.x[0]), split64(r.x[1]));
-  triangle_words[i + 1u] = uvec4(split64(r.x[2]), split64(r.y[0]));
-  triangle_words[i + 2u] = uvec4(split64(r.y[1]), split64(r.y[2]));
+  const bool lean = lean_records();
+  if (!lean) {
+    triangle_words[i] = uvec4(split64(r.x[0]), split64(r.x[1]));
+    triangle_words[i + 1u] = uvec4(split64(r.x[2]), split64(r.y[0]));
+    triangle_words[i + 2u] = uvec4(split64(r.y[1]), split64(r.y[2]));
+  }
   triangle_words[i + 3u] = uvec4(split64(r.area2), uint(r.bias[0]), uint(r.bias[1]));
   triangle_words[i + 4u] = uvec4(uint(r.min_x), uint(r.min_y), uint(r.max_x), uint(r.max_y));
-  triangle_words[i + 5u] = uvec4(r.flags, r.clip_first, uint(r.bias[2]), r.v[0]);
+  triangle_words[i + 5u] = uvec4(r.flags, r.clip_first, uint(r.bias[2]), lean ? floatBitsToUint(r.z[2]) : r.v[0]);
   triangle_words[i + 6u] = uvec4(r.v[1], r.v[2], floatBitsToUint(r.z[0]), floatBitsToUint(r.z[1]));
-  triangle_words[i + 7u] = uvec4(floatBitsToUint(r.z[2]), 0u, 0u, 0u);
+  if (!lean) triangle_words[i + 7u] = uvec4(floatBitsToUint(r.z[2]), 0u, 0u, 0u);
 }
 Triangle empty_triangle() {
   const int64_t zero = int64_t(0);
@@ -220,13 +230,20 @@ void store_culled(uint t) { triangle_words[triangle_word(t, 5u)] = uvec4(0u); }
 
 // The parts of a record a stage reads, each in as few loads as the layout allows.
 void triangle_xy(uint t, out i64vec2 v[3]) {
+  if (lean_records()) {  // the shade record's x0 y0 x1 y1 | x2 y2, sign-extended
+    const uvec4 a = shade_word(SHADE_RECORD * t), b = shade_word(SHADE_RECORD * t + 1u);
+    v[0] = i64vec2(low32_signed(int64_t(a.x)), low32_signed(int64_t(a.y)));
+    v[1] = i64vec2(low32_signed(int64_t(a.z)), low32_signed(int64_t(a.w)));
+    v[2] = i64vec2(low32_signed(int64_t(b.x)), low32_signed(int64_t(b.y)));
+    return;
+  }
   const uvec4 a = setup_word(triangle_word(t, 0u)), b = setup_word(triangle_word(t, 1u)),
               c = setup_word(triangle_word(t, 2u));
   v[0] = i64vec2(join64(a.xy), join64(b.zw));
   v[1] = i64vec2(join64(a.zw), join64(c.xy));
   v[2] = i64vec2(join64(b.xy), join64(c.zw));
 }
-// flags, clip_first, bias2, v0
+// flags, clip_first, bias2, v0 (lean records: z2)
 uvec4 triangle_flags_word(uint t) { return setup_word(triangle_word(t, 5u)); }
 // min_x, min_y, max_x, max_y
 ivec4 triangle_box(uint t) { return ivec4(setup_word(triangle_word(t, 4u))); }
@@ -238,8 +255,13 @@ void triangle_area_bias(uint t, out int64_t area2, out int bias[3]) {
 }
 int64_t triangle_area2(uint t) { return join64(setup_word(triangle_word(t, 3u)).xy); }
 vec3 triangle_z(uint t) {
+  if (lean_records()) {
+    const uvec4 w6 = setup_word(triangle_word(t, 6u));
+    return vec3(uintBitsToFloat(w6.zw), uintBitsToFloat(setup_word(triangle_word(t, 5u)).w));
+  }
   return vec3(uintBitsToFloat(setup_word(triangle_word(t, 6u)).zw), uintBitsToFloat(setup_word(triangle_word(t, 7u)).x));
 }
+// (not in lean records)
 uvec3 triangle_vertices(uint t) { return uvec3(triangle_flags_word(t).w, setup_word(triangle_word(t, 6u)).xy); }
 
 // A float variant's triangle record's vertex k (window x, y).

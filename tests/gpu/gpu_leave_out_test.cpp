@@ -57,6 +57,9 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         resolves_left_out += raster_shades;
         EXPECT_FALSE(has(planned.stats, "resolve")) << what << ": ids were asked for";
         small_edge_frames += has(planned.stats, "64-bit edge functions");
+        // Lean setup records wherever a planned filled frame interpolates.
+        EXPECT_EQ(has(planned.stats, "vertex positions and indices in the setup record"),
+                  mode != Mode::wireframe && !has(planned.stats, "barycentrics")) << what;
         // Every planned filled frame walks only each row's covered run.
         EXPECT_EQ(has(planned.stats, "pixels of a row outside its covered run"), mode != Mode::wireframe) << what;
         // The tiled resolve, four pixels an invocation where the width allows, else one.
