@@ -201,7 +201,8 @@ int64_t join64(uvec2 w) { return int64_t(uint64_t(w.x) | (uint64_t(w.y) << 32));
 uint triangle_word(uint t, uint k) { return TRIANGLE_WORDS * t + k; }
 
 // Lean records (PLAN_LEAN_RECORDS, planned frames of the contract that interpolate): setup leaves
-// out words 0-2 and 7, and word 5 holds z2 where v0 was. The snapped vertices are read from the
+// out words 0-2 and 7, and word 6 holds z0 z1 z2 (one load for the three) where the vertex
+// indices were. The snapped vertices are read from the
 // shade record's 32-bit copies instead (exact: inside the guard band a snapped coordinate is at
 // most 2^29), and the vertex indices only the wireframe reads, which never runs lean.
 bool lean_records() { return planned(PLAN_LEAN_RECORDS) && FLOAT_EDGES == 0u; }
@@ -216,9 +217,13 @@ void store_triangle(uint t, Triangle r) {
   }
   triangle_words[i + 3u] = uvec4(split64(r.area2), uint(r.bias[0]), uint(r.bias[1]));
   triangle_words[i + 4u] = uvec4(uint(r.min_x), uint(r.min_y), uint(r.max_x), uint(r.max_y));
-  triangle_words[i + 5u] = uvec4(r.flags, r.clip_first, uint(r.bias[2]), lean ? floatBitsToUint(r.z[2]) : r.v[0]);
-  triangle_words[i + 6u] = uvec4(r.v[1], r.v[2], floatBitsToUint(r.z[0]), floatBitsToUint(r.z[1]));
-  if (!lean) triangle_words[i + 7u] = uvec4(floatBitsToUint(r.z[2]), 0u, 0u, 0u);
+  triangle_words[i + 5u] = uvec4(r.flags, r.clip_first, uint(r.bias[2]), r.v[0]);
+  if (lean) {
+    triangle_words[i + 6u] = uvec4(floatBitsToUint(r.z[0]), floatBitsToUint(r.z[1]), floatBitsToUint(r.z[2]), 0u);
+  } else {
+    triangle_words[i + 6u] = uvec4(r.v[1], r.v[2], floatBitsToUint(r.z[0]), floatBitsToUint(r.z[1]));
+    triangle_words[i + 7u] = uvec4(floatBitsToUint(r.z[2]), 0u, 0u, 0u);
+  }
 }
 Triangle empty_triangle() {
   const int64_t zero = int64_t(0);
@@ -243,7 +248,7 @@ void triangle_xy(uint t, out i64vec2 v[3]) {
   v[1] = i64vec2(join64(a.zw), join64(c.xy));
   v[2] = i64vec2(join64(b.xy), join64(c.zw));
 }
-// flags, clip_first, bias2, v0 (lean records: z2)
+// flags, clip_first, bias2, v0
 uvec4 triangle_flags_word(uint t) { return setup_word(triangle_word(t, 5u)); }
 // min_x, min_y, max_x, max_y
 ivec4 triangle_box(uint t) { return ivec4(setup_word(triangle_word(t, 4u))); }
@@ -255,10 +260,7 @@ void triangle_area_bias(uint t, out int64_t area2, out int bias[3]) {
 }
 int64_t triangle_area2(uint t) { return join64(setup_word(triangle_word(t, 3u)).xy); }
 vec3 triangle_z(uint t) {
-  if (lean_records()) {
-    const uvec4 w6 = setup_word(triangle_word(t, 6u));
-    return vec3(uintBitsToFloat(w6.zw), uintBitsToFloat(setup_word(triangle_word(t, 5u)).w));
-  }
+  if (lean_records()) return uintBitsToFloat(setup_word(triangle_word(t, 6u)).xyz);
   return vec3(uintBitsToFloat(setup_word(triangle_word(t, 6u)).zw), uintBitsToFloat(setup_word(triangle_word(t, 7u)).x));
 }
 // (not in lean records)
