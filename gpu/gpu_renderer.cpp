@@ -625,6 +625,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Setup records without the snapped vertices (read from the shade record) and vertex indices.
   const bool lean_records = planned_binning && plan.barycentrics;
   // The tiled resolve takes four pixels of a row an invocation where rows are whole groups of four.
+  static_assert(TILE_SIZE * TILE_SIZE % (4 * LOCAL_SIZE) == 0, "a tile is whole workgroups of four pixels an invocation");
   const bool wide_resolve = tiled && params.width % 4 == 0;
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
                              (raster_colours ? 0 : PLAN_RESOLVE) |

@@ -74,7 +74,8 @@ RO_CONST uint SHADE_RECORD = 8u;
 // in and lists it once; the resolve then runs one workgroup row per listed tile, by an indirect
 // dispatch whose command is the buffer's first three words, and every other pixel keeps the
 // background the host filled in. Words: [0] listed tiles (the command's x), [1] TILE_SIZE^2 /
-// LOCAL_SIZE (its y), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
+// LOCAL_SIZE (its y; a quarter of that where the resolve takes four pixels an invocation,
+// PLAN_WIDE_RESOLVE), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
 // row), then the list, each entry tile_y << 16 | tile_x.
 RO_CONST uint TILES_HEADER = 4u;
 
