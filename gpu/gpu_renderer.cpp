@@ -727,10 +727,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     s.left_out.push_back({"binning pass", "setup bins each triangle it keeps, from the box in its registers"});
     s.left_out.push_back({"binning of small triangles by tile",
                           "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
-  }
-  if (planned_binning)
     s.left_out.push_back({"pixels of a row outside its covered run",
                           "a row's covered pixels are one run (three half-lines of x meet in one interval): the raster walks from its first to its last"});
+  }
   if (lean_records)
     s.left_out.push_back({"vertex positions and indices in the setup record",
                           "the raster reads the shade record's 32-bit copies of the snapped vertices (exact inside the guard band); only the wireframe reads the indices"});

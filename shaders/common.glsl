@@ -200,11 +200,18 @@ uvec2 split64(int64_t a) { return uvec2(uint(uint64_t(a) & 0xffffffffUL), uint(u
 int64_t join64(uvec2 w) { return int64_t(uint64_t(w.x) | (uint64_t(w.y) << 32)); }
 uint triangle_word(uint t, uint k) { return TRIANGLE_WORDS * t + k; }
 
+// Triangle t's snapped vertices from its shade record, exact in 32 bits (inside the guard band a
+// snapped coordinate is at most 2^29, docs/numerics.md), and its twice-area's low 32 bits.
+void shade_vertices(uint t, out ivec2 s[3], out int area2_low) {
+  const ivec4 r0 = ivec4(shade_word(SHADE_RECORD * t)), r1 = ivec4(shade_word(SHADE_RECORD * t + 1u));
+  s = ivec2[3](r0.xy, r0.zw, r1.xy);
+  area2_low = r1.z;
+}
+
 // Lean records (PLAN_LEAN_RECORDS, planned frames of the contract that interpolate): setup leaves
 // out words 0-2 and 7, and word 6 holds z0 z1 z2 (one load for the three) where the vertex
-// indices were. The snapped vertices are read from the
-// shade record's 32-bit copies instead (exact: inside the guard band a snapped coordinate is at
-// most 2^29), and the vertex indices only the wireframe reads, which never runs lean.
+// indices were. The snapped vertices are read from the shade record instead (shade_vertices),
+// and the vertex indices only the wireframe reads, which never runs lean.
 bool lean_records() { return planned(PLAN_LEAN_RECORDS) && FLOAT_EDGES == 0u; }
 
 void store_triangle(uint t, Triangle r) {
@@ -235,11 +242,11 @@ void store_culled(uint t) { triangle_words[triangle_word(t, 5u)] = uvec4(0u); }
 
 // The parts of a record a stage reads, each in as few loads as the layout allows.
 void triangle_xy(uint t, out i64vec2 v[3]) {
-  if (lean_records()) {  // the shade record's x0 y0 x1 y1 | x2 y2, sign-extended
-    const uvec4 a = shade_word(SHADE_RECORD * t), b = shade_word(SHADE_RECORD * t + 1u);
-    v[0] = i64vec2(low32_signed(int64_t(a.x)), low32_signed(int64_t(a.y)));
-    v[1] = i64vec2(low32_signed(int64_t(a.z)), low32_signed(int64_t(a.w)));
-    v[2] = i64vec2(low32_signed(int64_t(b.x)), low32_signed(int64_t(b.y)));
+  if (lean_records()) {  // widened, as the resolve does
+    ivec2 s[3];
+    int area2_low;
+    shade_vertices(t, s, area2_low);
+    for (int k = 0; k < 3; ++k) v[k] = i64vec2(s[k]);
     return;
   }
   const uvec4 a = setup_word(triangle_word(t, 0u)), b = setup_word(triangle_word(t, 1u)),

@@ -8,14 +8,6 @@
 #include "common.glsl"
 #include "shade.glsl"
 
-// Triangle t's snapped vertices from its shade record, exact in 32 bits (inside the guard band a
-// snapped coordinate is at most 2^29, docs/numerics.md), and its twice-area's low 32 bits.
-void shade_vertices(uint t, out ivec2 s[3], out int area2_low) {
-  const ivec4 r0 = ivec4(shade_word(SHADE_RECORD * t)), r1 = ivec4(shade_word(SHADE_RECORD * t + 1u));
-  s = ivec2[3](r0.xy, r0.zw, r1.xy);
-  area2_low = r1.z;
-}
-
 // The source triangle's weights at pixel (x, y) of triangle t, or of its clipped part fan_index:
 // the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped
 // values, being exact integers).
