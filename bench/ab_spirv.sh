@@ -16,7 +16,7 @@ raw=$(mktemp)
 trap 'rm -f "$raw"' EXIT
 for _ in $(seq "$rounds"); do
   for dir in "$@"; do
-    RASTER_SPIRV_DIR=$dir "$bench" --benchmark_filter="$filter" --benchmark_min_time=0.15 --benchmark_format=json 2>/dev/null |
+    RASTER_SPIRV_DIR=$dir "$bench" --benchmark_filter="$filter" --benchmark_min_time=0.15 --benchmark_min_warmup_time=0.1 --benchmark_format=json 2>/dev/null |
       python3 -c '
 import json, sys
 for b in json.load(sys.stdin)["benchmarks"]:

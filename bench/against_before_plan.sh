@@ -38,9 +38,9 @@ fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for r in $(seq "$rounds"); do
-  run_old() { "$old/build/release/bench/bench_gpu" --benchmark_filter='^(ogre|cube|multi)_1600x900/gpu/' --benchmark_min_time=0.2 \
+  run_old() { "$old/build/release/bench/bench_gpu" --benchmark_filter='^(ogre|cube|multi)_1600x900/gpu/' --benchmark_min_time=0.2 --benchmark_min_warmup_time=0.1 \
                 --benchmark_out="$out/before_$r.json" --benchmark_out_format=json >/dev/null; }
-  run_new() { "$here/build/release/bench/bench_leave_out" --benchmark_filter='^gpu/[0-2]/0/[0-7]/[01]$' --benchmark_min_time=0.2 \
+  run_new() { "$here/build/release/bench/bench_leave_out" --benchmark_filter='^gpu/[0-2]/0/[0-7]/[01]$' --benchmark_min_time=0.2 --benchmark_min_warmup_time=0.1 \
                 --benchmark_out="$out/now_$r.json" --benchmark_out_format=json >/dev/null; }
   if [ $((r % 2)) = 1 ]; then run_old; run_new; else run_new; run_old; fi
 done

@@ -80,17 +80,16 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     leave_out(p.near_far_test, "near/far test", "every vertex depth is inside [0, 1 - 2^-20] and no triangle reaches the guard band");
 
   // Depth test: one mesh whose front-facing triangles cover every pixel at most once.
-  if (loaded.objects.size() == 1) {
-    const LoadedObject& o = loaded.objects[0];
-    const MeshShape& s = o.mesh->shape;
-    if (s.convex) {
-      const ObjectTransforms t = object_transforms(o.desc, angle_deg, frame, loaded.scene.light);
-      const std::string why_not = fronts_cover_once(*o.mesh, t.model_to_window);
-      if (why_not.empty())
-        leave_out(p.depth_test, "depth test",
-                  "one closed convex mesh, and its front faces' snapped outline is one convex loop: no pixel is covered twice");
-    }
+  p.covers_once.assign(loaded.objects.size(), false);
+  for (size_t i = 0; i < loaded.objects.size(); ++i) {
+    const LoadedObject& o = loaded.objects[i];
+    if (!o.mesh->shape.convex) continue;
+    const ObjectTransforms t = object_transforms(o.desc, angle_deg, frame, loaded.scene.light);
+    p.covers_once[i] = fronts_cover_once(*o.mesh, t.model_to_window).empty();
   }
+  if (loaded.objects.size() == 1 && p.covers_once[0])
+    leave_out(p.depth_test, "depth test",
+              "one closed convex mesh, and its front faces' snapped outline is one convex loop: no pixel is covered twice");
 
   const bool interpolates = mode != Mode::faceted || p.depth_test || p.near_far_test || p.write_depth;
   if (!interpolates) leave_out(p.barycentrics, "barycentrics", "faceted colour is constant per triangle and no depth is needed");

@@ -36,6 +36,10 @@ struct FramePlan {
   bool write_depth = true;      // the depth buffer is returned
   bool write_ids = true;        // the triangle-id buffer is returned
   bool write_texels = true;     // the texel-index buffer is returned
+  // Per object, in scene order: its front-facing triangles cover every pixel at most once (a
+  // closed convex mesh whose front faces' snapped outline is one convex loop). A pixel only such
+  // an object can reach needs no depth test (the gpu's split tiles). All false in a full plan.
+  std::vector<bool> covers_once;
   std::vector<LeftOut> left_out;
 };
 

@@ -10,7 +10,7 @@ set(RASTER_SHADER_HEADERS ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_D
     ${RASTER_SHADER_DIR}/common.glsl ${RASTER_SHADER_DIR}/shade.glsl
     ${RASTER_SHADER_DIR}/binning.glsl)
 set(RASTER_SPIRV_FILES)
-foreach(stage vertex_stage triangle_setup binning rasterizer wireframe shading)
+foreach(stage vertex_stage triangle_setup binning tile_list rasterizer wireframe shading)
   set(spv ${RASTER_SPIRV_DIR}/${stage}.spv)
   add_custom_command(
     OUTPUT ${spv}

@@ -20,7 +20,8 @@ static_assert(offsetof(GpuObject, intensity) == 224);
 static_assert(offsetof(GpuObject, first_vertex) == 240);
 static_assert(offsetof(GpuObject, texel_offset) == 256);
 static_assert(offsetof(GpuObject, wire_colour) == 268);
-static_assert(sizeof(GpuObject) == 272);  // a multiple of 16, the std430 alignment of mat4
+static_assert(offsetof(GpuObject, tile_bit) == 272);
+static_assert(sizeof(GpuObject) == 288);  // a multiple of 16, the std430 alignment of mat4
 
 static_assert(offsetof(GpuVertex, colour) == 12 && offsetof(GpuVertex, uv) == 24);
 static_assert(sizeof(GpuVertex) == 32);

@@ -28,7 +28,7 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
                         PLAN_WIDE_RESOLVE = 32768, PLAN_ROW_RUNS = 65536,
-                        PLAN_LEAN_RECORDS = 131072, PLAN_ALL = 0x3ffff;
+                        PLAN_LEAN_RECORDS = 131072, PLAN_SPLIT_TILES = 262144, PLAN_ALL = 0x7ffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -37,12 +37,13 @@ std::uint32_t plan_bits(const FramePlan& p) {
          (p.barycentrics ? PLAN_BARYCENTRICS : 0) | PLAN_EDGES64;
 }
 
-// The compute pipelines, in the order they run (wireframe replaces binning and raster).
-enum Stage { VERTEX, SETUP, BINNING, RASTER, WIREFRAME, RESOLVE, STAGE_COUNT };
-constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex_stage", "triangle_setup", "binning",
+// The compute pipelines, in the order they run (wireframe replaces binning and raster; the tile
+// list runs only with split tiles).
+enum Stage { VERTEX, SETUP, BINNING, TILE_LIST, RASTER, WIREFRAME, RESOLVE, STAGE_COUNT };
+constexpr std::array<const char*, STAGE_COUNT> SHADER_NAMES = {"vertex_stage", "triangle_setup", "binning", "tile_list",
                                                                "rasterizer", "wireframe", "shading"};
 
-// Timestamps: 0 start, 1 after vertex, 2 after setup, 3 after binning (first submission);
+// Timestamps: 0 start, 1 after vertex, 2 after setup, 3 after binning or the tile list (first submission);
 // 4 start, 5 after raster (or wireframe), 6 after resolve (second submission).
 constexpr std::uint32_t TIMESTAMPS = 7;
 
@@ -298,7 +299,7 @@ class Pipelines {
     vkCmdDispatchIndirect(cmd, tiles, 0);
   }
   // Stage times in ms from the timestamps, or empty when the queue has none.
-  std::vector<std::pair<std::string, double>> stage_ms(bool wireframe, bool fused_binning) {
+  std::vector<std::pair<std::string, double>> stage_ms(bool wireframe, bool fused_binning, bool tile_list) {
     if (!queries) return {};
     std::array<std::uint64_t, TIMESTAMPS> t{};
     VK_CHECK(vkGetQueryPoolResults(c_.device(), queries, 0, TIMESTAMPS, sizeof t, t.data(), sizeof(std::uint64_t),
@@ -308,6 +309,7 @@ class Pipelines {
     const std::uint64_t mask = bits >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << bits) - 1;
     auto d = [&](int a, int b) { return double((t[b] - t[a]) & mask) * ms; };  // modulo the valid bits
     if (wireframe) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"wireframe", d(4, 5)}, {"resolve", d(5, 6)}};
+    if (tile_list) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"tiles", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
     if (fused_binning) return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};  // binning in setup
     return {{"vertex", d(0, 1)}, {"setup", d(1, 2)}, {"binning", d(2, 3)}, {"raster", d(4, 5)}, {"resolve", d(5, 6)}};
   }
@@ -323,11 +325,12 @@ class Pipelines {
     // than the stages it changes.
     const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS |
-                                                 PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
+                                                 PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS |
+                                                 PLAN_SPLIT_TILES
                                : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE | PLAN_LEAN_RECORDS
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS |
-                                                PLAN_LEAN_RECORDS
+                                                PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE | PLAN_LEAN_RECORDS
                                               : 0u;
@@ -579,8 +582,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     geometry_ = std::move(fresh);
   }
   const SceneGeometry& g = *geometry_;
-  const std::vector<GpuObject> objects = frame_objects(loaded, g, angle_deg, r);
-  b.upload(BINDING_OBJECTS, objects, "objects");
+  std::vector<GpuObject> objects = frame_objects(loaded, g, angle_deg, r);
   const bool wireframe = mode == Mode::wireframe;
 
   GpuParams params{};
@@ -627,10 +629,20 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // The tiled resolve takes four pixels of a row an invocation where rows are whole groups of four.
   static_assert(TILE_SIZE * TILE_SIZE % (4 * LOCAL_SIZE) == 0, "a tile is whole workgroups of four pixels an invocation");
   const bool wide_resolve = tiled && params.width % 4 == 0;
+  // Split tiles: a depth-tested frame of several objects, one of them covering each pixel at most
+  // once, colour only. Binning marks each tile with its objects' bits; a tile only such an object
+  // reaches is shaded by the raster (one fragment a pixel), the others keyed and resolved.
+  const bool split_tiles = tiled && planned_binning && plan.depth_test && objects.size() > 1 && !plan.write_depth &&
+                           !plan.write_ids && !plan.write_texels &&
+                           std::find(plan.covers_once.begin(), plan.covers_once.end(), true) != plan.covers_once.end();
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    objects[i].tile_bit = !split_tiles ? 1u : plan.covers_once[i] && i < TILE_OBJECT_BITS ? 1u << i : TILE_KEYED;
+  b.upload(BINDING_OBJECTS, objects, "objects");
   const std::uint32_t bits = plan_bits(plan) | (tiled ? PLAN_TILED_RESOLVE : 0) | (wire_direct ? 0 : PLAN_WIRE_RESOLVE) |
                              (raster_colours ? 0 : PLAN_RESOLVE) |
                              (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES | PLAN_ROW_RUNS : 0) |
-                             (wide_resolve ? PLAN_WIDE_RESOLVE : 0) | (lean_records ? PLAN_LEAN_RECORDS : 0);
+                             (wide_resolve ? PLAN_WIDE_RESOLVE : 0) | (lean_records ? PLAN_LEAN_RECORDS : 0) |
+                             (split_tiles ? PLAN_SPLIT_TILES : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -685,6 +697,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     p.barrier();
     p.timestamp(2);
     if (!wireframe && !planned_binning) p.dispatch(BINNING, clipping, subpixel_bits_, edge32_, float_edges_, params, params.triangle_count);
+    if (split_tiles) p.dispatch(TILE_LIST, clipping, subpixel_bits_, edge32_, float_edges_, params, tile_count);
     p.host_barrier();
     p.timestamp(3);
     p.submit_and_wait();
@@ -741,11 +754,26 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (wire_direct)
     s.left_out.push_back({"wireframe resolve",
                           "no triangle ids were asked for: the outlines are drawn object by object, storing their colour"});
-  if (small_edges) {
-    p.set_plan(bits & ~PLAN_EDGES64);
+  if (small_edges)
     s.left_out.push_back({"64-bit edge functions",
                           "every kept triangle spans at most 126 pixels, so every edge value fits in 31 bits"});
-  }
+  if (split_tiles)
+    s.left_out.push_back({"depth test and resolve of tiles one object covers once",
+                          "setup marked each tile with the objects whose triangles touch it; a tile only an object whose front faces cover each pixel once reaches gets one fragment a pixel: the raster shades it"});
+  const std::uint32_t keyed_bits = small_edges ? bits & ~PLAN_EDGES64 : bits;
+  // The split frame's shading raster: one fragment a pixel, no depth test, no resolve. It draws
+  // only the single-cover objects: no texture sampling where none of them has a texture (white
+  // texels), and no weights where then nothing is interpolated and no depth clipped.
+  bool shading_textured = false;
+  for (const GpuObject& o : objects) shading_textured = shading_textured || (o.tile_bit < TILE_KEYED && o.texture_width != 0);
+  const bool shading_texture = has_texture_pass(mode) && shading_textured;
+  const bool shading_interpolates = plan.near_far_test || mode == Mode::depth || mode == Mode::smooth ||
+                                    mode == Mode::texture_smooth || mode == Mode::multi_object || shading_texture;
+  const std::uint32_t shading_bits = keyed_bits & ~(PLAN_RESOLVE | PLAN_DEPTH_TEST) &
+                                     ~(shading_texture ? 0u : PLAN_TEXTURE) & ~(shading_interpolates ? 0u : PLAN_BARYCENTRICS);
+  if (split_tiles && has_texture_pass(mode) && !shading_texture)
+    s.left_out.push_back({"texture sampling in the single-cover tiles", "no object drawn there has a texture: its texels are white"});
+  p.set_plan(keyed_bits);
 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
   if (!wireframe) b.depth_keys_cleared = false;  // until the resolve has put them back
@@ -762,6 +790,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   } else if (wireframe) {
     p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
   } else {
+    if (split_tiles) {  // the single-cover tiles' pixels (the two rasters' pixels are apart)
+      p.set_plan(shading_bits);
+      p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
+      p.set_plan(keyed_bits);
+    }
     p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
   }
   p.barrier();
@@ -780,7 +813,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
   if (plan.write_ids) std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
   if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);
-  s.stage_ms = p.stage_ms(wireframe, planned_binning);
+  s.stage_ms = p.stage_ms(wireframe, planned_binning, split_tiles);
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   context_->throw_on_validation_messages();
 }

@@ -12,5 +12,5 @@ void main() {
   if (t >= params.triangle_count) return;
   const uvec4 word = triangle_flags_word(t);
   if ((word.x & TRIANGLE_KEPT) == 0u) return;
-  bin_triangle(t, word.x, word.y, triangle_box(t));
+  bin_triangle(t, word.x, word.y, triangle_box(t), 1u);  // (split tiles bin in setup)
 }

@@ -50,7 +50,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_FUSED_BINNING = 16384u,  // setup bins each triangle it keeps (binning.glsl): no binning pass
            PLAN_WIDE_RESOLVE = 32768u,  // the tiled resolve takes four pixels an invocation (shading.comp)
            PLAN_ROW_RUNS = 65536u,  // the raster walks each row's covered run only (rasterizer.comp)
-           PLAN_LEAN_RECORDS = 131072u;  // setup records without what the shade record holds (below)
+           PLAN_LEAN_RECORDS = 131072u,  // setup records without what the shade record holds (below)
+           PLAN_SPLIT_TILES = 262144u;  // tiles one object covers once, shaded in the raster (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
@@ -158,6 +159,8 @@ vec3 faceted_of(uint t) { return uintBitsToFloat(shade_word(SHADE_RECORD * t + 7
 uint tile_count() { return params.tiles_x * ((params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT); }
 uint tile_flag_index(uint tx, uint ty) { return TILES_HEADER + ty * params.tiles_x + tx; }
 uint tile_list_index(uint i) { return TILES_HEADER + tile_count() + i; }
+// Split tiles: a touched tile only one object that covers each pixel once reaches (gpu_shared.h).
+bool single_cover_tile(uint flag) { return flag != 0u && (flag & (flag - 1u)) == 0u && flag < TILE_KEYED; }
 
 // Linear invocation index of a 1-D dispatch laid out in rows of DISPATCH_ROW_GROUPS groups.
 uint linear_id() {

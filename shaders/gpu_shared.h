@@ -78,6 +78,14 @@ RO_CONST uint SHADE_RECORD = 8u;
 // PLAN_WIDE_RESOLVE), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
 // row), then the list, each entry tile_y << 16 | tile_x.
 RO_CONST uint TILES_HEADER = 4u;
+// Split tiles (PLAN_SPLIT_TILES, a depth-tested frame where some object covers each pixel at most
+// once): a tile's flag is the OR of the tile_bit of every object with an item in it, bit i for
+// such an object i < 30, TILE_KEYED for any other. A tile whose flag is one bit below
+// TILE_KEYED is one such object's alone: its pixels get one fragment each, which the raster
+// shades and stores with no depth test; the other touched tiles are keyed and resolved as
+// usual, listed by tile_list.comp once every flag is known.
+RO_CONST uint TILE_KEYED = 0x40000000u;
+RO_CONST uint TILE_OBJECT_BITS = 30u;
 
 // Device counters (BINDING_COUNTERS). WORK_ITEMS and CLIP_PARTS count every item the binning and
 // setup stages wanted to write, also those beyond their buffers' capacity, so the host can grow
@@ -149,6 +157,8 @@ struct GpuObject {
   uint texture_width;  // 0: no texture (or no UVs): white texels
   uint texture_height;
   uint wire_colour;  // pack_rgb(diffuse)
+  uint tile_bit;     // what binning marks in each tile this object's items touch (TILES_HEADER)
+  uint pad[3];       // (a multiple of 16 bytes, as std430 lays the array out)
 };
 
 // Vertex stage output, as cpu/vertex_stage.h's WindowVertex.

@@ -20,6 +20,27 @@
 #include "common.glsl"
 #include "shade.glsl"
 
+// Split tiles (PLAN_SPLIT_TILES, gpu_shared.h): the frame rasterizes twice, the pipeline that
+// shades (PLAN_RESOLVE cleared) drawing only the pixels of single-cover tiles, the keyed one only
+// the others'. `mine` has bit 2j + i for the item's tile (tx + i, ty + j) this pipeline draws (a
+// tile item has one tile, a whole box up to four).
+uint tiles_mine(int tx, int ty, bool whole) {
+  if (!planned(PLAN_SPLIT_TILES)) return 0xfu;
+  const uint rows = (params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT;
+  uint mine = 0u;
+  for (uint j = 0u; j < (whole ? 4u : 1u); ++j) {
+    const uint cx = uint(tx) + (j & 1u), cy = uint(ty) + (j >> 1u);
+    if (cx < params.tiles_x && cy < rows && single_cover_tile(tiles[tile_flag_index(cx, cy)]) == !planned(PLAN_RESOLVE))
+      mine |= 1u << j;
+  }
+  return mine;
+}
+bool mine_at(uint mine, ivec2 first_tile, int x, int y) {
+  if (!planned(PLAN_SPLIT_TILES)) return true;
+  const int bit = (((y >> TILE_SHIFT) - first_tile.y) << 1) | ((x >> TILE_SHIFT) - first_tile.x);
+  return ((mine >> uint(bit)) & 1u) != 0u;
+}
+
 // A float variant's work item (FLOAT_EDGES): float32 edge values at the pixel centres, directly
 // or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
 // unsnapped coordinates.
@@ -76,16 +97,22 @@ void fragment(uint p, uint key_low, ShadeInputs inputs, vec3 w, float z) {
   else depth_keys[p] = key;
 }
 
-// A covered fragment without barycentrics (one constant colour a triangle, no depth, the plan
-// proved one fragment a pixel): the id is all, or the colour where nothing else is returned.
+// A covered fragment without barycentrics (one constant colour a triangle: faceted, or white
+// texels where the objects drawn have no texture; no depth, the plan proved one fragment a
+// pixel): the id is all, or the colour where nothing else is returned.
 void flat_fragment(uint p, uint key_low, ShadeInputs inputs) {
-  if (planned(PLAN_RESOLVE)) depth_keys[p] = uint64_t(key_low);
-  else colour_out[p] = pack_rgb(inputs.faceted);
+  if (planned(PLAN_RESOLVE)) {
+    depth_keys[p] = uint64_t(key_low);
+  } else {
+    uint texel = ID_NONE;
+    colour_out[p] = pack_rgb(shade_fragment(inputs, vec3(0.0), 0.0, texel));
+  }
 }
 
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
-void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1) {
+void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1,
+                  uint mine, ivec2 first_tile) {
   ivec2 v[3];
   int bias[3];
   for (int k = 0; k < 3; ++k) {
@@ -115,7 +142,9 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
     for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
-        if (!planned(PLAN_BARYCENTRICS)) {
+        if (!mine_at(mine, first_tile, x, y)) {
+          // another pipeline's tile (split tiles)
+        } else if (!planned(PLAN_BARYCENTRICS)) {
           flat_fragment(p, key_low, inputs);
         } else {
           const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
@@ -138,6 +167,8 @@ void main() {
   const uint tile = item.y;
   const bool whole = (tile & WORK_WHOLE_BOX) != 0u;  // the whole box, whatever its tiles
   const int tx = int(tile & 0xffffu), ty = int((tile & ~WORK_WHOLE_BOX) >> 16);
+  const uint mine = tiles_mine(tx, ty, whole);
+  if (mine == 0u) return;  // none of its tiles is this pipeline's
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
   const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;
   const uint part = ref & ~WORK_CLIP_PART;
@@ -176,7 +207,7 @@ void main() {
     return;
   }
   if (!planned(PLAN_EDGES64)) {
-    raster_small(key_low, inputs, v, bias, area2, z, x0, x1, y0, y1);
+    raster_small(key_low, inputs, v, bias, area2, z, x0, x1, y0, y1, mine, ivec2(tx, ty));
     return;
   }
   const float z0 = z.x, z1 = z.y, z2 = z.z;
@@ -202,7 +233,9 @@ void main() {
     for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
-        if (!planned(PLAN_BARYCENTRICS)) {
+        if (!mine_at(mine, ivec2(tx, ty), x, y)) {
+          // another pipeline's tile (split tiles)
+        } else if (!planned(PLAN_BARYCENTRICS)) {
           flat_fragment(p, key_low, inputs);
         } else {
           vec3 w = barycentric(e0, e1, e2, area2);

@@ -9,6 +9,9 @@
 layout(constant_id = 0) const uint MODE = 1u;  // (constant 1, CLIPPING, is in common.glsl)
 
 bool mode_textured() { return MODE >= 4u; }
+// PLAN_TEXTURE cleared in a texture mode: every object this pipeline draws has no texture, so
+// every texel is white (the split tiles' shading raster, gpu_renderer.cpp).
+bool texture_sampled() { return mode_textured() && planned(PLAN_TEXTURE); }
 bool mode_gouraud() { return MODE == 3u || MODE >= 6u; }
 bool mode_faceted() { return MODE == 2u || MODE == 5u; }
 
@@ -26,7 +29,8 @@ struct ShadeInputs {
 ShadeInputs shade_inputs(uint t) {
   ShadeInputs s;
   const uint r = SHADE_RECORD * t;
-  if (mode_textured()) {
+  s.texture_size = uvec2(0u);
+  if (texture_sampled()) {
     s.texture_offset = shade_word(r + 1u).w;
     s.uv01 = uintBitsToFloat(shade_word(r + 2u));
     const uvec4 w3 = shade_word(r + 3u);
@@ -43,7 +47,7 @@ ShadeInputs shade_inputs(uint t) {
 // `index` gets the texel's T*width + S, or stays ID_NONE.
 vec3 texel_at(ShadeInputs s, vec3 w, inout uint index) {
   const uint width = s.texture_size.x, height = s.texture_size.y;
-  if (width == 0u) return vec3(1.0);
+  if (!texture_sampled() || width == 0u) return vec3(1.0);
   const vec2 uv = vec2(interpolate(s.uv01.x, s.uv01.z, s.uv2.x, w), interpolate(s.uv01.y, s.uv01.w, s.uv2.y, w));
   const int si = texel_index(uv.x, int(width));
   const int ti = texel_index(uv.y, int(height));

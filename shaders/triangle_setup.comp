@@ -192,5 +192,5 @@ void main() {
     shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
   }
   // Binning fused into setup (the plan): the box is in registers, and one dispatch fewer.
-  if (planned(PLAN_FUSED_BINNING)) bin_triangle(t, tr.flags, tr.clip_first, ivec4(tr.min_x, tr.min_y, tr.max_x, tr.max_y));
+  if (planned(PLAN_FUSED_BINNING)) bin_triangle(t, tr.flags, tr.clip_first, ivec4(tr.min_x, tr.min_y, tr.max_x, tr.max_y), o.tile_bit);
 }

@@ -22,6 +22,19 @@ inline std::vector<PlanCase> plan_cases(bool with_shared = true) {
   cases.push_back({"multi_object", load_scene_file(multi_object_scene_path())});
   cases.back().scene.width = 320, cases.back().scene.height = 180;
   cases.push_back({"cube", one_object_scene(asset("meshes/cube.obj"), asset("textures/checker.tex"))});
+  // Two overlapping cubes, one textured: two single-cover objects (split tiles, gpu_renderer.cpp),
+  // each alone in some tiles and both in others.
+  cases.push_back({"two cubes", one_object_scene(asset("meshes/cube.obj"), asset("textures/checker.tex"))});
+  {
+    Scene& s = cases.back().scene;
+    ObjectDesc& first = s.objects[0];
+    first.scale = glm::vec3(1.1f), first.translation = {-0.5f, 0.0f, 0.0f};
+    first.rotation_axis = {1.0f, 1.0f, 0.0f}, first.angle_deg = 25.0f;
+    ObjectDesc second = first;
+    second.texture = "", second.diffuse = {0.9f, 0.6f, 0.3f};
+    second.translation = {0.6f, 0.2f, -0.5f}, second.angle_deg = -40.0f, second.draw_order = 1;
+    s.objects.push_back(second);
+  }
   // Widths that are not a multiple of 16 (partial tiles) and not of 4 (the gpu's resolve then
   // takes one pixel an invocation).
   cases.push_back({"default 324x183", default_scene()});

@@ -21,7 +21,8 @@ bool has(const RenderStats& s, const std::string& item) {
 TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
-         several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0;
+         several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0,
+         split_frames = 0, white_split_frames = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -69,6 +70,15 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         wide_resolves += wide;
         narrow_tiled_resolves += tiled && !wide;
         depth_tests_left_out += has(planned.stats, "depth test") && mode != Mode::wireframe;
+        // Split tiles only where colour alone is returned, the frame is depth-tested and has
+        // several objects, and some object covers each pixel once.
+        const bool split = has(colour_only.stats, "depth test and resolve of tiles one object covers once");
+        EXPECT_FALSE(has(planned.stats, "depth test and resolve of tiles one object covers once")) << what << ": ids were asked for";
+        const FramePlan plan = plan_frame(loaded, mode, angle, FrameOutputs::colour_only(), false);
+        const bool some_single = std::find(plan.covers_once.begin(), plan.covers_once.end(), true) != plan.covers_once.end();
+        EXPECT_EQ(split, mode != Mode::wireframe && plan.depth_test && loaded.objects.size() > 1 && some_single) << what;
+        split_frames += split;
+        white_split_frames += has(colour_only.stats, "texture sampling in the single-cover tiles");
       }
     }
   }
@@ -79,6 +89,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(resolves_left_out, 14u);       // the cube, every filled mode, both angles
   EXPECT_GE(wide_resolves, 14u);           // the default scene, every filled mode, both angles
   EXPECT_GE(narrow_tiled_resolves, 14u);   // the default scene at 322x181 likewise
+  EXPECT_GE(split_frames, 28u);            // the multi-object scene and the two cubes, every filled mode, both angles
+  EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
 }
 
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
