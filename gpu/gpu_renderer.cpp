@@ -59,12 +59,14 @@ struct Buffers {
   // frame is between its raster and its resolve.
   bool depth_keys_cleared = false;
 
-  // Read-only views of six buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
+  // Read-only views of nine buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
   static constexpr std::array<std::uint32_t, VIEW_COUNT> VIEW_BINDINGS = {
-      BINDING_SHADE, BINDING_SETUP, BINDING_TEXELS, BINDING_VERTICES_OUT, BINDING_WORK, BINDING_INDICES};
+      BINDING_SHADE, BINDING_SETUP, BINDING_TEXELS, BINDING_VERTICES_OUT, BINDING_WORK, BINDING_INDICES,
+      BINDING_POSITIONS, BINDING_NORMALS, BINDING_UVS};
   static constexpr std::array<VkFormat, VIEW_COUNT> VIEW_FORMATS = {
       VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32_UINT,
-      VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32G32_UINT,       VK_FORMAT_R32_UINT};
+      VK_FORMAT_R32G32B32A32_UINT, VK_FORMAT_R32G32_UINT,       VK_FORMAT_R32_UINT,
+      VK_FORMAT_R32_UINT,          VK_FORMAT_R32_UINT,          VK_FORMAT_R32_UINT};
   static VkDeviceSize texel_bytes(VkFormat f) {
     return f == VK_FORMAT_R32_UINT ? 4 : f == VK_FORMAT_R32G32_UINT ? 8 : 16;
   }

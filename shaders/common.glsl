@@ -112,9 +112,7 @@ int64_t edge_value(i64vec2 a, i64vec2 b, i64vec2 p) {
 }
 
 layout(std430, set = 0, binding = 0) readonly buffer Objects { GpuObject objects[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Normals { float normals[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Uvs { float uvs[]; };
+// bindings 1 to 3, the positions, normals and texture coordinates: read through their views (below)
 // binding 4, the indices: read through indices_view (below)
 // GpuVertex as two uvec4 words, window xyz and colour r | colour gb and uv, so that reading or
 // writing a vertex is two vector accesses (llvmpipe walks the lanes once per access).
@@ -138,7 +136,7 @@ layout(std430, set = 0, binding = 15) buffer TexelOut4 { uvec4 texel_out4[]; };
 layout(std430, set = 0, binding = 16) buffer ClipParts { GpuClipPart clip_parts[]; };
 layout(std430, set = 0, binding = 17) buffer Tiles { uint tiles[]; };
 layout(std430, set = 0, binding = 18) buffer Shade { uvec4 shade[]; };
-// Six buffers again, read-only, as uniform texel buffers (gpu_shared.h's VIEW_*, bindings 19 + k):
+// Nine buffers again, read-only, as uniform texel buffers (gpu_shared.h's VIEW_*, bindings 19 + k):
 // llvmpipe fetches those with one gather for all lanes, where it walks a storage buffer's load
 // lane by lane. Every stage after the one that writes a buffer reads it through its view.
 layout(set = 0, binding = 19) uniform usamplerBuffer shade_view;
@@ -147,12 +145,22 @@ layout(set = 0, binding = 21) uniform usamplerBuffer texels_view;
 layout(set = 0, binding = 22) uniform usamplerBuffer vertices_view;
 layout(set = 0, binding = 23) uniform usamplerBuffer work_view;
 layout(set = 0, binding = 24) uniform usamplerBuffer indices_view;
+layout(set = 0, binding = 25) uniform usamplerBuffer positions_view;
+layout(set = 0, binding = 26) uniform usamplerBuffer normals_view;
+layout(set = 0, binding = 27) uniform usamplerBuffer uvs_view;
 uvec4 shade_word(uint i) { return texelFetch(shade_view, int(i)); }
 uvec4 setup_word(uint i) { return texelFetch(setup_view, int(i)); }
 uint texel_word(uint i) { return texelFetch(texels_view, int(i)).x; }
 uvec4 vertex_word(uint i) { return texelFetch(vertices_view, int(i)); }
 uvec2 work_item(uint i) { return texelFetch(work_view, int(i)).xy; }
 uint index_word(uint i) { return texelFetch(indices_view, int(i)).x; }
+// Vertex v's model-frame position, normal and texture coordinates (the uploaded float arrays).
+vec3 float3_of(usamplerBuffer view, uint v) {
+  return uintBitsToFloat(uvec3(texelFetch(view, int(3u * v)).x, texelFetch(view, int(3u * v + 1u)).x, texelFetch(view, int(3u * v + 2u)).x));
+}
+vec3 model_position(uint v) { return float3_of(positions_view, v); }
+vec3 model_normal(uint v) { return float3_of(normals_view, v); }
+vec2 model_uv(uint v) { return uintBitsToFloat(uvec2(texelFetch(uvs_view, int(2u * v)).x, texelFetch(uvs_view, int(2u * v + 1u)).x)); }
 vec3 faceted_of(uint t) { return uintBitsToFloat(shade_word(SHADE_RECORD * t + 7u).xyz); }
 
 // The tile buffer's flags and list (gpu_shared.h's BINDING_TILES).

@@ -59,7 +59,10 @@ RO_CONST uint VIEW_TEXELS = 2u;  // BINDING_TEXELS as R32_UINT: one texel a texe
 RO_CONST uint VIEW_VERTICES = 3u;  // BINDING_VERTICES_OUT as R32G32B32A32_UINT: one vertex word a texel
 RO_CONST uint VIEW_WORK = 4u;    // BINDING_WORK as R32G32_UINT: one work item a texel
 RO_CONST uint VIEW_INDICES = 5u;  // BINDING_INDICES as R32_UINT
-RO_CONST uint VIEW_COUNT = 6u;
+RO_CONST uint VIEW_POSITIONS = 6u;  // BINDING_POSITIONS as R32_UINT (float bits)
+RO_CONST uint VIEW_NORMALS = 7u;    // BINDING_NORMALS likewise
+RO_CONST uint VIEW_UVS = 8u;        // BINDING_UVS likewise
+RO_CONST uint VIEW_COUNT = 9u;
 
 // The resolve's per-triangle record, SHADE_RECORD uvec4s written by setup: llvmpipe loads a
 // storage buffer lane by lane, one loop per load instruction, so a vector load of four values

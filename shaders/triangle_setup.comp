@@ -183,10 +183,7 @@ void main() {
   // llvmpipe runs the inside of an `if` under a mask even when no lane takes it.
   if (planned(PLAN_FACE_LIGHTING)) {
     vec3 p[3];
-    for (int i = 0; i < 3; ++i) {
-      const uint k = vi[i];
-      p[i] = vec3(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
-    }
+    for (int i = 0; i < 3; ++i) p[i] = model_position(vi[i]);
     const vec3 c = faceted_lambert(o.to_light_frame, vec3_of4(o.light_position), vec3_of4(o.diffuse),
                                    vec3_of4(o.intensity), p[0], p[1], p[2]);
     shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
