@@ -21,7 +21,9 @@ static_assert(offsetof(GpuObject, first_vertex) == 240);
 static_assert(offsetof(GpuObject, texel_offset) == 256);
 static_assert(offsetof(GpuObject, wire_colour) == 268);
 static_assert(offsetof(GpuObject, tile_bit) == 272);
-static_assert(sizeof(GpuObject) == 288);  // a multiple of 16, the std430 alignment of mat4
+static_assert(sizeof(GpuObject) == 288);
+// A whole box's tiles fit the raster's 32-bit mask of them (rasterizer.comp's tiles_mine).
+static_assert(WHOLE_BOX_TILES * WHOLE_BOX_TILES <= 32);  // a multiple of 16, the std430 alignment of mat4
 
 static_assert(offsetof(GpuVertex, colour) == 12 && offsetof(GpuVertex, uv) == 24);
 static_assert(sizeof(GpuVertex) == 32);

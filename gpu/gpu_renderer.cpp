@@ -741,7 +741,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (planned_binning) {
     s.left_out.push_back({"binning pass", "setup bins each triangle it keeps, from the box in its registers"});
     s.left_out.push_back({"binning of small triangles by tile",
-                          "a triangle whose pixel box is at most 16x16 is one work item, walked whole, whatever tiles it straddles"});
+                          "a triangle whose pixel box is at most 32x32 is one work item, walked whole, whatever tiles it straddles"});
     s.left_out.push_back({"pixels of a row outside its covered run",
                           "a row's covered pixels are one run (three half-lines of x meet in one interval): the raster walks from its first to its last"});
   }

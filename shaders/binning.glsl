@@ -21,8 +21,8 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y, uint bit) {
   const int ty0 = min_y >> TILE_SHIFT, ty1 = max_y >> TILE_SHIFT;
   const uint nx = uint(tx1 - tx0 + 1);
   const uint box_tiles = nx * uint(ty1 - ty0 + 1);  // <= (16384 / 16)^2 = 2^20
-  // A box of at most a tile's size is one item, walked whole, in up to four tiles.
-  const bool whole = planned(PLAN_WHOLE_BOXES) && max_x - min_x < TILE_SIZE && max_y - min_y < TILE_SIZE;
+  // A box of at most WHOLE_BOX_SIZE pixels a side is one item, walked whole, in up to nine tiles.
+  const bool whole = planned(PLAN_WHOLE_BOXES) && max_x - min_x < WHOLE_BOX_SIZE && max_y - min_y < WHOLE_BOX_SIZE;
   const uint n = whole ? 1u : box_tiles;
   const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
   if (base >= uint64_t(params.work_capacity)) return;

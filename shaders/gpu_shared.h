@@ -121,6 +121,9 @@ RO_CONST uint WORK_CLIP_PART = 0x80000000u;
 // raster walks the whole box, at most TILE_SIZE x TILE_SIZE pixels, whatever tiles it straddles
 // (PLAN_WHOLE_BOXES: a small triangle is one work item, not one in each of up to four tiles).
 RO_CONST uint WORK_WHOLE_BOX = 0x80000000u;
+// The largest box (in pixels, each side) walked whole, and the most tiles a side it straddles.
+RO_CONST int WHOLE_BOX_SIZE = 32;
+RO_CONST int WHOLE_BOX_TILES = (WHOLE_BOX_SIZE - 2) / TILE_SIZE + 2;
 // The depth key's low word is (triangle << KEY_PART_BITS) | fan index, so ties go to the earlier
 // triangle and, within a clipped one, the earlier fan triangle, as the CPU's drawing order.
 RO_CONST uint KEY_PART_BITS = 3u;  // CLIP_MAX_TRIANGLES <= 8

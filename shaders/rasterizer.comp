@@ -22,22 +22,21 @@
 
 // Split tiles (PLAN_SPLIT_TILES, gpu_shared.h): the frame rasterizes twice, the pipeline that
 // shades (PLAN_RESOLVE cleared) drawing only the pixels of single-cover tiles, the keyed one only
-// the others'. `mine` has bit 2j + i for the item's tile (tx + i, ty + j) this pipeline draws (a
-// tile item has one tile, a whole box up to four).
-uint tiles_mine(int tx, int ty, bool whole) {
-  if (!planned(PLAN_SPLIT_TILES)) return 0xfu;
-  const uint rows = (params.height + uint(TILE_SIZE) - 1u) >> TILE_SHIFT;
+// the others'. `mine` has bit WHOLE_BOX_TILES j + i for the item's tile (tx + i, ty + j) this
+// pipeline draws, of tiles tx..last_tx by ty..last_ty (a tile item has one tile, a whole box up to
+// WHOLE_BOX_TILES a side).
+uint tiles_mine(int tx, int ty, int last_tx, int last_ty) {
+  if (!planned(PLAN_SPLIT_TILES)) return ~0u;
   uint mine = 0u;
-  for (uint j = 0u; j < (whole ? 4u : 1u); ++j) {
-    const uint cx = uint(tx) + (j & 1u), cy = uint(ty) + (j >> 1u);
-    if (cx < params.tiles_x && cy < rows && single_cover_tile(tiles[tile_flag_index(cx, cy)]) == !planned(PLAN_RESOLVE))
-      mine |= 1u << j;
-  }
+  for (int j = 0; j <= last_ty - ty; ++j)
+    for (int i = 0; i <= last_tx - tx; ++i)
+      if (single_cover_tile(tiles[tile_flag_index(uint(tx + i), uint(ty + j))]) == !planned(PLAN_RESOLVE))
+        mine |= 1u << uint(WHOLE_BOX_TILES * j + i);
   return mine;
 }
 bool mine_at(uint mine, ivec2 first_tile, int x, int y) {
   if (!planned(PLAN_SPLIT_TILES)) return true;
-  const int bit = (((y >> TILE_SHIFT) - first_tile.y) << 1) | ((x >> TILE_SHIFT) - first_tile.x);
+  const int bit = WHOLE_BOX_TILES * ((y >> TILE_SHIFT) - first_tile.y) + ((x >> TILE_SHIFT) - first_tile.x);
   return ((mine >> uint(bit)) & 1u) != 0u;
 }
 
@@ -167,8 +166,6 @@ void main() {
   const uint tile = item.y;
   const bool whole = (tile & WORK_WHOLE_BOX) != 0u;  // the whole box, whatever its tiles
   const int tx = int(tile & 0xffffu), ty = int((tile & ~WORK_WHOLE_BOX) >> 16);
-  const uint mine = tiles_mine(tx, ty, whole);
-  if (mine == 0u) return;  // none of its tiles is this pipeline's
   // A triangle, or one part of a clipped triangle (whose weights map to the source triangle's).
   const bool is_part = CLIPPING && (ref & WORK_CLIP_PART) != 0u;
   const uint part = ref & ~WORK_CLIP_PART;
@@ -195,6 +192,9 @@ void main() {
     const ivec4 bb = triangle_box(t);  // min_x, min_y, max_x, max_y
     box = int[4](bb.x, bb.z, bb.y, bb.w);
   }
+  // (A whole box's tiles: tx, ty is its first; the box is inside the frame.)
+  const uint mine = whole ? tiles_mine(tx, ty, box[1] >> TILE_SHIFT, box[3] >> TILE_SHIFT) : tiles_mine(tx, ty, tx, ty);
+  if (mine == 0u) return;  // none of its tiles is this pipeline's
   const vec3 z = triangle_z(t);
   ShadeInputs inputs;  // what the raster shades with, where it shades (once a work item)
   if (!planned(PLAN_RESOLVE)) inputs = shade_inputs(t);

@@ -35,6 +35,15 @@ inline std::vector<PlanCase> plan_cases(bool with_shared = true) {
     second.translation = {0.6f, 0.2f, -0.5f}, second.angle_deg = -40.0f, second.draw_order = 1;
     s.objects.push_back(second);
   }
+  // Two small cubes overlapping, their triangles' boxes (17 to 32 pixels, walked whole) straddling
+  // tiles of one cube and of both: split tiles' raster chooses pixel by pixel.
+  cases.push_back({"two small cubes", cases[cases.size() - 1].scene});
+  {
+    Scene& s = cases.back().scene;
+    for (ObjectDesc& o : s.objects) o.scale = glm::vec3(0.3f);
+    s.objects[0].translation = {-0.25f, 0.05f, 0.0f};
+    s.objects[1].translation = {0.2f, -0.1f, -0.3f};
+  }
   // Widths that are not a multiple of 16 (partial tiles) and not of 4 (the gpu's resolve then
   // takes one pixel an invocation).
   cases.push_back({"default 324x183", default_scene()});
