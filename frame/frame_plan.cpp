@@ -28,10 +28,11 @@ Range row_range(const glm::mat4& m, int r, const MeshShape& s) {
   return {lo - margin, hi + margin};
 }
 
-bool is_smooth(Mode m) { return m == Mode::smooth || m == Mode::texture_smooth || m == Mode::multi_object; }
 bool is_faceted(Mode m) { return m == Mode::faceted || m == Mode::texture_faceted; }
 
 }  // namespace
+
+bool has_gouraud_pass(Mode m) { return m == Mode::smooth || m == Mode::texture_smooth || m == Mode::multi_object; }
 
 bool has_texture_pass(Mode m) {
   return m == Mode::texture || m == Mode::texture_faceted || m == Mode::texture_smooth || m == Mode::multi_object;
@@ -45,7 +46,7 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     p.left_out.push_back({std::move(item), std::move(reason)});
   };
   const std::string mode_text = "mode " + std::string(mode_name(mode));
-  if (!is_smooth(mode)) leave_out(p.vertex_lighting, "vertex lighting", mode_text + " has no Gouraud colour");
+  if (!has_gouraud_pass(mode)) leave_out(p.vertex_lighting, "vertex lighting", mode_text + " has no Gouraud colour");
   if (!is_faceted(mode)) leave_out(p.face_lighting, "face lighting", mode_text + " has no faceted colour");
   if (!has_texture_pass(mode)) leave_out(p.texture, "texture", mode_text + " samples no texels");
   if (!outputs.depth) leave_out(p.write_depth, "depth output", "no depth buffer was asked for");

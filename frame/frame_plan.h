@@ -43,8 +43,9 @@ struct FramePlan {
   std::vector<LeftOut> left_out;
 };
 
-// Modes that sample texels.
+// Modes that sample texels; modes that interpolate the vertex (Gouraud) colours.
 bool has_texture_pass(Mode mode);
+bool has_gouraud_pass(Mode mode);
 
 // `full`: the whole pipeline, nothing left out (--full).
 FramePlan plan_frame(const LoadedScene& scene, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full);

@@ -769,8 +769,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   bool shading_textured = false;
   for (const GpuObject& o : objects) shading_textured = shading_textured || (o.tile_bit < TILE_KEYED && o.texture_width != 0);
   const bool shading_texture = has_texture_pass(mode) && shading_textured;
-  const bool shading_interpolates = plan.near_far_test || mode == Mode::depth || mode == Mode::smooth ||
-                                    mode == Mode::texture_smooth || mode == Mode::multi_object || shading_texture;
+  const bool shading_interpolates = plan.near_far_test || mode == Mode::depth || has_gouraud_pass(mode) || shading_texture;
   const std::uint32_t shading_bits = keyed_bits & ~(PLAN_RESOLVE | PLAN_DEPTH_TEST) &
                                      ~(shading_texture ? 0u : PLAN_TEXTURE) & ~(shading_interpolates ? 0u : PLAN_BARYCENTRICS);
   if (split_tiles && has_texture_pass(mode) && !shading_texture)
