@@ -53,7 +53,7 @@ endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 set(RASTER_SPIRV_FILES ${RASTER_SPIRV_FILES} PARENT_SCOPE)  # installed by the top level
 
-add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp shader_module.cpp headless_device.cpp gpu_context.cpp gpu_renderer.cpp
+add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp host_import.cpp shader_module.cpp headless_device.cpp gpu_context.cpp gpu_renderer.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)
 target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)

@@ -82,7 +82,22 @@ GpuContext::GpuContext(int device_index, bool validation)
   features.pNext = &f12;
   features.features.shaderInt64 = VK_TRUE;
   features.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
-  create_logical_device({}, &features);
+  // Host memory imported as the colour buffer saves the read-back copy only where the device
+  // works in host memory anyway; a discrete GPU would write it across the bus.
+  const VkPhysicalDeviceType type = properties().deviceType;
+  const bool shares_host_memory = type == VK_PHYSICAL_DEVICE_TYPE_CPU || type == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU;
+  std::vector<const char*> extensions;
+  if (shares_host_memory && has_device_extension(physical_device(), VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME)) {
+    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
+    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
+    VkPhysicalDeviceProperties2 p2{};
+    p2.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+    p2.pNext = &host;
+    vkGetPhysicalDeviceProperties2(physical_device(), &p2);
+    host_import_alignment_ = host.minImportedHostPointerAlignment;
+    extensions.push_back(VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME);
+  }
+  create_logical_device(extensions, &features);
 }
 
 }  // namespace ro::gpu

@@ -35,9 +35,15 @@ class GpuContext : public HeadlessDevice {
 
   // shaderFloat64 is there (and enabled): the float64 numeric variant can run.
   bool has_float64() const { return float64_; }
+  // VK_EXT_external_memory_host is enabled: the renderer may import the caller's framebuffer
+  // (host memory) as a buffer, where the device's memory is the host's (a cpu or integrated
+  // device); its pointer and size must be multiples of host_import_alignment().
+  bool imports_host_memory() const { return host_import_alignment_ != 0; }
+  VkDeviceSize host_import_alignment() const { return host_import_alignment_; }
 
  private:
   bool float64_ = false;
+  VkDeviceSize host_import_alignment_ = 0;
 };
 
 }  // namespace ro::gpu

@@ -14,6 +14,7 @@
 
 #include "gpu_context.h"
 #include "gpu_layout.h"
+#include "host_import.h"
 #include "mapped_buffer.h"
 #include "shader_module.h"
 #include "transforms.h"
@@ -71,8 +72,16 @@ struct Buffers {
     return f == VK_FORMAT_R32_UINT ? 4 : f == VK_FORMAT_R32G32_UINT ? 8 : 16;
   }
   std::array<VkBufferView, VIEW_COUNT> views{};
+  // The frame's colour: the caller's framebuffer imported for the frame (host_import.h), else
+  // b[BINDING_COLOUR], copied out after the frame.
+  HostImport colour_import;
+  VkDeviceSize colour_bytes = 0;  // the imported range
+  VkBuffer colour_buffer() const { return colour_import ? colour_import.buffer : b[BINDING_COLOUR].buffer; }
+  VkDeviceSize colour_offset() const { return colour_import ? colour_import.offset : 0; }
+  VkDeviceSize colour_range() const { return colour_import ? colour_bytes : VK_WHOLE_SIZE; }
 
   ~Buffers() {
+    release_host_import(context->device(), colour_import);
     for (VkBufferView& v : views)
       if (v) vkDestroyBufferView(context->device(), v, nullptr);
     for (MappedBuffer& x : b) destroy_mapped_buffer(context->device(), x);
@@ -221,7 +230,8 @@ class Pipelines {
     std::array<VkDescriptorBufferInfo, BINDING_COUNT> infos{};
     std::array<VkWriteDescriptorSet, BINDING_COUNT + VIEW_COUNT> writes{};
     for (std::uint32_t i = 0; i < BINDING_COUNT; ++i) {
-      infos[i] = {buffers.b[i].buffer, 0, VK_WHOLE_SIZE};
+      infos[i] = i == BINDING_COLOUR ? VkDescriptorBufferInfo{buffers.colour_buffer(), buffers.colour_offset(), buffers.colour_range()}
+                                     : VkDescriptorBufferInfo{buffers.b[i].buffer, 0, VK_WHOLE_SIZE};
       writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, i, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                    nullptr, &infos[i], nullptr};
     }
@@ -547,6 +557,7 @@ void GpuRenderer::set_numeric(int subpixel_bits, float guard_band_pixels, bool e
 }
 
 bool GpuRenderer::has_float64() const { return context_->has_float64(); }
+bool GpuRenderer::writes_colour_in_place() const { return context_->imports_host_memory(); }
 
 std::string GpuRenderer::device_name() const { return context_->properties().deviceName; }
 
@@ -609,6 +620,21 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   b.ensure(BINDING_ID, pixels * 4, "id");
   b.ensure(BINDING_WIRE_LAST, pixels * 4, "wireframe");
   b.ensure(BINDING_TEXEL, pixels * 4, "texel");
+  // The colour read-back copy left out: where the device works in host memory, the caller's
+  // colour buffer is the frame's, imported for this frame and released after it (the
+  // descriptors then point back at the renderer's own, rewritten next frame).
+  struct ReleaseColourImport {
+    Buffers& b;
+    ~ReleaseColourImport() {
+      if (b.colour_import) release_host_import(b.context->device(), b.colour_import), b.changed = true;
+    }
+  } release_colour_import{b};
+  if (leaving_out) {
+    b.colour_import = import_host_range(*context_, fb.colour.data(), pixels * 4,
+                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    b.colour_bytes = pixels * 4;
+    if (b.colour_import) b.changed = true;
+  }
   // No resolve at all where the plan proved one fragment a pixel (the depth test left out) and
   // only colour is returned: the raster shades each fragment with the resolve's functions.
   const bool raster_colours = leaving_out && !wireframe && !plan.depth_test && !plan.write_ids &&
@@ -685,7 +711,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
     }
     if (prefilled) {
-      vkCmdFillBuffer(p.cmd, b.b[BINDING_COLOUR].buffer, 0, pixels * 4, params.background);
+      vkCmdFillBuffer(p.cmd, b.colour_buffer(), b.colour_offset(), pixels * 4, params.background);
       if (plan.write_depth) vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH].buffer, 0, pixels * 4, 0x3f800000u);  // 1.0f
       if (plan.write_ids) vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
       if (plan.write_texels) vkCmdFillBuffer(p.cmd, b.b[BINDING_TEXEL].buffer, 0, pixels * 4, ID_NONE);
@@ -810,7 +836,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   p.submit_and_wait();
   if (!wireframe) b.depth_keys_cleared = true;
 
-  std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
+  if (b.colour_import)
+    s.left_out.push_back({"colour read-back copy",
+                          "the device works in host memory: the caller's colour buffer was imported (VK_EXT_external_memory_host) and written in place"});
+  else
+    std::memcpy(fb.colour.data(), b.b[BINDING_COLOUR].mapped, pixels * 4);
   if (plan.write_depth) std::memcpy(fb.depth.data(), b.b[BINDING_DEPTH].mapped, pixels * 4);
   if (plan.write_ids) std::memcpy(fb.id.data(), b.b[BINDING_ID].mapped, pixels * 4);
   if (plan.write_texels) std::memcpy(fb.texel.data(), b.view<std::uint32_t>(BINDING_TEXEL), pixels * 4);

@@ -49,6 +49,9 @@ class GpuRenderer {
   void set_numeric(int subpixel_bits, float guard_band_pixels, bool edge32 = false, std::uint32_t float_edges = 0);
 
   std::string device_name() const;
+  // Planned frames write the colour into the caller's framebuffer in place (no read-back copy):
+  // the device works in host memory and imports it (VK_EXT_external_memory_host; lavapipe).
+  bool writes_colour_in_place() const;
   bool has_float64() const;  // shaderFloat64: the float64 variant can run
   // Times the binning stage had to be re-run with a larger work buffer, in the last frame.
   unsigned last_work_regrows() const { return regrows_; }

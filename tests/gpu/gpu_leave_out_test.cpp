@@ -93,6 +93,36 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
 }
 
+// On lavapipe the device works in host memory, and planned frames write the colour into the
+// caller's framebuffer in place. Frame after frame into one result (as the viewer and the
+// benchmarks render), across sizes, with a --full frame (which copies, from the renderer's own
+// buffer) between planned ones: each equal to the cpu's.
+TEST(GpuLeaveOut, ColourWrittenInPlaceFrameAfterFrame) {
+  GpuRenderer& gpu = test::gpu_renderer();
+  if (gpu.device_name().find("llvmpipe") != std::string::npos) {
+    EXPECT_TRUE(gpu.writes_colour_in_place());
+  }
+  Scene scene = load_scene_file(multi_object_scene_path());
+  RenderResult r;
+  size_t in_place = 0;
+  struct Frame { int width, height; Mode mode; bool full; };
+  for (const Frame& f : {Frame{160, 90, Mode::texture_smooth, false}, Frame{160, 90, Mode::depth, false},
+                         Frame{160, 90, Mode::faceted, true}, Frame{322, 181, Mode::texture, false},
+                         Frame{322, 181, Mode::wireframe, false}, Frame{160, 90, Mode::smooth, true},
+                         Frame{160, 90, Mode::multi_object, false}}) {
+    scene.width = f.width, scene.height = f.height;
+    const LoadedScene loaded = load_scene(scene);
+    const std::string what = std::string(mode_name(f.mode)) + " " + std::to_string(f.width) + (f.full ? " --full" : "");
+    gpu.render(loaded, f.mode, 25.0f, r, {FrameOutputs::colour_only(), f.full});
+    const RenderResult cpu = render_cpu(loaded, f.mode, 25.0f, {FrameOutputs::all(), true});
+    EXPECT_EQ(test::differing(cpu.framebuffer.colour, r.framebuffer.colour), 0u) << what;
+    const bool imported = has(r.stats, "colour read-back copy");
+    EXPECT_EQ(imported, gpu.writes_colour_in_place() && !f.full) << what;
+    in_place += imported;
+  }
+  EXPECT_EQ(in_place, gpu.writes_colour_in_place() ? 5u : 0u);
+}
+
 TEST(GpuLeaveOut, FullLeavesNothingOut) {
   const LoadedScene loaded = load_scene(test::one_object_scene(test::asset("meshes/cube.obj")));
   const RenderResult r = test::gpu_renderer().render(loaded, Mode::faceted, 30.0f, {FrameOutputs::all(), true});
