@@ -29,7 +29,7 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
                         PLAN_WIDE_RESOLVE = 32768, PLAN_ROW_RUNS = 65536,
-                        PLAN_LEAN_RECORDS = 131072, PLAN_SPLIT_TILES = 262144, PLAN_ALL = 0x7ffff;
+                        PLAN_LEAN_RECORDS = 131072, PLAN_SPLIT_TILES = 262144, PLAN_QUAD_STORES = 524288, PLAN_ALL = 0xfffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -342,7 +342,7 @@ class Pipelines {
                                : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE | PLAN_LEAN_RECORDS
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS |
-                                                PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE
+                                                PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE | PLAN_QUAD_STORES
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE | PLAN_LEAN_RECORDS
                                               : 0u;
@@ -663,6 +663,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool split_tiles = tiled && planned_binning && plan.depth_test && objects.size() > 1 && !plan.write_depth &&
                            !plan.write_ids && !plan.write_texels &&
                            std::find(plan.covers_once.begin(), plan.covers_once.end(), true) != plan.covers_once.end();
+  // The raster that shades stores whole groups of four pixels of a row where rows are whole
+  // groups and no fragment is dropped by the near/far test.
+  const bool quad_stores = (raster_colours || split_tiles) && params.width % 4 == 0 && !plan.near_far_test;
   for (std::size_t i = 0; i < objects.size(); ++i)
     objects[i].tile_bit = !split_tiles ? 1u : plan.covers_once[i] && i < TILE_OBJECT_BITS ? 1u << i : TILE_KEYED;
   b.upload(BINDING_OBJECTS, objects, "objects");
@@ -670,7 +673,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
                              (raster_colours ? 0 : PLAN_RESOLVE) |
                              (planned_binning ? PLAN_FUSED_BINNING | PLAN_WHOLE_BOXES | PLAN_ROW_RUNS : 0) |
                              (wide_resolve ? PLAN_WIDE_RESOLVE : 0) | (lean_records ? PLAN_LEAN_RECORDS : 0) |
-                             (split_tiles ? PLAN_SPLIT_TILES : 0);
+                             (split_tiles ? PLAN_SPLIT_TILES : 0) | (quad_stores ? PLAN_QUAD_STORES : 0);
   Pipelines& p = *pipelines_;
   p.set_plan(bits);
   const std::uint64_t max_items = max_work_items();
@@ -788,6 +791,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (split_tiles)
     s.left_out.push_back({"depth test and resolve of tiles one object covers once",
                           "setup marked each tile with the objects whose triangles touch it; a tile only an object whose front faces cover each pixel once reaches gets one fragment a pixel: the raster shades it"});
+  if (quad_stores)
+    s.left_out.push_back({"one colour store a pixel where the raster shades",
+                          "rows are whole groups of four pixels and no fragment is dropped: each covered group of four of a row is stored as one vector"});
   const std::uint32_t keyed_bits = small_edges ? bits & ~PLAN_EDGES64 : bits;
   // The split frame's shading raster: one fragment a pixel, no depth test, no resolve. It draws
   // only the single-cover objects: no texture sampling where none of them has a texture (white

@@ -51,7 +51,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_WIDE_RESOLVE = 32768u,  // the tiled resolve takes four pixels an invocation (shading.comp)
            PLAN_ROW_RUNS = 65536u,  // the raster walks each row's covered run only (rasterizer.comp)
            PLAN_LEAN_RECORDS = 131072u,  // setup records without what the shade record holds (below)
-           PLAN_SPLIT_TILES = 262144u;  // tiles one object covers once, shaded in the raster (gpu_shared.h)
+           PLAN_SPLIT_TILES = 262144u,  // tiles one object covers once, shaded in the raster (gpu_shared.h)
+           PLAN_QUAD_STORES = 524288u;  // the shading raster stores whole groups of four pixels at once (rasterizer.comp)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double

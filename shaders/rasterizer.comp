@@ -108,6 +108,42 @@ void flat_fragment(uint p, uint key_low, ShadeInputs inputs) {
   }
 }
 
+// Quad stores (PLAN_QUAD_STORES: the raster shades, rows are whole groups of four, no near/far
+// test to drop a fragment): a row's run is walked as single pixels up to a multiple of 4, then
+// whole covered groups of four, each shaded pixel by pixel and stored as one vector (llvmpipe's
+// store is a loop over the lanes whatever its width), then the run's last single pixels. A group
+// is covered when a covered pixel precedes or starts it and its last pixel is covered, since the
+// run is one interval. One body for the 32-bit edge values (raster_small) and the 64-bit ones: a
+// macro, since GLSL has no templates (x, x1, y, e, step, mine and first_tile are the caller's).
+bool quad_stores() { return planned(PLAN_QUAD_STORES) && !planned(PLAN_RESOLVE) && !planned(PLAN_NEAR_FAR) && !EDGE32; }
+
+#define QUAD_ROW(shaded, covered)                                                                   \
+  const uint row = uint(y) * params.width;                                                          \
+  for (; x <= x1 && (x & 3) != 0 && covered(e); ++x, e += step)                                     \
+    if (mine_at(mine, first_tile, x, y)) colour_out[row + uint(x)] = shaded(e);                     \
+  for (; x + 3 <= x1 && covered(e + 3 * step); x += 4, e += 4 * step) {                             \
+    const uvec4 c = uvec4(shaded(e), shaded(e + step), shaded(e + 2 * step), shaded(e + 3 * step)); \
+    if (mine_at(mine, first_tile, x, y)) colour_out4[(row + uint(x)) >> 2] = c; /* one tile's */   \
+  }                                                                                                 \
+  for (; x <= x1 && covered(e); ++x, e += step)                                                     \
+    if (mine_at(mine, first_tile, x, y)) colour_out[row + uint(x)] = shaded(e);
+
+// The colour of the covered fragment with (32-bit) edge values e, as raster_small shades it.
+uint shaded32(ShadeInputs inputs, ivec3 e, float area, vec3 z) {
+  uint texel = ID_NONE;
+  if (!planned(PLAN_BARYCENTRICS)) return pack_rgb(shade_fragment(inputs, vec3(0.0), 0.0, texel));
+  const vec3 w = vec3(float(e.x) / area, float(e.y) / area, float(e.z) / area);
+  return pack_rgb(shade_fragment(inputs, w, interpolate(z.x, z.y, z.z, w), texel));
+}
+
+// One row of quad stores from x, the run's first pixel (or past x1: no run), edge values e there.
+void quad_row32(ShadeInputs inputs, ivec3 e, ivec3 step, ivec3 bias, float area, vec3 z, int x, int x1, int y, uint mine,
+                ivec2 first_tile) {
+#define SHADED32(e) shaded32(inputs, e, area, z)
+#define COVERED32(e) all(greaterThanEqual(e, bias))
+  QUAD_ROW(SHADED32, COVERED32)
+}
+
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
 void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1,
@@ -138,6 +174,11 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
         ++x;
       }
     }
+    if (quad_stores()) {
+      quad_row32(inputs, ivec3(e0, e1, e2), ivec3(step_x[0], step_x[1], step_x[2]), ivec3(bias[0], bias[1], bias[2]), area, z,
+                 x, x1, y, mine, first_tile);
+      x = x1 + 1;  // (the loop below has nothing left)
+    }
     for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
         const uint p = uint(y) * params.width + uint(x);
@@ -156,6 +197,23 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
     }
     row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
   }
+}
+
+// The colour of the covered fragment with (int64) edge values e, as main's loop shades it.
+uint shaded64(ShadeInputs inputs, i64vec3 e, int64_t area2, bool is_part, vec3 b[3], vec3 z) {
+  uint texel = ID_NONE;
+  if (!planned(PLAN_BARYCENTRICS)) return pack_rgb(shade_fragment(inputs, vec3(0.0), 0.0, texel));
+  vec3 w = barycentric(e.x, e.y, e.z, area2);
+  if (is_part) w = source_barycentric(b[0], b[1], b[2], w);
+  return pack_rgb(shade_fragment(inputs, w, interpolate(z.x, z.y, z.z, w), texel));
+}
+
+// One row of quad stores (above) from x, the run's first pixel (or past x1: no run), edge values e there.
+void quad_row64(ShadeInputs inputs, i64vec3 e, i64vec3 step, i64vec3 bias, int64_t area2, bool is_part, vec3 b[3], vec3 z,
+                int x, int x1, int y, uint mine, ivec2 first_tile) {
+#define SHADED64(e) shaded64(inputs, e, area2, is_part, b, z)
+#define COVERED64(e) all(greaterThanEqual(e, bias))
+  QUAD_ROW(SHADED64, COVERED64)
 }
 
 void main() {
@@ -229,6 +287,11 @@ void main() {
         e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
         ++x;
       }
+    }
+    if (quad_stores()) {
+      quad_row64(inputs, i64vec3(e0, e1, e2), i64vec3(step_x[0], step_x[1], step_x[2]), i64vec3(bias[0], bias[1], bias[2]),
+                 area2, is_part, b, z, x, x1, y, mine, ivec2(tx, ty));
+      x = x1 + 1;  // (the row loop below has nothing left)
     }
     for (; x <= x1; ++x) {
       if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {

@@ -22,7 +22,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
          several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0,
-         split_frames = 0, white_split_frames = 0;
+         split_frames = 0, white_split_frames = 0, quad_frames = 0, small_quad_frames = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -78,6 +78,12 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const bool some_single = std::find(plan.covers_once.begin(), plan.covers_once.end(), true) != plan.covers_once.end();
         EXPECT_EQ(split, mode != Mode::wireframe && plan.depth_test && loaded.objects.size() > 1 && some_single) << what;
         split_frames += split;
+        // Quad stores wherever the raster shades, rows are whole groups of four and no near/far
+        // test drops a fragment; both edge widths.
+        const bool quads = has(colour_only.stats, "one colour store a pixel where the raster shades");
+        EXPECT_EQ(quads, (raster_shades || split) && c.scene.width % 4 == 0 && has(colour_only.stats, "near/far test")) << what;
+        quad_frames += quads;
+        small_quad_frames += quads && has(colour_only.stats, "64-bit edge functions");
         white_split_frames += has(colour_only.stats, "texture sampling in the single-cover tiles");
       }
     }
@@ -90,7 +96,9 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(wide_resolves, 14u);           // the default scene, every filled mode, both angles
   EXPECT_GE(narrow_tiled_resolves, 14u);   // the default scene at 322x181 likewise
   EXPECT_GE(split_frames, 28u);            // the multi-object scene and the two cubes, every filled mode, both angles
-  EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
+  EXPECT_GE(white_split_frames, 8u);
+  EXPECT_GE(quad_frames, 42u);             // the cube, the multi-object scene and the two cubes, every filled mode, both angles
+  EXPECT_GE(small_quad_frames, 14u);       // the two small cubes likewise       // the multi-object scene's four texture modes (its cube has no texture)
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the
