@@ -339,7 +339,7 @@ class Pipelines {
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS |
                                                  PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS |
                                                  PLAN_SPLIT_TILES
-                               : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS
+                               : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE | PLAN_LEAN_RECORDS
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS |
                                                 PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE | PLAN_QUAD_STORES
@@ -746,7 +746,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       ++regrows_;
       continue;
     }
-    const std::uint64_t wanted = counters[COUNTER_WORK_ITEMS];
+    const std::uint64_t wanted = counters[COUNTER_WORK_ITEMS] + counters[COUNTER_BACK_ITEMS];
     if (wanted <= work_capacity_) break;
     if (wanted > max_items)
       throw DeviceError("binning needs " + std::to_string(wanted) + " work items, more than the device's storage buffer range holds (" +
@@ -760,7 +760,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   s.culled_outside = counters[COUNTER_OUTSIDE];
   s.clipped_guard_band = counters[COUNTER_CLIPPED];
   s.rejected_non_finite = counters[COUNTER_NON_FINITE];
-  params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
+  // The raster's items: from the buffer's start, then (split tiles' single-cover objects) its end.
+  params.work_front = std::uint32_t(counters[COUNTER_WORK_ITEMS]);
+  params.work_count = std::uint32_t(counters[COUNTER_WORK_ITEMS] + counters[COUNTER_BACK_ITEMS]);
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
   const bool small_edges = leaving_out && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
@@ -825,7 +827,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   } else {
     if (split_tiles) {  // the single-cover tiles' pixels (the two rasters' pixels are apart)
       p.set_plan(shading_bits);
-      p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
+      GpuParams single_cover = params;  // only the single-cover objects' items, at the buffer's end
+      single_cover.work_front = 0;
+      single_cover.work_count = std::uint32_t(counters[COUNTER_BACK_ITEMS]);
+      p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), single_cover, single_cover.work_count);
       p.set_plan(keyed_bits);
     }
     p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);

@@ -24,15 +24,18 @@ void bin(uint ref, int min_x, int max_x, int min_y, int max_y, uint bit) {
   // A box of at most WHOLE_BOX_SIZE pixels a side is one item, walked whole, in up to nine tiles.
   const bool whole = planned(PLAN_WHOLE_BOXES) && max_x - min_x < WHOLE_BOX_SIZE && max_y - min_y < WHOLE_BOX_SIZE;
   const uint n = whole ? 1u : box_tiles;
-  const uint64_t base = atomicAdd(counters[COUNTER_WORK_ITEMS], uint64_t(n));
+  // Split tiles: a single-cover object's items are counted from the buffer's end, so that the
+  // raster that shades runs over those alone (the keyed one over both ends).
+  const bool back = planned(PLAN_SPLIT_TILES) && bit != TILE_KEYED;
+  const uint64_t base = atomicAdd(counters[back ? COUNTER_BACK_ITEMS : COUNTER_WORK_ITEMS], uint64_t(n));
   if (base >= uint64_t(params.work_capacity)) return;
   const uint room = whole ? box_tiles : uint(min(uint64_t(n), uint64_t(params.work_capacity) - base));
   for (uint k = 0u; k < room; ++k) {
     const uint tx = uint(tx0) + k % nx, ty = uint(ty0) + k / nx;
-    if (!whole) work[uint(base) + k] = uvec2(ref, (ty << 16) | tx);
+    if (!whole) work[work_slot(uint(base) + k, back)] = uvec2(ref, (ty << 16) | tx);
     if (planned(PLAN_TILED_RESOLVE)) mark_tile(tx, ty, bit);
   }
-  if (whole) work[uint(base)] = uvec2(ref, WORK_WHOLE_BOX | (uint(ty0) << 16) | uint(tx0));
+  if (whole) work[work_slot(uint(base), back)] = uvec2(ref, WORK_WHOLE_BOX | (uint(ty0) << 16) | uint(tx0));
 }
 
 // Bins kept triangle t (flags and clip_first from its setup record): its box, or each part's.

@@ -153,7 +153,12 @@ uvec4 shade_word(uint i) { return texelFetch(shade_view, int(i)); }
 uvec4 setup_word(uint i) { return texelFetch(setup_view, int(i)); }
 uint texel_word(uint i) { return texelFetch(texels_view, int(i)).x; }
 uvec4 vertex_word(uint i) { return texelFetch(vertices_view, int(i)); }
-uvec2 work_item(uint i) { return texelFetch(work_view, int(i)).xy; }
+// Work item k of its end of the buffer (binning.glsl), and the raster's i-th of its dispatch:
+// params.work_front from the start, then the rest from the end.
+uint work_slot(uint k, bool back) { return back ? params.work_capacity - 1u - k : k; }
+uvec2 work_item(uint i) {
+  return texelFetch(work_view, int(i < params.work_front ? i : work_slot(i - params.work_front, true))).xy;
+}
 uint index_word(uint i) { return texelFetch(indices_view, int(i)).x; }
 // Vertex v's model-frame position, normal and texture coordinates (the uploaded float arrays).
 vec3 float3_of(usamplerBuffer view, uint v) {

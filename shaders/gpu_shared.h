@@ -86,7 +86,10 @@ RO_CONST uint TILES_HEADER = 4u;
 // such an object i < 30, TILE_KEYED for any other. A tile whose flag is one bit below
 // TILE_KEYED is one such object's alone: its pixels get one fragment each, which the raster
 // shades and stores with no depth test; the other touched tiles are keyed and resolved as
-// usual, listed by tile_list.comp once every flag is known.
+// usual, listed by tile_list.comp once every flag is known. Such an object's work items are
+// written from the work buffer's end (COUNTER_BACK_ITEMS counts them), since no other object's
+// item can be in a tile its alone: the shading raster runs over those only, the keyed one over
+// both ends (GpuParams::work_front).
 RO_CONST uint TILE_KEYED = 0x40000000u;
 RO_CONST uint TILE_OBJECT_BITS = 30u;
 
@@ -101,7 +104,8 @@ RO_CONST uint COUNTER_CLIPPED = 4u;      // triangles clipped to the guard band
 RO_CONST uint COUNTER_NON_FINITE = 5u;
 RO_CONST uint COUNTER_CLIP_PARTS = 6u;   // GpuClipPart records wanted
 RO_CONST uint COUNTER_LARGE_EDGES = 7u;  // kept triangles wider or taller than SMALL_EDGE_EXTENT
-RO_CONST uint COUNTER_COUNT = 8u;
+RO_CONST uint COUNTER_BACK_ITEMS = 8u;  // work items of single-cover objects, from the work buffer's end (split tiles)
+RO_CONST uint COUNTER_COUNT = 9u;
 
 // A kept triangle whose snapped vertices span at most this many fixed-point units in x and in y
 // (126 pixels at 8 bits) has every edge value the rasterizer and the resolve compute inside 31
@@ -144,6 +148,7 @@ struct GpuParams {
   uint clip_capacity;   // GpuClipPart records the clip buffer holds
   float guard_band;     // pixels: GUARD_BAND_PIXELS in the contract; the fixed variants' own otherwise
   uint first_triangle;  // wireframe: its dispatch's first triangle (outlines drawn object by object)
+  uint work_front;      // raster: of its work_count items, those from the buffer's start (the rest from its end)
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

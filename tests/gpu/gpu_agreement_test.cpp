@@ -3,6 +3,7 @@
 
 #include <functional>
 
+#include "../test_support.h"
 #include "gpu_test_util.h"
 #include "scene.h"
 
@@ -98,6 +99,29 @@ TEST(WorkBufferOverflow, GrowsAndRetries) {
   // The next frame fits the grown buffer at once.
   renderer.render(loaded, Mode::texture_smooth, 30.0f);
   EXPECT_EQ(renderer.last_work_regrows(), 0u);
+}
+
+// The same with split tiles, whose single-cover objects' items fill the buffer from its end: from
+// one item, the two ends first overlap (the frame runs again) and then meet exactly.
+TEST(WorkBufferOverflow, SplitTilesBothEndsGrowAndRetry) {
+  GpuOptions options;
+  options.validation = true;
+  options.initial_work_items = 1;
+  GpuRenderer renderer(options);
+  Scene scene = load_scene_file(multi_object_scene_path());
+  scene.width = 320, scene.height = 180;
+  const LoadedScene loaded = load_scene(scene);
+  for (Mode mode : {Mode::depth, Mode::texture_smooth}) {
+    const RenderResult gpu = renderer.render(loaded, mode, 30.0f, {FrameOutputs::colour_only(), false});
+    bool split = false;
+    for (const LeftOut& l : gpu.stats.left_out) split = split || l.item == "depth test and resolve of tiles one object covers once";
+    EXPECT_TRUE(split) << mode_name(mode);
+    if (mode == Mode::depth) {
+      EXPECT_GE(renderer.last_work_regrows(), 1u);
+    }
+    const RenderResult cpu = render_cpu(loaded, mode, 30.0f, {FrameOutputs::all(), true});
+    EXPECT_EQ(differing(cpu.framebuffer.colour, gpu.framebuffer.colour), 0u) << mode_name(mode);
+  }
 }
 
 // Stage timestamps are reported for the stats JSON: five stages in the whole pipeline, four where
