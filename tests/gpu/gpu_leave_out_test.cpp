@@ -96,9 +96,9 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(wide_resolves, 14u);           // the default scene, every filled mode, both angles
   EXPECT_GE(narrow_tiled_resolves, 14u);   // the default scene at 322x181 likewise
   EXPECT_GE(split_frames, 28u);            // the multi-object scene and the two cubes, every filled mode, both angles
-  EXPECT_GE(white_split_frames, 8u);
+  EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
   EXPECT_GE(quad_frames, 42u);             // the cube, the multi-object scene and the two cubes, every filled mode, both angles
-  EXPECT_GE(small_quad_frames, 14u);       // the two small cubes likewise       // the multi-object scene's four texture modes (its cube has no texture)
+  EXPECT_GE(small_quad_frames, 14u);       // the two small cubes likewise
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the
