@@ -779,6 +779,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (lean_records)
     s.left_out.push_back({"vertex positions and indices in the setup record",
                           "the raster reads the shade record's 32-bit copies of the snapped vertices (exact inside the guard band); only the wireframe reads the indices"});
+  if (plan.face_lighting && !plan.vertex_lighting)  // common.glsl's light_frame_vertices()
+    s.left_out.push_back({"face lighting from the model positions",
+                          "the mode has no Gouraud colour: the vertex stage puts each vertex in the lighting frame once, where the colour would be, and setup lights each face from its corners"});
   if (wide_resolve)
     s.left_out.push_back({"one resolve invocation a pixel",
                           "the width is a multiple of 4: each invocation resolves four pixels of a row, one vector access for the four"});

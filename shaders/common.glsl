@@ -54,6 +54,9 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_SPLIT_TILES = 262144u,  // tiles one object covers once, shaded in the raster (gpu_shared.h)
            PLAN_QUAD_STORES = 524288u;  // the shading raster stores whole groups of four pixels at once (rasterizer.comp)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
+// Faceted without Gouraud: the vertex stage stores each vertex's lighting-frame position where
+// the colour would be (vertex word 0's w, word 1's xy), and setup lights each face from those.
+bool light_frame_vertices() { return planned(PLAN_FACE_LIGHTING) && !planned(PLAN_VERTEX_LIGHTING); }
 #ifdef FLOAT64_EDGES
 #define EDGE_T double
 #define EDGE_V2 dvec2

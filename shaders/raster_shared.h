@@ -459,13 +459,16 @@ RO_FN vec3 vertex_lambert(mat4 to_light_frame, mat4 normal_to_light_frame, vec3 
 }
 
 // Faceted: Lambert once at the centroid, with the face normal of the (counter-clockwise) triangle.
-RO_FN vec3 faceted_lambert(mat4 to_light_frame, vec3 light_pos, vec3 diffuse, vec3 intensity,
-                           vec3 p0, vec3 p1, vec3 p2) {
-  vec3 q0 = transform_point(to_light_frame, p0);
-  vec3 q1 = transform_point(to_light_frame, p1);
-  vec3 q2 = transform_point(to_light_frame, p2);
+// The same from the corners already in the lighting frame (the gpu's vertex stage transforms
+// each vertex once where the mode has no Gouraud colour: transform_point is per vertex).
+RO_FN vec3 faceted_lambert_of_light_frame(vec3 light_pos, vec3 diffuse, vec3 intensity, vec3 q0, vec3 q1, vec3 q2) {
   vec3 n = safe_normalize(cross3(q1 - q0, q2 - q0));
   return lambert_at(diffuse, intensity, light_pos, centroid3(q0, q1, q2), n);
+}
+RO_FN vec3 faceted_lambert(mat4 to_light_frame, vec3 light_pos, vec3 diffuse, vec3 intensity,
+                           vec3 p0, vec3 p1, vec3 p2) {
+  return faceted_lambert_of_light_frame(light_pos, diffuse, intensity, transform_point(to_light_frame, p0),
+                                        transform_point(to_light_frame, p1), transform_point(to_light_frame, p2));
 }
 
 RO_FN vec3 modulate(vec3 a, vec3 b) {

@@ -134,7 +134,7 @@ void main() {
   for (int i = 0; i < 3; ++i) {
     first[i] = vertex_word(2u * vi[i]);
     w[i] = uintBitsToFloat(first[i].xyz);
-    if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING)) second[i] = vertex_word(2u * vi[i] + 1u);
+    if (planned(PLAN_TEXTURE) || planned(PLAN_VERTEX_LIGHTING) || light_frame_vertices()) second[i] = vertex_word(2u * vi[i] + 1u);
   }
   Triangle tr = empty_triangle();  // filled by the setup_* functions, stored once below
   // non-finite: a window coordinate is NaN or infinite (an overflowing transform)
@@ -181,7 +181,13 @@ void main() {
       shade[r + 4u + i] = uvec4(first[i].w, second[i].xy, 0u);
   // Faceted and texture-faceted only: a specialization constant, not the mode, decides, since
   // llvmpipe runs the inside of an `if` under a mask even when no lane takes it.
-  if (planned(PLAN_FACE_LIGHTING)) {
+  if (light_frame_vertices()) {  // the corners the vertex stage put in the lighting frame
+    vec3 q[3];
+    for (int i = 0; i < 3; ++i) q[i] = uintBitsToFloat(uvec3(first[i].w, second[i].xy));
+    const vec3 c = faceted_lambert_of_light_frame(vec3_of4(o.light_position), vec3_of4(o.diffuse), vec3_of4(o.intensity),
+                                                  q[0], q[1], q[2]);
+    shade[r + 7u] = floatBitsToUint(vec4(c, 0.0));
+  } else if (planned(PLAN_FACE_LIGHTING)) {
     vec3 p[3];
     for (int i = 0; i < 3; ++i) p[i] = model_position(vi[i]);
     const vec3 c = faceted_lambert(o.to_light_frame, vec3_of4(o.light_position), vec3_of4(o.diffuse),

@@ -1,7 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Vertex stage (cpu/vertex_stage.cpp): model frame -> window coordinates with the host-composed
-// model-to-window matrix, and the Gouraud colour of each vertex, by the shared equations.
+// model-to-window matrix, and the Gouraud colour of each vertex, by the shared equations (or,
+// faceted, the vertex in the lighting frame: common.glsl's light_frame_vertices()).
 #include "common.glsl"
 
 void main() {
@@ -15,6 +16,8 @@ void main() {
   if (planned(PLAN_VERTEX_LIGHTING))  // only the smooth modes read the colours
     c = vertex_lambert(o.to_light_frame, o.normal_to_light_frame, vec3_of4(o.light_position), vec3_of4(o.diffuse),
                        vec3_of4(o.intensity), p, n);
+  else if (light_frame_vertices())
+    c = transform_point(o.to_light_frame, p);
   vertex_words[2 * i] = floatBitsToUint(vec4(w, c.x));
   vertex_words[2 * i + 1] = floatBitsToUint(vec4(c.y, c.z, model_uv(i)));
 }

@@ -22,7 +22,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
          several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0,
-         split_frames = 0, white_split_frames = 0, quad_frames = 0, small_quad_frames = 0;
+         split_frames = 0, white_split_frames = 0, quad_frames = 0, small_quad_frames = 0,
+         light_frame_frames = 0;
   for (const test::PlanCase& c : test::plan_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
@@ -85,6 +86,10 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         quad_frames += quads;
         small_quad_frames += quads && has(colour_only.stats, "64-bit edge functions");
         white_split_frames += has(colour_only.stats, "texture sampling in the single-cover tiles");
+        // The faceted modes light each face from corners the vertex stage put in the lighting frame.
+        const bool light_frame = has(planned.stats, "face lighting from the model positions");
+        EXPECT_EQ(light_frame, mode == Mode::faceted || mode == Mode::texture_faceted) << what;
+        light_frame_frames += light_frame;
       }
     }
   }
@@ -99,6 +104,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
   EXPECT_GE(quad_frames, 42u);             // the cube, the multi-object scene and the two cubes, every filled mode, both angles
   EXPECT_GE(small_quad_frames, 14u);       // the two small cubes likewise
+  EXPECT_GE(light_frame_frames, 70u);      // every case's two faceted modes, both angles (74)
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the
