@@ -6,7 +6,7 @@
 
 namespace ro::gpu {
 
-static_assert(sizeof(GpuParams) == 56);
+static_assert(sizeof(GpuParams) == 60);
 static_assert(offsetof(GpuParams, work_count) == 28 && offsetof(GpuParams, background) == 36);
 static_assert(offsetof(GpuParams, clip_capacity) == 40 && offsetof(GpuParams, guard_band) == 44);
 static_assert(offsetof(GpuParams, first_triangle) == 48 && offsetof(GpuParams, work_front) == 52);

@@ -29,7 +29,8 @@ constexpr std::uint32_t PLAN_DEPTH_TEST = 1, PLAN_NEAR_FAR = 2, PLAN_VERTEX_LIGH
                         PLAN_TILED_RESOLVE = 256, PLAN_WIRE_RESOLVE = 512, PLAN_FACE_LIGHTING = 1024,
                         PLAN_TEXTURE = 2048, PLAN_RESOLVE = 4096, PLAN_WHOLE_BOXES = 8192, PLAN_FUSED_BINNING = 16384,
                         PLAN_WIDE_RESOLVE = 32768, PLAN_ROW_RUNS = 65536,
-                        PLAN_LEAN_RECORDS = 131072, PLAN_SPLIT_TILES = 262144, PLAN_QUAD_STORES = 524288, PLAN_ALL = 0xfffff;
+                        PLAN_LEAN_RECORDS = 131072, PLAN_SPLIT_TILES = 262144, PLAN_QUAD_STORES = 524288,
+                        PLAN_KEYED_COPIES = 1048576, PLAN_ALL = 0x1fffff;
 std::uint32_t plan_bits(const FramePlan& p) {
   return (p.depth_test ? PLAN_DEPTH_TEST : 0) | (p.near_far_test ? PLAN_NEAR_FAR : 0) |
          (p.vertex_lighting ? PLAN_VERTEX_LIGHTING : 0) | (p.face_lighting ? PLAN_FACE_LIGHTING : 0) |
@@ -303,12 +304,13 @@ class Pipelines {
     bind(pipeline, params);
     vkCmdDispatch(cmd, (params.width + LOCAL_SIZE - 1) / LOCAL_SIZE, params.height, 1);  // height <= 16384
   }
-  // The tiled resolve: one invocation per pixel of each tile binning listed, the command read
-  // from the tile buffer's head (gpu_shared.h's BINDING_TILES), written by an earlier dispatch.
-  void dispatch_tiles(VkPipeline pipeline, const GpuParams& params, VkBuffer tiles) {
+  // A dispatch whose command an earlier one wrote at `offset` of `commands`: the tiled resolve's
+  // (one invocation per pixel of each tile binning listed) and the keyed raster's of split tiles,
+  // both in the tile buffer's head (gpu_shared.h's BINDING_TILES).
+  void dispatch_indirect(VkPipeline pipeline, const GpuParams& params, VkBuffer commands, VkDeviceSize offset) {
     memory_barrier(VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT, VK_ACCESS_INDIRECT_COMMAND_READ_BIT);
     bind(pipeline, params);
-    vkCmdDispatchIndirect(cmd, tiles, 0);
+    vkCmdDispatchIndirect(cmd, commands, offset);
   }
   // Stage times in ms from the timestamps, or empty when the queue has none.
   std::vector<std::pair<std::string, double>> stage_ms(bool wireframe, bool fused_binning, bool tile_list) {
@@ -342,7 +344,8 @@ class Pipelines {
                                : s == BINNING ? PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES
                                : s == WIREFRAME ? PLAN_WIRE_RESOLVE | PLAN_LEAN_RECORDS
                                : s == RASTER ? PLAN_DEPTH_TEST | PLAN_NEAR_FAR | PLAN_BARYCENTRICS | PLAN_EDGES64 | PLAN_RESOLVE | PLAN_ROW_RUNS |
-                                                PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE | PLAN_QUAD_STORES
+                                                PLAN_LEAN_RECORDS | PLAN_SPLIT_TILES | PLAN_TEXTURE | PLAN_QUAD_STORES |
+                                                PLAN_KEYED_COPIES
                                : s == RESOLVE ? PLAN_WRITE_DEPTH | PLAN_WRITE_IDS | PLAN_WRITE_TEXELS | PLAN_BARYCENTRICS |
                                                     PLAN_EDGES64 | PLAN_TILED_RESOLVE | PLAN_WIDE_RESOLVE | PLAN_LEAN_RECORDS
                                               : 0u;
@@ -522,6 +525,7 @@ using namespace gpu;
 
 GpuRenderer::GpuRenderer(const GpuOptions& options)
     : context_(std::make_unique<GpuContext>(options.device, options.validation.value_or(validation_requested()))),
+      work_items_cap_(options.max_work_items),
       pipelines_(std::make_unique<Pipelines>(*context_)),
       buffers_(std::make_unique<Buffers>(*context_)),
       work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))),
@@ -534,7 +538,8 @@ GpuRenderer::~GpuRenderer() {
 }
 
 std::uint64_t GpuRenderer::max_work_items() const {
-  return context_->properties().limits.maxStorageBufferRange / 8;  // 8 bytes a work item
+  const std::uint64_t range = context_->properties().limits.maxStorageBufferRange / 8;  // 8 bytes a work item
+  return work_items_cap_ != 0 ? std::min(range, work_items_cap_) : range;
 }
 
 std::uint64_t GpuRenderer::max_clip_parts() const {
@@ -746,7 +751,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       ++regrows_;
       continue;
     }
-    const std::uint64_t wanted = counters[COUNTER_WORK_ITEMS] + counters[COUNTER_BACK_ITEMS];
+    // Split tiles: room between the two ends for the keyed copies (at most the back's count),
+    // where the device's storage buffer range allows.
+    const std::uint64_t needed = counters[COUNTER_WORK_ITEMS] + counters[COUNTER_BACK_ITEMS];
+    const std::uint64_t with_copies = needed + (split_tiles ? counters[COUNTER_BACK_ITEMS] : 0);
+    const std::uint64_t wanted = with_copies <= max_items ? with_copies : needed;
     if (wanted <= work_capacity_) break;
     if (wanted > max_items)
       throw DeviceError("binning needs " + std::to_string(wanted) + " work items, more than the device's storage buffer range holds (" +
@@ -766,6 +775,11 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Arithmetic: 32-bit edge values when setup found no triangle too large for them (and none
   // clipped), decided here since only setup knows the extents.
   const bool small_edges = leaving_out && !wireframe && !clipping && counters[COUNTER_LARGE_EDGES] == 0;
+  // Split tiles' keyed raster over the front and the copies the shading raster makes, where they
+  // fit between the two ends and its grid in one row of workgroups (gpu_shared.h).
+  const std::uint64_t front = counters[COUNTER_WORK_ITEMS], back = counters[COUNTER_BACK_ITEMS];
+  const bool keyed_copies = split_tiles && front + 2 * back <= work_capacity_ &&
+                            (front + back + LOCAL_SIZE - 1) / LOCAL_SIZE <= context_->properties().limits.maxComputeWorkGroupCount[0];
   if (tiled)
     s.left_out.push_back({"resolve of untouched tiles",
                           "binning listed the 16x16 tiles that some triangle's box touches; the others keep the background, filled"});
@@ -796,10 +810,13 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   if (split_tiles)
     s.left_out.push_back({"depth test and resolve of tiles one object covers once",
                           "setup marked each tile with the objects whose triangles touch it; a tile only an object whose front faces cover each pixel once reaches gets one fragment a pixel: the raster shades it"});
+  if (keyed_copies)
+    s.left_out.push_back({"keyed raster over the single-cover objects' items",
+                          "the shading raster copied for it only the items that reach a keyed tile, and counted its grid on the device (an indirect dispatch)"});
   if (quad_stores)
     s.left_out.push_back({"one colour store a pixel where the raster shades",
                           "rows are whole groups of four pixels and no fragment is dropped: each covered group of four of a row is stored as one vector"});
-  const std::uint32_t keyed_bits = small_edges ? bits & ~PLAN_EDGES64 : bits;
+  const std::uint32_t keyed_bits = (small_edges ? bits & ~PLAN_EDGES64 : bits) | (keyed_copies ? PLAN_KEYED_COPIES : 0);
   // The split frame's shading raster: one fragment a pixel, no depth test, no resolve. It draws
   // only the single-cover objects: no texture sampling where none of them has a texture (white
   // texels), and no weights where then nothing is interpolated and no depth clipped.
@@ -828,21 +845,37 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   } else if (wireframe) {
     p.dispatch(WIREFRAME, clipping, subpixel_bits_, edge32_, float_edges_, params, 3ull * params.triangle_count);
   } else {
+    VkBuffer tiles = b.b[BINDING_TILES].buffer;
+    if (keyed_copies) {  // the keyed raster's command before any copy: the front's groups
+      const std::uint32_t command[3] = {std::uint32_t((front + LOCAL_SIZE - 1) / LOCAL_SIZE), 1, 1};
+      vkCmdUpdateBuffer(p.cmd, tiles, TILES_KEYED_COMMAND * 4, sizeof command, command);
+      p.barrier();
+    }
     if (split_tiles) {  // the single-cover tiles' pixels (the two rasters' pixels are apart)
       p.set_plan(shading_bits);
       GpuParams single_cover = params;  // only the single-cover objects' items, at the buffer's end
       single_cover.work_front = 0;
-      single_cover.work_count = std::uint32_t(counters[COUNTER_BACK_ITEMS]);
+      single_cover.work_count = std::uint32_t(back);
+      single_cover.copies_first = std::uint32_t(front);
       p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), single_cover, single_cover.work_count);
       p.set_plan(keyed_bits);
     }
-    p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
+    if (keyed_copies) {  // the front, then the copies after it, all from the buffer's start
+      GpuParams keyed = params;
+      keyed.work_front = work_capacity_;
+      keyed.copies_first = std::uint32_t(front);
+      p.barrier();
+      p.dispatch_indirect(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), keyed, tiles,
+                          TILES_KEYED_COMMAND * 4);
+    } else {
+      p.dispatch(p.raster(mode, clipping, subpixel_bits_, edge32_, float_edges_), params, params.work_count);
+    }
   }
   p.barrier();
   p.timestamp(5);
   if (!wire_direct && !raster_colours) {
     const VkPipeline resolve = p.resolve(mode, clipping, subpixel_bits_, edge32_, float_edges_);
-    if (tiled) p.dispatch_tiles(resolve, params, b.b[BINDING_TILES].buffer);
+    if (tiled) p.dispatch_indirect(resolve, params, b.b[BINDING_TILES].buffer, 0);
     else p.dispatch_pixels(resolve, params);
   }
   p.host_barrier();

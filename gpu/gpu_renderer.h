@@ -17,6 +17,8 @@ struct GpuOptions {
   std::optional<bool> validation;        // unset: RASTER_VALIDATION=1 in the environment
   std::uint32_t initial_work_items = 1u << 16;  // (triangle, tile) items; grown and re-run on overflow
   std::uint32_t initial_clip_parts = 1u << 10;  // fan triangles of clipped triangles; grown likewise
+  std::uint64_t max_work_items = 0;  // 0: what the device's storage buffer range holds; else at most this
+                                     // (tests reach the paths of a device with a small range)
 };
 
 namespace gpu {
@@ -62,10 +64,11 @@ class GpuRenderer {
   bool last_frame_clipped() const { return clipping_; }
 
  private:
-  std::uint64_t max_work_items() const;  // what the device's storage buffer range holds
+  std::uint64_t max_work_items() const;  // what the device's storage buffer range holds (or the options' cap)
   std::uint64_t max_clip_parts() const;
 
   std::unique_ptr<gpu::GpuContext> context_;
+  std::uint64_t work_items_cap_;  // GpuOptions::max_work_items
   std::unique_ptr<gpu::Pipelines> pipelines_;
   std::unique_ptr<gpu::Buffers> buffers_;
   std::unique_ptr<gpu::SceneGeometry> geometry_;  // the last scene's meshes and textures, uploaded

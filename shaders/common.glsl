@@ -52,7 +52,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_ROW_RUNS = 65536u,  // the raster walks each row's covered run only (rasterizer.comp)
            PLAN_LEAN_RECORDS = 131072u,  // setup records without what the shade record holds (below)
            PLAN_SPLIT_TILES = 262144u,  // tiles one object covers once, shaded in the raster (gpu_shared.h)
-           PLAN_QUAD_STORES = 524288u;  // the shading raster stores whole groups of four pixels at once (rasterizer.comp)
+           PLAN_QUAD_STORES = 524288u,  // the shading raster stores whole groups of four pixels at once (rasterizer.comp)
+           PLAN_KEYED_COPIES = 1048576u;  // split tiles' keyed raster over the front and copies only (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
 // Faceted without Gouraud: the vertex stage stores each vertex's lighting-frame position where
 // the colour would be (vertex word 0's w, word 1's xy), and setup lights each face from those.

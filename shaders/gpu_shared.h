@@ -78,9 +78,12 @@ RO_CONST uint SHADE_RECORD = 8u;
 // dispatch whose command is the buffer's first three words, and every other pixel keeps the
 // background the host filled in. Words: [0] listed tiles (the command's x), [1] TILE_SIZE^2 /
 // LOCAL_SIZE (its y; a quarter of that where the resolve takes four pixels an invocation,
-// PLAN_WIDE_RESOLVE), [2] 1 (its z), [3] unused; then one flag per tile (row-major, tiles_x a
-// row), then the list, each entry tile_y << 16 | tile_x.
-RO_CONST uint TILES_HEADER = 4u;
+// PLAN_WIDE_RESOLVE), [2] 1 (its z), [3] unused, [4..6] the keyed raster's command and [7] its
+// copied items (PLAN_KEYED_COPIES, below); then one flag per tile (row-major, tiles_x a row),
+// then the list, each entry tile_y << 16 | tile_x.
+RO_CONST uint TILES_HEADER = 8u;
+RO_CONST uint TILES_KEYED_COMMAND = 4u;
+RO_CONST uint TILES_KEYED_COPIES = 7u;
 // Split tiles (PLAN_SPLIT_TILES, a depth-tested frame where some object covers each pixel at most
 // once): a tile's flag is the OR of the tile_bit of every object with an item in it, bit i for
 // such an object i < 30, TILE_KEYED for any other. A tile whose flag is one bit below
@@ -89,7 +92,11 @@ RO_CONST uint TILES_HEADER = 4u;
 // usual, listed by tile_list.comp once every flag is known. Such an object's work items are
 // written from the work buffer's end (COUNTER_BACK_ITEMS counts them), since no other object's
 // item can be in a tile its alone: the shading raster runs over those only, the keyed one over
-// both ends (GpuParams::work_front).
+// both ends (GpuParams::work_front). With PLAN_KEYED_COPIES, the keyed one runs over the front and
+// the back items the shading raster copied after it because they reach a keyed tile: the copies
+// follow the front (GpuParams::copies_first), counted in the tile buffer's word 7, and the keyed
+// raster's indirect command (words 4-6, its x a group per LOCAL_SIZE items) grows with them, so
+// its grid is the device's count (the host's bound would leave whole vectors masked).
 RO_CONST uint TILE_KEYED = 0x40000000u;
 RO_CONST uint TILE_OBJECT_BITS = 30u;
 
@@ -149,6 +156,7 @@ struct GpuParams {
   float guard_band;     // pixels: GUARD_BAND_PIXELS in the contract; the fixed variants' own otherwise
   uint first_triangle;  // wireframe: its dispatch's first triangle (outlines drawn object by object)
   uint work_front;      // raster: of its work_count items, those from the buffer's start (the rest from its end)
+  uint copies_first;    // split tiles' keyed copies: the front's item count, where the copies start
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

@@ -24,15 +24,31 @@
 // shades (PLAN_RESOLVE cleared) drawing only the pixels of single-cover tiles, the keyed one only
 // the others'. `mine` has bit WHOLE_BOX_TILES j + i for the item's tile (tx + i, ty + j) this
 // pipeline draws, of tiles tx..last_tx by ty..last_ty (a tile item has one tile, a whole box up to
-// WHOLE_BOX_TILES a side).
-uint tiles_mine(int tx, int ty, int last_tx, int last_ty) {
+// WHOLE_BOX_TILES a side). `keyed`: whether one of them is keyed.
+uint tiles_mine(int tx, int ty, int last_tx, int last_ty, out bool keyed) {
+  keyed = false;
   if (!planned(PLAN_SPLIT_TILES)) return ~0u;
   uint mine = 0u;
   for (int j = 0; j <= last_ty - ty; ++j)
-    for (int i = 0; i <= last_tx - tx; ++i)
-      if (single_cover_tile(tiles[tile_flag_index(uint(tx + i), uint(ty + j))]) == !planned(PLAN_RESOLVE))
-        mine |= 1u << uint(WHOLE_BOX_TILES * j + i);
+    for (int i = 0; i <= last_tx - tx; ++i) {
+      const bool single = single_cover_tile(tiles[tile_flag_index(uint(tx + i), uint(ty + j))]);
+      keyed = keyed || !single;
+      if (single == !planned(PLAN_RESOLVE)) mine |= 1u << uint(WHOLE_BOX_TILES * j + i);
+    }
   return mine;
+}
+// Keyed copies (PLAN_KEYED_COPIES, gpu_shared.h): the shading raster appends an item that reaches a
+// keyed tile after the front items, for the keyed raster, and counts a group into that raster's
+// command each time the items reach a new multiple of LOCAL_SIZE.
+bool keyed_copies() { return planned(PLAN_SPLIT_TILES) && planned(PLAN_KEYED_COPIES); }
+void copy_for_keyed(uvec2 item) {
+  const uint slot = params.copies_first + atomicAdd(tiles[TILES_KEYED_COPIES], 1u);
+  if (slot % LOCAL_SIZE == 0u) atomicAdd(tiles[TILES_KEYED_COMMAND], 1u);
+  if (slot < params.work_capacity) work[slot] = item;  // the host left room (gpu_renderer.cpp)
+}
+// The items this dispatch runs over: the host's count, or the keyed raster's front and copies.
+uint work_count() {
+  return keyed_copies() && planned(PLAN_RESOLVE) ? params.copies_first + tiles[TILES_KEYED_COPIES] : params.work_count;
 }
 bool mine_at(uint mine, ivec2 first_tile, int x, int y) {
   if (!planned(PLAN_SPLIT_TILES)) return true;
@@ -218,7 +234,7 @@ void quad_row64(ShadeInputs inputs, i64vec3 e, i64vec3 step, i64vec3 bias, int64
 
 void main() {
   const uint i = linear_id();
-  if (i >= params.work_count) return;
+  if (i >= work_count()) return;
   const uvec2 item = work_item(i);
   const uint ref = item.x;
   const uint tile = item.y;
@@ -251,7 +267,9 @@ void main() {
     box = int[4](bb.x, bb.z, bb.y, bb.w);
   }
   // (A whole box's tiles: tx, ty is its first; the box is inside the frame.)
-  const uint mine = whole ? tiles_mine(tx, ty, box[1] >> TILE_SHIFT, box[3] >> TILE_SHIFT) : tiles_mine(tx, ty, tx, ty);
+  bool keyed;
+  const uint mine = whole ? tiles_mine(tx, ty, box[1] >> TILE_SHIFT, box[3] >> TILE_SHIFT, keyed) : tiles_mine(tx, ty, tx, ty, keyed);
+  if (keyed_copies() && !planned(PLAN_RESOLVE) && keyed) copy_for_keyed(item);
   if (mine == 0u) return;  // none of its tiles is this pipeline's
   const vec3 z = triangle_z(t);
   ShadeInputs inputs;  // what the raster shades with, where it shades (once a work item)

@@ -104,4 +104,9 @@ inline std::filesystem::path temp_dir(const std::string& name) {
   return p;
 }
 
+// Whether the frame plan (or a backend) left `item` out of the frame (RenderStats::left_out).
+inline bool has_left_out(const RenderStats& s, const std::string& item) {
+  return std::any_of(s.left_out.begin(), s.left_out.end(), [&](const LeftOut& l) { return l.item == item; });
+}
+
 }  // namespace ro::test

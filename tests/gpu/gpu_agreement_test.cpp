@@ -113,12 +113,41 @@ TEST(WorkBufferOverflow, SplitTilesBothEndsGrowAndRetry) {
   const LoadedScene loaded = load_scene(scene);
   for (Mode mode : {Mode::depth, Mode::texture_smooth}) {
     const RenderResult gpu = renderer.render(loaded, mode, 30.0f, {FrameOutputs::colour_only(), false});
-    bool split = false;
-    for (const LeftOut& l : gpu.stats.left_out) split = split || l.item == "depth test and resolve of tiles one object covers once";
-    EXPECT_TRUE(split) << mode_name(mode);
+    EXPECT_TRUE(has_left_out(gpu.stats, "depth test and resolve of tiles one object covers once")) << mode_name(mode);
     if (mode == Mode::depth) {
       EXPECT_GE(renderer.last_work_regrows(), 1u);
     }
+    // The buffer grew with room for the keyed raster's copies between the two ends.
+    EXPECT_TRUE(has_left_out(gpu.stats, "keyed raster over the single-cover objects' items")) << mode_name(mode);
+    const RenderResult cpu = render_cpu(loaded, mode, 30.0f, {FrameOutputs::all(), true});
+    EXPECT_EQ(differing(cpu.framebuffer.colour, gpu.framebuffer.colour), 0u) << mode_name(mode);
+  }
+}
+
+// Where the device's range leaves no room for the keyed copies, split tiles' keyed raster runs
+// over both ends instead, and the frame is the same. The cap is one item under what the frame
+// with copies grew to (from one item, the growth is exactly what the counters asked for).
+TEST(WorkBufferOverflow, SplitTilesWithoutRoomForCopiesRunOverBothEnds) {
+  Scene scene = load_scene_file(multi_object_scene_path());
+  scene.width = 320, scene.height = 180;
+  const LoadedScene loaded = load_scene(scene);
+  GpuOptions options;
+  options.validation = true;
+  options.initial_work_items = 1;
+  std::uint64_t with_copies = 0;
+  {
+    GpuRenderer renderer(options);
+    const RenderResult gpu = renderer.render(loaded, Mode::depth, 30.0f, {FrameOutputs::colour_only(), false});
+    ASSERT_TRUE(has_left_out(gpu.stats, "keyed raster over the single-cover objects' items"));
+    with_copies = renderer.work_capacity();
+  }
+  options.max_work_items = with_copies - 1;
+  GpuRenderer renderer(options);
+  for (Mode mode : {Mode::depth, Mode::texture_smooth}) {
+    const RenderResult gpu = renderer.render(loaded, mode, 30.0f, {FrameOutputs::colour_only(), false});
+    EXPECT_TRUE(has_left_out(gpu.stats, "depth test and resolve of tiles one object covers once")) << mode_name(mode);
+    EXPECT_FALSE(has_left_out(gpu.stats, "keyed raster over the single-cover objects' items")) << mode_name(mode);
+    EXPECT_LT(renderer.work_capacity(), with_copies);
     const RenderResult cpu = render_cpu(loaded, mode, 30.0f, {FrameOutputs::all(), true});
     EXPECT_EQ(differing(cpu.framebuffer.colour, gpu.framebuffer.colour), 0u) << mode_name(mode);
   }

@@ -79,6 +79,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const bool some_single = std::find(plan.covers_once.begin(), plan.covers_once.end(), true) != plan.covers_once.end();
         EXPECT_EQ(split, mode != Mode::wireframe && plan.depth_test && loaded.objects.size() > 1 && some_single) << what;
         split_frames += split;
+        // Its keyed raster over the front and the copies (the sweep's buffers have room for them).
+        EXPECT_EQ(has(colour_only.stats, "keyed raster over the single-cover objects' items"), split) << what;
         // Quad stores wherever the raster shades, rows are whole groups of four and no near/far
         // test drops a fragment; both edge widths.
         const bool quads = has(colour_only.stats, "one colour store a pixel where the raster shades");
