@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "mapped_buffer.h"
 #include "vk_check.h"
 
 namespace ro::gpu {
@@ -36,12 +37,8 @@ HostImport import_host_range(const GpuContext& c, void* data, VkDeviceSize bytes
     VK_CHECK(vkCreateBuffer(c.device(), &info, nullptr, &h.buffer));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(c.device(), h.buffer, &req);
-    const VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    std::uint32_t type = UINT32_MAX;
-    const VkPhysicalDeviceMemoryProperties& memory = c.memory_properties();
-    for (std::uint32_t t = 0; t < memory.memoryTypeCount && type == UINT32_MAX; ++t)
-      if ((host.memoryTypeBits & req.memoryTypeBits & (1u << t)) && (memory.memoryTypes[t].propertyFlags & need) == need)
-        type = t;
+    const std::uint32_t type = memory_type(c.memory_properties(), host.memoryTypeBits & req.memoryTypeBits,
+                                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (type == UINT32_MAX || req.size > size) {
       release_host_import(c.device(), h);
       return h;

@@ -20,14 +20,8 @@ MappedBuffer create_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryP
     vkGetBufferMemoryRequirements(device, b.buffer, &req);
     const VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     std::uint32_t type = UINT32_MAX;
-    for (int pass = prefer_device_local ? 0 : 1; pass < 2 && type == UINT32_MAX; ++pass) {
-      const VkMemoryPropertyFlags want = pass == 0 ? need | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT : need;
-      for (std::uint32_t t = 0; t < memory.memoryTypeCount; ++t)
-        if ((req.memoryTypeBits & (1u << t)) && (memory.memoryTypes[t].propertyFlags & want) == want) {
-          type = t;
-          break;
-        }
-    }
+    if (prefer_device_local) type = memory_type(memory, req.memoryTypeBits, need | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (type == UINT32_MAX) type = memory_type(memory, req.memoryTypeBits, need);
     if (type == UINT32_MAX) throw DeviceError(std::string("no host-visible, coherent memory for the ") + what + " buffer");
     VkMemoryAllocateInfo alloc{};
     alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
@@ -42,6 +36,12 @@ MappedBuffer create_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryP
   }
   b.size = bytes;
   return b;
+}
+
+std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& memory, std::uint32_t allowed, VkMemoryPropertyFlags flags) {
+  for (std::uint32_t t = 0; t < memory.memoryTypeCount; ++t)
+    if ((allowed & (1u << t)) && (memory.memoryTypes[t].propertyFlags & flags) == flags) return t;
+  return UINT32_MAX;
 }
 
 void destroy_mapped_buffer(VkDevice device, MappedBuffer& b) {

@@ -5,6 +5,8 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
+
 namespace ro::gpu {
 
 struct MappedBuffer {
@@ -18,6 +20,10 @@ struct MappedBuffer {
 // one. Throws DeviceError (`what` names the buffer) and leaves nothing allocated.
 MappedBuffer create_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryProperties& memory, VkDeviceSize bytes,
                                   VkBufferUsageFlags usage, bool prefer_device_local, const char* what);
+
+// The first memory type among `allowed` (a mask of type indices) with every flag of `flags`, or
+// UINT32_MAX when there is none.
+std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& memory, std::uint32_t allowed, VkMemoryPropertyFlags flags);
 
 // Unmaps and frees `b` (if it holds anything) and empties it.
 void destroy_mapped_buffer(VkDevice device, MappedBuffer& b);
