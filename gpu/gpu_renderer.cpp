@@ -337,7 +337,7 @@ class Pipelines {
   VkPipeline specialised(Stage s, std::uint32_t mode, bool clipping, int bits, bool edge32, std::uint32_t float_edges) {
     // Only the plan bits a stage reads are part of its key, so a new plan recompiles no more
     // than the stages it changes.
-    const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING
+    const std::uint32_t mask = s == VERTEX ? PLAN_VERTEX_LIGHTING | PLAN_FACE_LIGHTING
                                : s == SETUP ? PLAN_FACE_LIGHTING | PLAN_VERTEX_LIGHTING | PLAN_TEXTURE | PLAN_BARYCENTRICS |
                                                  PLAN_FUSED_BINNING | PLAN_TILED_RESOLVE | PLAN_WHOLE_BOXES | PLAN_LEAN_RECORDS |
                                                  PLAN_SPLIT_TILES
