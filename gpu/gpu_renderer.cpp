@@ -250,12 +250,18 @@ class Pipelines {
     VK_CHECK(vkBeginCommandBuffer(cmd, &info));
   }
   void submit_and_wait() {
+    submit();
+    wait();
+  }
+  void submit() {
     VK_CHECK(vkEndCommandBuffer(cmd));
     VkSubmitInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
     info.commandBufferCount = 1;
     info.pCommandBuffers = &cmd;
     VK_CHECK(vkQueueSubmit(c_.queue(), 1, &info, fence));
+  }
+  void wait() {
     VK_CHECK(vkWaitForFences(c_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
     VK_CHECK(vkResetFences(c_.device(), 1, &fence));
   }
@@ -654,6 +660,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   const bool wire_direct = leaving_out && wireframe && !plan.write_ids;
   // The buffers the resolve would have written everywhere are filled before the frame instead.
   const bool prefilled = tiled || wire_direct || raster_colours;
+  // Where the colour buffer is the caller's host memory, the host fills its first half while the
+  // device fills the rest: lavapipe runs a fill on its queue's one thread, and the host would
+  // wait for it anyway (docs/gpu.md).
+  const std::uint64_t host_filled = prefilled && b.colour_import ? pixels / 2 : 0;
   // Binning planned: setup bins each triangle it keeps (no binning pass), and a triangle whose box
   // fits a tile's size is one work item, whatever tiles it straddles.
   const bool planned_binning = leaving_out && !wireframe;
@@ -719,7 +729,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
       vkCmdFillBuffer(p.cmd, tiles, 12, (TILES_HEADER - 3 + tile_count) * 4, 0);
     }
     if (prefilled) {
-      vkCmdFillBuffer(p.cmd, b.colour_buffer(), b.colour_offset(), pixels * 4, params.background);
+      vkCmdFillBuffer(p.cmd, b.colour_buffer(), b.colour_offset() + host_filled * 4, (pixels - host_filled) * 4,
+                      params.background);
       if (plan.write_depth) vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH].buffer, 0, pixels * 4, 0x3f800000u);  // 1.0f
       if (plan.write_ids) vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
       if (plan.write_texels) vkCmdFillBuffer(p.cmd, b.b[BINDING_TEXEL].buffer, 0, pixels * 4, ID_NONE);
@@ -736,7 +747,9 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     if (split_tiles) p.dispatch(TILE_LIST, clipping, subpixel_bits_, edge32_, float_edges_, params, tile_count);
     p.host_barrier();
     p.timestamp(3);
-    p.submit_and_wait();
+    p.submit();
+    std::fill_n(fb.colour.data(), host_filled, params.background);  // while the device fills the rest
+    p.wait();
     if (!clipping && counters[COUNTER_CLIPPED] > 0) {
       clipping = true;
       ++regrows_;
