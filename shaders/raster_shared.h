@@ -30,6 +30,7 @@ using glm::clamp;
 using glm::max;
 using glm::min;
 using std::abs;
+using std::ceil;
 using std::floor;
 using std::sqrt;
 // roundEven: std::nearbyint rounds to nearest, ties to even, in the default rounding mode.
@@ -172,6 +173,28 @@ RO_FN int box_last(int64_t a, int64_t b, int64_t c, int size) {
 // coordinates may lie far beyond any int).
 RO_FN int float_box_first(float lo) { return int(max(floor(lo - 0.5f), 0.0f)); }
 RO_FN int float_box_last(float hi, int size) { return int(min(floor(hi + 0.5f), float(size - 1))); }
+
+// A row's covered run in closed form, for the gpu raster's 32-bit edge values (rasterizer.comp's
+// row_bounds): pixel n of the row (n = 0 its first) is inside an edge when n step >= need, its
+// bias less its value at pixel 0. first_inside (step > 0) returns the least such n where that is
+// in [0, w + 1], at most 0 where it is below and more than w where it is above; last_inside (step
+// < 0) the largest, at least w where it is above w, below 0 where it is below. With |need| < 2^31
+// and 0 < |step| < 2^23 (as the small-edge proof gives, docs/numerics.md), the float quotient is
+// within one of the exact one for every n that the clamp keeps, and the integer test either side
+// corrects it; inv, step's reciprocal, may be off by a few ulps (a device's 1/x). The tests check
+// both against exact division (tests/test_row_bounds.cpp).
+RO_FN int first_inside(int need, int step, float inv, int w) {
+  int n = int(ceil(clamp(float(need) * inv, -1.0f, float(w + 1))));
+  if (n * step < need) n += 1;
+  else if ((n - 1) * step >= need) n -= 1;
+  return n;
+}
+RO_FN int last_inside(int need, int step, float inv, int w) {
+  int n = int(floor(clamp(float(need) * inv, -1.0f, float(w + 1))));
+  if (n * step < need) n -= 1;
+  else if ((n + 1) * step >= need) n += 1;
+  return n;
+}
 
 // Top-left rule for counter-clockwise triangles in the y-up window frame, as seen on screen:
 // a left edge runs downwards (b.y < a.y); a top edge is horizontal and runs right-to-left.

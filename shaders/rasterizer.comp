@@ -13,7 +13,8 @@
 // Where the plan says so (PLAN_ROW_RUNS), each row of a box is walked from its first covered
 // pixel to its last, not across the box: a row's covered pixels are one run, since each edge's
 // test is a half-line of x (its value is affine in x and exact) and three half-lines meet in one
-// interval. Only the run's pixels reach memory, which llvmpipe charges for at every step.
+// interval. Only the run's pixels reach memory, which llvmpipe charges for at every step. With
+// 32-bit edge values the run's ends are computed (row_bounds), not stepped to.
 // Where the plan proved one fragment a pixel (no depth test) and only colour is asked for, there
 // is no resolve (PLAN_RESOLVE cleared): each fragment is shaded here, with the resolve's own
 // functions (shade.glsl), from the triangle's shade inputs loaded once a work item.
@@ -160,58 +161,67 @@ void quad_row32(ShadeInputs inputs, ivec3 e, ivec3 step, ivec3 bias, float area,
   QUAD_ROW(SHADED32, COVERED32)
 }
 
+// Row bounds (PLAN_ROW_RUNS, 32-bit edge values): the offsets [first, last] from a row's first
+// pixel of its covered run, last at most w (first > last: none), from the three edges' half-lines
+// in closed form. With the row's edge values e at its first pixel, pixel n is inside edge k when
+// n step_k >= bias_k - e_k. A float quotient (inv: each step's reciprocal) puts each bound within
+// one of the exact one, and an integer test either side makes it exact (raster_shared.h's
+// first_inside and last_inside, docs/numerics.md).
+void row_bounds(ivec3 e, ivec3 step, ivec3 bias, vec3 inv, int w, out int first, out int last) {
+  first = 0, last = w;
+  for (int k = 0; k < 3; ++k) {
+    const int need = bias[k] - e[k];
+    if (step[k] > 0) first = max(first, first_inside(need, step[k], inv[k], w));
+    else if (step[k] < 0) last = min(last, last_inside(need, step[k], inv[k], w));
+    else if (need > 0) last = -1;  // an edge along the row: the whole row is outside
+  }
+}
+
 // A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
 void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1,
                   uint mine, ivec2 first_tile) {
   ivec2 v[3];
-  int bias[3];
+  ivec3 bias;
   for (int k = 0; k < 3; ++k) {
     v[k] = ivec2(int(v64[k].x), int(v64[k].y));
     bias[k] = int(bias64[k]);
   }
   const float area = float(int(area2));
-  const float z0 = z.x, z1 = z.y, z2 = z.z;
   const ivec2 first = ivec2(int(pixel_centre(x0)), int(pixel_centre(y0)));
-  int row[3], step_x[3], step_y[3];
+  ivec3 row, step, step_y;
   for (int k = 0; k < 3; ++k) {
     const ivec2 a = v[(k + 1) % 3], b = v[(k + 2) % 3];
     row[k] = (b.x - a.x) * (first.y - a.y) - (b.y - a.y) * (first.x - a.x);
-    step_x[k] = -(b.y - a.y) * int(SUBPIXEL_ONE);
+    step[k] = -(b.y - a.y) * int(SUBPIXEL_ONE);
     step_y[k] = (b.x - a.x) * int(SUBPIXEL_ONE);
   }
-  for (int y = y0; y <= y1; ++y) {
-    int e0 = row[0], e1 = row[1], e2 = row[2];
-    int x = x0;
-    if (planned(PLAN_ROW_RUNS)) {
-      // A row's covered pixels are one run (below): step to its start without touching memory.
-      while (x <= x1 && !(e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2])) {
-        e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
-        ++x;
-      }
+  const vec3 inv = vec3(1.0) / vec3(step);  // (infinite for a step of 0, which row_bounds never divides by)
+  for (int y = y0; y <= y1; ++y, row += step_y) {
+    ivec3 e = row;
+    int x = x0, last = x1;
+    if (planned(PLAN_ROW_RUNS)) {  // the row's covered run, in closed form: only its pixels are visited
+      int first_offset, last_offset;
+      row_bounds(row, step, bias, inv, x1 - x0, first_offset, last_offset);
+      x = x0 + first_offset, last = x0 + last_offset;
+      e += first_offset * step;
     }
     if (quad_stores()) {
-      quad_row32(inputs, ivec3(e0, e1, e2), ivec3(step_x[0], step_x[1], step_x[2]), ivec3(bias[0], bias[1], bias[2]), area, z,
-                 x, x1, y, mine, first_tile);
-      x = x1 + 1;  // (the loop below has nothing left)
+      quad_row32(inputs, e, step, bias, area, z, x, last, y, mine, first_tile);
+      continue;
     }
-    for (; x <= x1; ++x) {
-      if (e0 >= bias[0] && e1 >= bias[1] && e2 >= bias[2]) {
-        const uint p = uint(y) * params.width + uint(x);
-        if (!mine_at(mine, first_tile, x, y)) {
-          // another pipeline's tile (split tiles)
-        } else if (!planned(PLAN_BARYCENTRICS)) {
-          flat_fragment(p, key_low, inputs);
-        } else {
-          const vec3 w = vec3(float(e0) / area, float(e1) / area, float(e2) / area);
-          fragment(p, key_low, inputs, w, interpolate(z0, z1, z2, w));
-        }
-      } else if (planned(PLAN_ROW_RUNS)) {
-        break;  // the run has ended: the rest of the row is outside
+    for (; x <= last; ++x, e += step) {
+      if (!planned(PLAN_ROW_RUNS) && !all(greaterThanEqual(e, bias))) continue;  // (inside, within a run)
+      const uint p = uint(y) * params.width + uint(x);
+      if (!mine_at(mine, first_tile, x, y)) {
+        // another pipeline's tile (split tiles)
+      } else if (!planned(PLAN_BARYCENTRICS)) {
+        flat_fragment(p, key_low, inputs);
+      } else {
+        const vec3 w = vec3(float(e.x) / area, float(e.y) / area, float(e.z) / area);
+        fragment(p, key_low, inputs, w, interpolate(z.x, z.y, z.z, w));
       }
-      e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
     }
-    row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
   }
 }
 

@@ -21,6 +21,7 @@ set(RASTER_TESTS
   test_stiff_numbers
   test_numeric_variants
   test_frame_plan
+  test_row_bounds
   test_threads)
 foreach(name IN LISTS RASTER_TESTS)
   add_executable(${name} ${name}.cpp)
