@@ -211,7 +211,8 @@ void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias
       continue;
     }
     for (; x <= last; ++x, e += step) {
-      if (!planned(PLAN_ROW_RUNS) && !all(greaterThanEqual(e, bias))) continue;  // (inside, within a run)
+      // (Within a run every pixel is inside; without runs each is tested.)
+      if (!planned(PLAN_ROW_RUNS) && !all(greaterThanEqual(e, bias))) continue;
       const uint p = uint(y) * params.width + uint(x);
       if (!mine_at(mine, first_tile, x, y)) {
         // another pipeline's tile (split tiles)
