@@ -339,14 +339,12 @@ void VkRasterPipelines::create_attachments(int w, int h) {
 }
 
 void VkRasterPipelines::bind_storage(const MappedBuffer& texels, const MappedBuffer& faceted) {
-  if (texels.buffer == bound_texels_ && faceted.buffer == bound_faceted_) return;
   const VkDescriptorBufferInfo infos[2] = {{texels.buffer, 0, VK_WHOLE_SIZE}, {faceted.buffer, 0, VK_WHOLE_SIZE}};
   VkWriteDescriptorSet writes[2]{};
   for (std::uint32_t i = 0; i < 2; ++i)
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, i, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                  nullptr, &infos[i], nullptr};
   vkUpdateDescriptorSets(d_.device(), 2, writes, 0, nullptr);
-  bound_texels_ = texels.buffer, bound_faceted_ = faceted.buffer;
 }
 
 }  // namespace ro::gpu

@@ -51,7 +51,9 @@ class VkRasterPipelines {
   VkPipeline pipeline(VkRasterPass pass, std::uint32_t mode);
   // The attachments and framebuffer at width x height, recreated when the size changes.
   void ensure_size(int width, int height);
-  // The descriptor set reads these two storage buffers (rewritten when they change).
+  // The descriptor set reads these two storage buffers. Written every frame: a buffer grown
+  // since the last frame may be a new buffer with the old one's handle (a driver may reuse
+  // it), so comparing handles would keep a set that points at freed memory.
   void bind_storage(const MappedBuffer& texels, const MappedBuffer& faceted);
 
   VkRenderPass render_pass = VK_NULL_HANDLE;
@@ -72,7 +74,6 @@ class VkRasterPipelines {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::map<std::string, VkShaderModule> modules_;
   std::map<std::pair<int, std::uint32_t>, VkPipeline> pipelines_;
-  VkBuffer bound_texels_ = VK_NULL_HANDLE, bound_faceted_ = VK_NULL_HANDLE;
 };
 
 inline constexpr VkFormat VKR_ID_FORMAT = VK_FORMAT_R32_UINT;  // colour, id and texel attachments
