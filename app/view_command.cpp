@@ -142,6 +142,7 @@ int run_view(const ViewOptions& o) {
     const LoadedScene scene = animated_scene(scenes.get(state.mode, state.model), state, clock, fb_w, fb_h);
     try {
       draw_view_frame(backends, scene, state, frame);
+      frame.facts.angle_deg = clock.angle_deg();
     } catch (const DeviceError& e) {
       if (state.backend == "cpu" && !state.diff) throw;
       std::cerr << "raster view: the " << state.backend << " backend failed: " << e.what() << "; showing the cpu backend\n";

@@ -84,9 +84,9 @@ std::string window_title(const ViewerState& s, const FrameFacts& f) {
 
 std::string state_line(const ViewerState& s, const FrameFacts& f) {
   char buffer[512];
-  std::snprintf(buffer, sizeof buffer, "state mode=%s backend=%s model=%s rotating=%d axis=%s light=%d diff=%d size=%dx%d ms=%.2f",
+  std::snprintf(buffer, sizeof buffer, "state mode=%s backend=%s model=%s rotating=%d axis=%s light=%d diff=%d size=%dx%d angle=%.9g ms=%.2f",
                 std::string(mode_name(s.mode)).c_str(), s.backend.c_str(), f.model.c_str(), int(s.rotating),
-                axis_name(s.axis), int(s.light_rotating), int(s.diff), f.width, f.height, f.ms);
+                axis_name(s.axis), int(s.light_rotating), int(s.diff), f.width, f.height, double(f.angle_deg), f.ms);
   std::string line = buffer;
   if (f.diff_pixels) line += " diff_px=" + std::to_string(*f.diff_pixels);
   return line;

@@ -46,6 +46,7 @@ struct FrameFacts {
   std::size_t vertices = 0, triangles = 0, culled = 0;
   double ms = 0.0;    // the shown backend's render time
   int width = 0, height = 0;
+  float angle_deg = 0.0f;  // the clock's angle (AnimationClock::angle_deg): `raster render --angle`
   std::optional<std::size_t> diff_pixels;  // diff view: pixels where cpu and the other backend disagree
 };
 
@@ -53,7 +54,8 @@ struct FrameFacts {
 // " | diff: N px" in the diff view.
 std::string window_title(const ViewerState& state, const FrameFacts& frame);
 // One line for --print-state: "state mode=... backend=... model=... rotating=0|1 axis=x,y,z
-// light=0|1 diff=0|1 size=WxH ms=..." (+ " diff_px=N" in the diff view).
+// light=0|1 diff=0|1 size=WxH angle=A ms=..." (+ " diff_px=N" in the diff view); A with 9
+// significant digits, which give the float back exactly.
 std::string state_line(const ViewerState& state, const FrameFacts& frame);
 
 }  // namespace ro

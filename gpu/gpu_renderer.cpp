@@ -56,10 +56,11 @@ struct Buffers {
   const GpuContext* context;
   std::array<MappedBuffer, BINDING_COUNT> b;
   bool changed = true;  // a buffer was (re)created: rewrite the descriptor set
-  // Every depth key is all ones (as the fill leaves them): the resolve puts each key it reads
-  // back, so after a whole frame the next one needs no fill. False for a new buffer and while a
-  // frame is between its raster and its resolve.
-  bool depth_keys_cleared = false;
+  // Depth keys [0, n) are all ones (as the fill leaves them): the resolve puts each key it reads
+  // back, so after a whole frame of n pixels the next frame of at most n needs no fill. 0 for a
+  // new buffer (its memory is whatever the driver gives, also beyond the last frame's pixels: a
+  // buffer is at least 256 bytes) and while a frame is between its raster and its resolve.
+  std::uint64_t depth_keys_cleared = 0;
 
   // Read-only views of nine buffers as uniform texel buffers (gpu_shared.h's VIEW_*).
   static constexpr std::array<std::uint32_t, VIEW_COUNT> VIEW_BINDINGS = {
@@ -107,7 +108,7 @@ struct Buffers {
       if (views[view]) vkDestroyBufferView(context->device(), views[view], nullptr), views[view] = VK_NULL_HANDLE;
     }
     destroy_mapped_buffer(context->device(), b[i]);
-    if (i == BINDING_DEPTH_KEYS) depth_keys_cleared = false;
+    if (i == BINDING_DEPTH_KEYS) depth_keys_cleared = 0;
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
         VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |  // the tile list's dispatch command
@@ -535,7 +536,18 @@ GpuRenderer::GpuRenderer(const GpuOptions& options)
       pipelines_(std::make_unique<Pipelines>(*context_)),
       buffers_(std::make_unique<Buffers>(*context_)),
       work_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_work_items, 1), max_work_items()))),
-      clip_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_clip_parts, 1), max_clip_parts()))) {}
+      clip_capacity_(std::uint32_t(std::min<std::uint64_t>(std::max<std::uint32_t>(options.initial_clip_parts, 1), max_clip_parts()))) {
+#ifdef RASTER_LEAK_SWITCH
+  // Sanitizer builds only: RASTER_TEST_LEAK=1 leaks one allocation here, so the asan run can show
+  // that LeakSanitizer still reports the project's own leaks with the driver kept loaded
+  // (tests/gpu/CMakeLists.txt, gpu.asan.deliberate_leak_is_caught).
+  if (const char* leak = std::getenv("RASTER_TEST_LEAK"); leak && std::strcmp(leak, "1") == 0) {
+    static void* volatile dropped;
+    dropped = new char[64];
+    dropped = nullptr;
+  }
+#endif
+}
 
 GpuRenderer::~GpuRenderer() {
   if (context_) vkDeviceWaitIdle(context_->device());
@@ -714,7 +726,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     if (wireframe && !wire_direct) {
       vkCmdFillBuffer(p.cmd, b.b[BINDING_ID].buffer, 0, pixels * 4, ID_NONE);
       vkCmdFillBuffer(p.cmd, b.b[BINDING_WIRE_LAST].buffer, 0, pixels * 4, 0);
-    } else if (!wireframe && (request.full || !b.depth_keys_cleared)) {
+    } else if (!wireframe && (request.full || b.depth_keys_cleared < pixels)) {
       // All ones: index ID_NONE, and above every fragment's key, since fragments have z < 1.
       vkCmdFillBuffer(p.cmd, b.b[BINDING_DEPTH_KEYS].buffer, 0, pixels * 8, 0xffffffffu);
     }
@@ -844,7 +856,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   p.set_plan(keyed_bits);
 
   // Second submission: rasterize the work items (or draw the outlines), then resolve and shade.
-  if (!wireframe) b.depth_keys_cleared = false;  // until the resolve has put them back
+  const std::uint64_t keys_cleared = std::max(b.depth_keys_cleared, pixels);  // filled, or cleared before
+  if (!wireframe) b.depth_keys_cleared = 0;  // until the resolve has put them back
   p.begin();
   p.timestamp(4);
   if (wire_direct) {
@@ -894,7 +907,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   p.host_barrier();
   p.timestamp(6);
   p.submit_and_wait();
-  if (!wireframe) b.depth_keys_cleared = true;
+  if (!wireframe) b.depth_keys_cleared = keys_cleared;
 
   if (b.colour_import)
     s.left_out.push_back({"colour read-back copy",

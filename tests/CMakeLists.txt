@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per topic; each test's comment says why its case is tricky.
+# One source file per topic, each test's comment saying why its case is tricky; built as one
+# executable (one link, one precompiled header: docs/decisions.md, "Build time"), and one ctest
+# test per GoogleTest test.
 set(RASTER_TESTS
   test_top_left
   test_incremental
@@ -23,17 +25,17 @@ set(RASTER_TESTS
   test_frame_plan
   test_row_bounds
   test_threads)
-foreach(name IN LISTS RASTER_TESTS)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
-  target_compile_definitions(${name} PRIVATE
-    RASTER_BINARY="$<TARGET_FILE:raster>"
-    RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"
-    RASTER_MAKE_STIFF_ASSETS="$<TARGET_FILE:raster_make_stiff_assets>"
-    RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
-  add_dependencies(${name} raster raster_make_assets raster_make_stiff_assets)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
+list(TRANSFORM RASTER_TESTS APPEND .cpp)
+add_executable(raster_tests ${RASTER_TESTS})
+target_link_libraries(raster_tests PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
+set_target_properties(raster_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+target_compile_definitions(raster_tests PRIVATE
+  RASTER_BINARY="$<TARGET_FILE:raster>"
+  RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"
+  RASTER_MAKE_STIFF_ASSETS="$<TARGET_FILE:raster_make_stiff_assets>"
+  RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
+add_dependencies(raster_tests raster raster_make_assets raster_make_stiff_assets)
+gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 
 # CI's cross-check: raster compare, the CPU reference against the GPU backend on the device
 # (lavapipe), over the bundled scene set in all 8 modes, validation layers on. It fails on any
@@ -71,9 +73,8 @@ add_test(NAME compare.vk_raster_ci_scene_set
 add_test(NAME compare.vk_raster_wire_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-wire-ci.json --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-wire)
-# (LeakSanitizer off: lavapipe's graphics path leaks once per process; tests/gpu/CMakeLists.txt)
 set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set PROPERTIES
-  ENVIRONMENT "RASTER_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900 LABELS gpu)
+  ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
 add_test(NAME compare.stiff_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
@@ -134,6 +135,12 @@ if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
   add_test(NAME view.window
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view.sh
             $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_window)
+  # Frame after frame in the window: with the rotation stopped, the frame S saves in each mode W
+  # reaches equals `raster render` of that mode at the state line's angle, on every backend.
+  add_test(NAME view.frames_equal_render
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_frames.sh
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_frames ${RASTER_SHARED_ASSET_DIR})
+  set_tests_properties(view.frames_equal_render PROPERTIES TIMEOUT 300 LABELS "view;gpu" RESOURCE_LOCK xvfb)
   # A display but no Vulkan driver: a clear message and status 2, not a crash.
   add_test(NAME view.no_driver_exits_2
     COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" view --size 64x36 --frames 3 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""

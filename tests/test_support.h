@@ -68,7 +68,13 @@ inline LoadedScene window_units_scene(const std::vector<std::array<glm::vec3, 3>
   return s;
 }
 
-inline std::string asset(const std::string& relative) { return std::string(RASTER_ASSET_DIR) + "/" + relative; }
+// (Appended rather than `std::string(A) + "/" + b`, on which GCC 12 -O2 reports a bogus -Warray-bounds.)
+inline std::string asset(const std::string& relative) {
+  std::string path = RASTER_ASSET_DIR;
+  path += '/';
+  path += relative;
+  return path;
+}
 inline std::string shared_asset(const std::string& relative) {
   return ro::shared_asset_dir() + "/" + relative;
 }

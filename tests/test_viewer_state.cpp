@@ -96,8 +96,10 @@ TEST(ViewerTitle, StateLineNamesEveryField) {
   ViewerState s;
   s.rotating = false, s.light_rotating = true, s.axis = Axis::xyz;
   FrameFacts f;
-  f.model = "cube", f.width = 640, f.height = 360, f.ms = 1.5;
-  EXPECT_EQ(state_line(s, f), "state mode=texture-smooth backend=cpu model=cube rotating=0 axis=1,1,1 light=1 diff=0 size=640x360 ms=1.50");
+  f.model = "cube", f.width = 640, f.height = 360, f.ms = 1.5, f.angle_deg = 0.1f;
+  // The angle with 9 significant digits: the float 0.1f back exactly, for `raster render --angle`.
+  EXPECT_EQ(state_line(s, f), "state mode=texture-smooth backend=cpu model=cube rotating=0 axis=1,1,1 light=1 diff=0 size=640x360 angle=0.100000001 ms=1.50");
+  EXPECT_EQ(std::stof("0.100000001"), 0.1f);
   f.diff_pixels = 7;
   EXPECT_NE(state_line(s, f).find(" diff_px=7"), std::string::npos);
 }
@@ -128,6 +130,28 @@ TEST(ViewerAnimation, AngleIsElapsedTimeTimesSpeed) {
   a.advance(std::nan(""), s);
   EXPECT_DOUBLE_EQ(a.spin_s, 1.0);
   EXPECT_DOUBLE_EQ(a.light_s, 0.0);
+}
+
+// At the default speed an object is drawn at its own angle plus exactly the clock's angle, as
+// `raster render --angle A` adds A (render_cpu: angle_deg + extra, in float): the frame a paused
+// window shows is the one `raster render` draws at the state line's angle.
+TEST(ViewerAnimation, DefaultSpeedAddsTheClocksAngleAsRenderDoes) {
+  ViewerState s;
+  AnimationClock c;
+  c.advance(1.2345678, s);
+  const float a = c.angle_deg();
+  EXPECT_EQ(a, float(1.2345678 * 45.0));
+  LoadedScene base = one_object(20.0f, 45.0f, {0, 1, 0});
+  LoadedObject other = base.objects[0];
+  other.id = 1, other.desc.angle_deg = 35.0f;
+  base.objects.push_back(other);
+  base.scene.light.position = {0.3f, -0.0f, 10.0f};
+  const LoadedScene out = animated_scene(base, s, c, 100, 100);
+  EXPECT_EQ(out.objects[0].desc.angle_deg, 20.0f + a);
+  EXPECT_EQ(out.objects[1].desc.angle_deg, 35.0f + a);
+  // The light, never turned, keeps its position bit for bit (its -0.0 too).
+  EXPECT_TRUE(std::signbit(out.scene.light.position.y));
+  EXPECT_EQ(out.scene.light.position, base.scene.light.position);
 }
 
 // Only the first object (the model) takes the axis keys' axis; the light turns about y.

@@ -2,31 +2,32 @@
 # (lavapipe is enough) and FAIL, not skip, without one. Every case runs with the Khronos
 # validation layer (RASTER_VALIDATION=1); a render fails on any validation message.
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/gtest_suites.cmake)
 
-add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_leave_out_test.cpp gpu_test_util.cpp)
-target_link_libraries(raster_gpu_tests PRIVATE raster_gpu raster_cpu raster_compare GTest::gtest_main)
+# One executable, one ctest test per suite (gtest_suites.cmake: a process per test spent most of
+# the time opening the device). The suites: cpu/gpu agreement on every bundled scene and mode,
+# edge cases, leaving out, vk-raster (the driver's own rasterizer) within its documented limits
+# and its mapping, and frame after frame on every backend (frame_sequence_test.cpp).
+#
+# LeakSanitizer stays on for all of them under the asan preset: the driver and the layers are
+# kept loaded until exit (gpu/keep_drivers_loaded.h), so what lavapipe still holds at exit is
+# reachable, and a leak of the project's is still reported (gpu.asan.deliberate_leak_is_caught).
+add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp gpu_leave_out_test.cpp
+  vk_raster_test.cpp frame_sequence_test.cpp gpu_test_util.cpp)
+target_link_libraries(raster_gpu_tests PRIVATE raster_backends raster_view_logic raster_compare GTest::gtest_main)
 # For ../test_support.h (its window-units scene, and the cpu tests' scene list for the leave-out sweep).
 target_compile_definitions(raster_gpu_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
-# Under the asan preset these run with LeakSanitizer on: Mesa 22.3's lavapipe and the validation
-# layer leak nothing here. (Should a driver leak, add ASAN_OPTIONS=detect_leaks=0 below.)
-gtest_discover_tests(raster_gpu_tests
-  TEST_PREFIX "gpu."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
+raster_gtest_suites(raster_gpu_tests gpu PROPERTIES ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
-# vk-raster apart: lavapipe's graphics path (Mesa 22.3) leaks 112 bytes in 2 allocations once per
-# process, whatever the number of frames (measured: 1 frame or a 48-case compare alike), from
-# inside the unloaded driver. LeakSanitizer is off for these tests only (docs/vk-raster.md; in
-# the executable, __asan_default_options, as a list in ENVIRONMENT would be split here); ASan's
-# other checks and the validation layer stay on.
-add_executable(raster_vk_raster_tests vk_raster_test.cpp gpu_test_util.cpp)
-target_link_libraries(raster_vk_raster_tests PRIVATE raster_gpu raster_vk_raster raster_cpu raster_compare GTest::gtest_main)
-target_compile_definitions(raster_vk_raster_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
-gtest_discover_tests(raster_vk_raster_tests
-  TEST_PREFIX "gpu."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
+# Under the asan preset: a leak of the project's own in the GPU host code (RASTER_TEST_LEAK=1
+# makes GpuRenderer's constructor drop one allocation, compiled in only with RASTER_SANITIZE)
+# must fail a GPU test, with the driver kept loaded as above.
+if(RASTER_SANITIZE)
+  add_test(NAME gpu.asan.deliberate_leak_is_caught
+    COMMAND sh -c "RASTER_TEST_LEAK=1 \"$0\" --gtest_filter=GpuStats.StageTimesPresent >\"$1\" 2>&1; s=$?; cat \"$1\"; test $s -ne 0 && grep -q 'ERROR: LeakSanitizer: detected memory leaks' \"$1\" && grep -q 'GpuRenderer::GpuRenderer' \"$1\""
+            $<TARGET_FILE:raster_gpu_tests> ${CMAKE_CURRENT_BINARY_DIR}/deliberate_leak.txt)
+  set_tests_properties(gpu.asan.deliberate_leak_is_caught PROPERTIES ENVIRONMENT RASTER_VALIDATION=1 LABELS gpu)
+endif()
 
 # The command line: `raster devices` lists at least one usable device; a render with no Vulkan
 # driver at all (an ICD list pointing nowhere) fails cleanly with exit status 2 and a message;
@@ -53,5 +54,4 @@ add_test(NAME gpu.cli.vk_raster_numeric_variant_exits_2
 set_tests_properties(gpu.cli.devices_lists_a_device gpu.cli.no_driver_exits_2 gpu.cli.stats_json_has_stage_times
   gpu.cli.vk_raster_no_driver_exits_2 gpu.cli.vk_raster_numeric_variant_exits_2
   PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" LABELS gpu)
-set_tests_properties(gpu.cli.vk_raster_renders_and_reports
-  PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0" LABELS gpu)
+set_tests_properties(gpu.cli.vk_raster_renders_and_reports PROPERTIES ENVIRONMENT RASTER_VALIDATION=1 LABELS gpu)

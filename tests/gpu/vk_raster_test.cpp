@@ -4,12 +4,6 @@
 // (y not flipped) that compare must catch.
 #include <gtest/gtest.h>
 
-#if defined(__SANITIZE_ADDRESS__)
-// Mesa 22.3's lavapipe leaks 112 bytes once per process on its graphics path, inside the driver
-// (docs/vk-raster.md): LeakSanitizer is off in this executable only; ASan's other checks stay.
-extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
-#endif
-
 #include <algorithm>
 #include <functional>
 #include <cstdio>

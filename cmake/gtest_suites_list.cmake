@@ -1,0 +1,18 @@
+# cmake -P helper of gtest_suites.cmake: writes OUT, the add_test lines of EXE's suites.
+execute_process(COMMAND ${EXE} --gtest_list_tests OUTPUT_VARIABLE listing RESULT_VARIABLE status TIMEOUT 60)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "${EXE} --gtest_list_tests failed (${status}):\n${listing}")
+endif()
+string(REPLACE "\n" ";" lines "${listing}")
+set(content "")
+foreach(line IN LISTS lines)
+  # A suite line is "Suite." (parameterised: "Instance/Suite."), unindented; tests are indented.
+  if(line MATCHES "^([A-Za-z0-9_/]+)\\.( .*)?$")
+    set(suite "${CMAKE_MATCH_1}")
+    string(APPEND content "add_test([==[${PREFIX}.${suite}]==] [==[${EXE}]==] [==[--gtest_filter=${suite}.*]==])\n")
+    if(NOT PROPS STREQUAL "")
+      string(APPEND content "set_tests_properties([==[${PREFIX}.${suite}]==] PROPERTIES ${PROPS})\n")
+    endif()
+  endif()
+endforeach()
+file(WRITE "${OUT}" "${content}")
