@@ -1,10 +1,10 @@
 #include "scene_set.h"
 
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "errors.h"
+#include "text_parse.h"
 #include "json_reader.h"
 #include "procedural_mesh.h"
 #include "scene.h"
@@ -88,11 +88,16 @@ DiffClass parse_class(const std::string& where, const std::string& name) {
 }
 
 Threshold parse_threshold(const std::string& where, const std::string& text) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"(([0-9]+(\.[0-9]*)?)(%?))")))
+  // DIGITS, optionally "." and more digits, optionally "%"
+  const bool percent = !text.empty() && text.back() == '%';
+  const std::string number = text.substr(0, text.size() - (percent ? 1 : 0));
+  const std::size_t dot = number.find('.');
+  const std::string whole = number.substr(0, dot), fraction = dot == std::string::npos ? "" : number.substr(dot + 1);
+  auto digits = [](const std::string& d) { return d.find_first_not_of("0123456789") == std::string::npos; };
+  if (whole.empty() || !digits(whole) || !digits(fraction))
     input_error(where, "expected a pixel count such as 0 or a percentage such as 0.5%, got '" + text + "'");
   Threshold t;
-  (m[3].length() ? t.percent : t.pixels) = std::stod(m[1]);
+  (percent ? t.percent : t.pixels) = std::stod(number);
   return t;
 }
 
@@ -127,7 +132,7 @@ SceneSet load_scene_set(const std::string& path) {
     SceneSetEntry e;
     if (!s.contains("name")) r.fail(where + ".name", "expected a string");
     e.name = r.string(s["name"], where + ".name", "a string");
-    if (!std::regex_match(e.name, std::regex("[A-Za-z0-9_.-]+")))
+    if (!letters_digits_or(e.name, "_.-"))
       r.fail(where + ".name", "use letters, digits, '_', '-' and '.' only (it names a folder)");
     if (!names.insert(e.name).second) r.fail(where + ".name", "'" + e.name + "' appears twice");
     if (s.contains("comment")) e.comment = r.string(s["comment"], where + ".comment", "a string");

@@ -53,9 +53,12 @@ endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 set(RASTER_SPIRV_FILES ${RASTER_SPIRV_FILES} PARENT_SCOPE)  # installed by the top level
 
-add_library(raster_gpu STATIC vk_check.cpp instance.cpp validation_messenger.cpp mapped_buffer.cpp host_import.cpp shader_module.cpp headless_device.cpp gpu_context.cpp gpu_renderer.cpp
+add_library(raster_gpu STATIC vk_check.cpp instance.cpp keep_drivers_loaded.cpp validation_messenger.cpp mapped_buffer.cpp host_import.cpp shader_module.cpp headless_device.cpp gpu_context.cpp gpu_renderer.cpp
   present_device.cpp swapchain.cpp presenter.cpp letterbox.cpp)
 target_include_directories(raster_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raster_gpu PUBLIC raster_frame Vulkan::Vulkan)
 target_compile_definitions(raster_gpu PRIVATE RASTER_SPIRV_DIR="${RASTER_SPIRV_DIR}")
+if(RASTER_SANITIZE)
+  target_compile_definitions(raster_gpu PRIVATE RASTER_LEAK_SWITCH)  # gpu.asan.deliberate_leak_is_caught
+endif()
 add_dependencies(raster_gpu raster_shaders)

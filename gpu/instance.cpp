@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "keep_drivers_loaded.h"
 #include "vk_check.h"
 
 namespace ro::gpu {
@@ -63,6 +64,7 @@ VkInstance create_instance(const char* application, std::uint32_t api_version,
     throw DeviceError("the Vulkan driver lacks an instance extension this needs (" + names + ")");
   }
   VK_CHECK(r);
+  keep_drivers_loaded();  // the loader has opened the driver and the layers
   return instance;
 }
 
@@ -83,6 +85,7 @@ VkDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
   info.ppEnabledExtensionNames = extensions.data();
   VkDevice device = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device));
+  keep_drivers_loaded();  // and whatever the driver opened for the device
   return device;
 }
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 
 #include "errors.h"
+#include "text_parse.h"
 
 namespace ro {
 namespace {
@@ -62,25 +62,23 @@ Mesh fan(const std::string& name, long long n) {
 bool is_procedural_mesh(const std::string& name) { return name.rfind(PROCEDURAL_PREFIX, 0) == 0; }
 
 Mesh make_procedural_mesh(const std::string& name) {
-  std::smatch m;
-  const std::string rest = name.substr(std::min(name.size(), std::string(PROCEDURAL_PREFIX).size()));
-  if (!is_procedural_mesh(name) || !std::regex_match(rest, m, std::regex(R"(([a-z]+):(.*))")))
+  const std::string_view rest = std::string_view(name).substr(std::min(name.size(), std::string(PROCEDURAL_PREFIX).size()));
+  const std::size_t colon = rest.find(':');
+  const std::string_view kind = rest.substr(0, colon);
+  if (!is_procedural_mesh(name) || colon == std::string_view::npos || kind.empty() ||
+      kind.find_first_not_of("abcdefghijklmnopqrstuvwxyz") != std::string_view::npos)
     input_error(name, "expected procedural:KIND:PARAMETERS, such as procedural:grid:1000x500");
-  if (m[1] == "fan") {
-    std::smatch count;
-    const std::string parameters = m[2];
-    if (!std::regex_match(parameters, count, std::regex(R"(\d{1,8})")))
-      input_error(name, "expected fan:N with N triangles, such as fan:2000");
-    const long long n = std::stoll(parameters);
+  const std::string_view parameters = rest.substr(colon + 1);
+  if (kind == "fan") {
+    long long n = 0;
+    if (!parse_digits(parameters, 8, n)) input_error(name, "expected fan:N with N triangles, such as fan:2000");
     if (n < 3 || n > (long long)MAX_TRIANGLES) input_error(name, "a fan needs 3 to 2^24 triangles");
     return fan(name, n);
   }
-  if (m[1] != "grid") input_error(name, "unknown procedural mesh '" + m[1].str() + "' (known: grid, fan)");
-  std::smatch size;
-  const std::string parameters = m[2];
-  if (!std::regex_match(parameters, size, std::regex(R"((\d{1,8})x(\d{1,8}))")))
+  if (kind != "grid") input_error(name, "unknown procedural mesh '" + std::string(kind) + "' (known: grid, fan)");
+  long long w = 0, h = 0;
+  if (!parse_digits_pair(parameters, 'x', 8, w, h))
     input_error(name, "expected grid:WxH with W and H cells, such as grid:1000x500");
-  const long long w = std::stoll(size[1]), h = std::stoll(size[2]);
   if (w < 1 || h < 1) input_error(name, "a grid needs at least 1x1 cells");
   if (2 * w * h > (long long)MAX_TRIANGLES)
     input_error(name, std::to_string(2 * w * h) + " triangles, more than 2^24");

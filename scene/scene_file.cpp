@@ -1,7 +1,6 @@
 // Scene files (JSON), read strictly (json_reader.h).
 #include <algorithm>
 #include <cstdlib>
-#include <regex>
 
 #include "../shaders/raster_shared.h"
 #include "errors.h"
@@ -9,6 +8,7 @@
 #include "json_reader.h"
 #include "procedural_mesh.h"
 #include "scene.h"
+#include "text_parse.h"
 #include "transforms.h"
 
 namespace ro {
@@ -90,11 +90,11 @@ void check_size(const std::string& where, long long width, long long height) {
 }
 
 void parse_size(const std::string& where, const std::string& text, int& width, int& height) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})x(\d{1,9}))")))
+  long long w = 0, h = 0;
+  if (!parse_digits_pair(text, 'x', 9, w, h))
     input_error(where, "expected WIDTHxHEIGHT such as 1600x900, got '" + text + "'");
-  check_size(where, std::stoll(m[1]), std::stoll(m[2]));
-  width = std::stoi(m[1]), height = std::stoi(m[2]);
+  check_size(where, w, h);
+  width = int(w), height = int(h);
 }
 
 Scene load_scene_file(const std::string& path) {
