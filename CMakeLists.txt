@@ -23,6 +23,7 @@ add_compile_options(-ffp-contract=off)
 if(RASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(RASTER_SANITIZED)  # the tests' sanitizer scale (tests/test_support.h)
 endif()
 # The libFuzzer targets of fuzz/ (scripts/fuzz, the `fuzz` preset): clang only; every library is
 # built with coverage instrumentation and ASan + UBSan, so a fault anywhere in a parser is found.
@@ -62,6 +63,11 @@ add_subdirectory(vk_raster)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
+# Unity builds where files share heavy headers (CLI11 in every command, nlohmann-json in the
+# scene and compare files): the project's build time on 2 cores halves (docs/decisions.md,
+# "Build time"). gpu/ and the GPU tests stay file by file (their anonymous namespaces reuse names).
+set_target_properties(raster raster_compare raster_scene raster_cpu raster_frame raster_view_logic raster_vk_raster
+                      PROPERTIES UNITY_BUILD ON)
 include(CTest)
 add_subdirectory(fuzz)
 

@@ -213,7 +213,10 @@ std::string normals_obj() {
 // One triangle around the origin; scaled by 3e5 its vertices are ~1e7 pixels off screen.
 std::string cover_obj() {
   Obj o = flat_obj("stiff cover: one triangle around the origin, to be scaled far beyond the screen");
-  o.face(o.vertex(-0.6, -0.3, 0), o.vertex(0.6, -0.3, 0), o.vertex(0, 0.6, 0));
+  // Written one by one: the order of a call's arguments is unspecified (GCC and clang differ),
+  // and the committed file has the top vertex first.
+  const int top = o.vertex(0, 0.6, 0), right = o.vertex(0.6, -0.3, 0), left = o.vertex(-0.6, -0.3, 0);
+  o.face(left, right, top);
   return o.text;
 }
 

@@ -542,8 +542,9 @@ GpuRenderer::GpuRenderer(const GpuOptions& options)
   // that LeakSanitizer still reports the project's own leaks with the driver kept loaded
   // (tests/gpu/CMakeLists.txt, gpu.asan.deliberate_leak_is_caught).
   if (const char* leak = std::getenv("RASTER_TEST_LEAK"); leak && std::strcmp(leak, "1") == 0) {
-    static void* volatile dropped;
+    static char* volatile dropped;  // volatile: the allocation and the drop are not optimised away
     dropped = new char[64];
+    dropped[0] = 1;
     dropped = nullptr;
   }
 #endif

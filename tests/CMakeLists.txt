@@ -41,34 +41,42 @@ gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 # (lavapipe), over the bundled scene set in all 8 modes, validation layers on. It fails on any
 # coverage or visibility disagreement (and on the other classes' default limits); the HTML
 # report is kept as a folder of files in the build tree.
+# Under the sanitizers the ci-set compares run every other case (--shard 1/2; the release build
+# runs them all): the same commands and code paths, checked for memory errors (test_support.h).
+set(ci_half "")
+if(RASTER_SANITIZE)
+  set(ci_half --shard 1/2)
+endif()
 add_test(NAME compare.ci_scene_set
-  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json ${ci_half}
           --threshold coverage=0 --threshold visibility=0 --out ${PROJECT_BINARY_DIR}/compare-report-ci)
 set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 1800 LABELS gpu)
 # The stiff set (docs/numerics.md, "Stiff and extreme cases"): CPU and GPU must agree on every pixel of every case.
 # Leaving out (docs/numerics.md, "Leaving out"): each backend with and without its frame plan,
 # every pixel, buffer and count equal, over the CI and the stiff sets.
 foreach(set ci stiff)
+  set(half "")
+  if(set STREQUAL ci)
+    set(half ${ci_half})
+  endif()
   add_test(NAME compare.leave_out_cpu_${set}
-    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json --backends cpu-full,cpu --strict
+    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json ${half} --backends cpu-full,cpu --strict
             --out ${PROJECT_BINARY_DIR}/compare-report-leave-out-cpu-${set})
   add_test(NAME compare.leave_out_gpu_${set}
-    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json --backends gpu-full,gpu --strict
+    COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/${set}.json ${half} --backends gpu-full,gpu --strict
             --out ${PROJECT_BINARY_DIR}/compare-report-leave-out-gpu-${set})
-  # With synchronization validation too (release only; it leaks under ASan, see view.window):
-  # the tiled resolve's fills and its indirect dispatch are ordered only by barriers.
-  set(leave_out_env "RASTER_VALIDATION=1")
-  if(NOT RASTER_SANITIZE)
-    list(APPEND leave_out_env "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT")
-  endif()
-  set_tests_properties(compare.leave_out_gpu_${set} PROPERTIES ENVIRONMENT "${leave_out_env}" TIMEOUT 900 LABELS gpu)
+  # With synchronization validation too: the tiled resolve's fills and its indirect dispatch are
+  # ordered only by barriers.
+  set_tests_properties(compare.leave_out_gpu_${set} PROPERTIES
+    ENVIRONMENT "RASTER_VALIDATION=1;VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT"
+    TIMEOUT 900 LABELS gpu)
 endforeach()
 
 # The driver's own rasterizer against the reference (docs/vk-raster.md): the CI scenes with the
 # thresholds measured on lavapipe (coverage 0 for filled triangles), and the wireframe apart,
 # whose Bresenham lines differ at exact midpoint ties.
 add_test(NAME compare.vk_raster_ci_scene_set
-  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-ci.json --backends cpu,vk-raster
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-ci.json ${ci_half} --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster)
 add_test(NAME compare.vk_raster_wire_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-wire-ci.json --backends cpu,vk-raster
@@ -85,8 +93,12 @@ set_tests_properties(compare.stiff_scene_set PROPERTIES ENVIRONMENT "RASTER_VALI
 # kept; then its JSON is validated against docs/study.schema.json (python3-jsonschema) and
 # recounted from the images (test_study).
 set(RASTER_STUDY_DIR ${PROJECT_BINARY_DIR}/study-ci)
+set(study_frames 2)
+if(RASTER_SANITIZE)
+  set(study_frames 1)  # one timed frame a variant under the sanitizers (the times are not checked)
+endif()
 add_test(NAME study.ci_run
-  COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames 2 --keep-images --out ${RASTER_STUDY_DIR})
+  COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames ${study_frames} --keep-images --out ${RASTER_STUDY_DIR})
 set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu)
 find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME study.schema_valid
@@ -152,12 +164,4 @@ endif()
 set_tests_properties(view.window PROPERTIES TIMEOUT 120 LABELS view RESOURCE_LOCK xvfb)
 if(TEST view.no_driver_exits_2)
   set_tests_properties(view.no_driver_exits_2 PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb)
-endif()
-if(RASTER_SANITIZE)
-  # The validation layer's synchronization validation (Khronos layer 1.3.239) leaks about 12 KB
-  # when the machine is loaded (LeakSanitizer, indirect leaks only, inside the unloaded layer);
-  # the release build's run keeps it on, the ASan run checks everything else.
-  # The window's B key reaches vk-raster, whose lavapipe graphics path leaks 112 bytes once per
-  # process (tests/gpu/CMakeLists.txt): LeakSanitizer is off for this test under ASan.
-  set_tests_properties(view.window PROPERTIES ENVIRONMENT "RASTER_VIEW_SYNC_VALIDATION=0;ASAN_OPTIONS=detect_leaks=0")
 endif()

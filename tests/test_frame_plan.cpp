@@ -41,7 +41,7 @@ TEST(FramePlan, EveryCaseEveryModeIsBitIdenticalWithAndWithoutLeavingOut) {
     const bool heavy = loaded.objects[0].mesh->triangles.size() > 100000;
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = Mode(m);
-      for (float angle : heavy ? std::vector<float>{0.0f} : std::vector<float>{0.0f, 37.0f, 151.0f}) {
+      for (float angle : heavy ? std::vector<float>{0.0f} : test::sweep_angles({0.0f, 37.0f, 151.0f})) {
         const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
         const RenderResult full = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         EXPECT_TRUE(full.stats.left_out.empty()) << what;
@@ -60,7 +60,7 @@ TEST(FramePlan, EveryCaseEveryModeIsBitIdenticalWithAndWithoutLeavingOut) {
   }
   // The sweep must exercise what it checks: the cube leaves its depth test out, most scenes their
   // near/far test.
-  EXPECT_GE(depth_tests_left_out, 7u * 3u);
+  EXPECT_GE(depth_tests_left_out, 7u * test::sweep_angles({0.0f, 37.0f, 151.0f}).size());
   EXPECT_GT(near_far_left_out, frames / 2);
 }
 

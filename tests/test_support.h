@@ -16,6 +16,22 @@
 
 namespace ro::test {
 
+// The sanitizer build (RASTER_SANITIZE; CMake defines RASTER_SANITIZED) runs every test, but
+// the sweeps that compare many frames bit for bit draw a part of them there: the release build
+// draws them all, and what ASan and UBSan add (memory and undefined-behaviour checks along each
+// code path) the part already takes through the same paths (docs/decisions.md, "Test time").
+#ifdef RASTER_SANITIZED
+inline constexpr bool SANITIZED = true;
+#else
+inline constexpr bool SANITIZED = false;
+#endif
+
+// A sweep's angles: all of them, or under the sanitizers the last one only.
+inline std::vector<float> sweep_angles(std::vector<float> angles) {
+  if (SANITIZED && angles.size() > 1) angles.erase(angles.begin(), angles.end() - 1);
+  return angles;
+}
+
 // Elements whose bytes differ (bit patterns, so -0.0 against +0.0 and NaNs count); a size
 // mismatch counts as more than either size.
 template <class T>

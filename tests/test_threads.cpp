@@ -43,12 +43,12 @@ TEST(Threads, EveryCaseEveryModeIsBitIdenticalOnOneTwoThreeAndSevenThreads) {
     const bool heavy = loaded.objects[0].mesh->triangles.size() > 100000;
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = Mode(m);
-      for (float angle : heavy ? std::vector<float>{0.0f} : std::vector<float>{0.0f, 151.0f})
+      for (float angle : heavy ? std::vector<float>{0.0f} : test::sweep_angles({0.0f, 151.0f}))
         for (bool full : {false, true}) {
           if (heavy && full) continue;
           const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle) + (full ? " full" : "");
           const RenderResult one = render_cpu(loaded, mode, angle, {FrameOutputs::all(), full, 1});
-          for (int threads : {2, 3, 7}) {
+          for (int threads : test::SANITIZED ? std::vector<int>{7} : std::vector<int>{2, 3, 7}) {
             const RenderResult many = render_cpu(loaded, mode, angle, {FrameOutputs::all(), full, threads});
             expect_same(one, many, what + " on " + std::to_string(threads) + " threads");
           }
@@ -57,7 +57,7 @@ TEST(Threads, EveryCaseEveryModeIsBitIdenticalOnOneTwoThreeAndSevenThreads) {
         }
     }
   }
-  EXPECT_GT(frames, 300u);
+  EXPECT_GT(frames, test::SANITIZED ? 150u : 300u);
   EXPECT_GT(drawn, 1000000u) << "the sweep draws pixels";
 }
 

@@ -35,7 +35,7 @@ namespace {
 
 // Distinct frames drawn alone, and frames whose mode runs through all eight in order (as
 // `--mode all` and W in the window do), then how many frames the sequence has.
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef RASTER_SANITIZED
 constexpr int SINGLE_FRAMES = 4, MODE_RUNS = 1, SEQUENCE_FRAMES = 40;  // ASan: the same checks, fewer frames
 #else
 constexpr int SINGLE_FRAMES = 16, MODE_RUNS = 3, SEQUENCE_FRAMES = 240;

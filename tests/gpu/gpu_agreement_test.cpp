@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <span>
 
 #include "../test_support.h"
 #include "gpu_test_util.h"
@@ -48,7 +49,8 @@ TEST_P(Agreement, IdsDepthCountsAndColourMatch) {
   // 333x217: odd sizes (no tile or SIMD multiple, aspect not a nice ratio); 160x90: small and
   // fast; several angles so edges fall at different subpixel positions.
   const struct { int w, h; float angle; } VIEWS[] = {{333, 217, 0.0f}, {160, 90, 37.5f}, {160, 90, 211.0f}};
-  for (const auto& v : VIEWS) {
+  // Under the sanitizers the last view only (test_support.h, SANITIZED).
+  for (const auto& v : std::span(VIEWS).subspan(test::SANITIZED ? std::size(VIEWS) - 1 : 0)) {
     scene.width = v.w, scene.height = v.h;
     const LoadedScene loaded = load_scene(scene);
     expect_agreement(loaded, mode, v.angle);

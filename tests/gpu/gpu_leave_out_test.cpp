@@ -29,7 +29,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = Mode(m);
-      for (float angle : {0.0f, 37.0f}) {
+      for (float angle : test::sweep_angles({0.0f, 37.0f})) {
         const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
         const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
@@ -95,18 +95,19 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
       }
     }
   }
-  EXPECT_GT(small_edge_frames, 100u);  // the 32-bit path ran, and was checked
-  EXPECT_GE(depth_tests_left_out, 14u);  // the cube, every filled mode, both angles
-  EXPECT_GE(wire_resolves_left_out, 20u);  // the direct wireframe ran, and was checked
-  EXPECT_GE(several_colour_wireframes, 2u);  // including outlines of several colours, in order
-  EXPECT_GE(resolves_left_out, 14u);       // the cube, every filled mode, both angles
-  EXPECT_GE(wide_resolves, 14u);           // the default scene, every filled mode, both angles
-  EXPECT_GE(narrow_tiled_resolves, 14u);   // the default scene at 322x181 likewise
-  EXPECT_GE(split_frames, 28u);            // the multi-object scene and the two cubes, every filled mode, both angles
-  EXPECT_GE(white_split_frames, 8u);       // the multi-object scene's four texture modes (its cube has no texture)
-  EXPECT_GE(quad_frames, 42u);             // the cube, the multi-object scene and the two cubes, every filled mode, both angles
-  EXPECT_GE(small_quad_frames, 14u);       // the two small cubes likewise
-  EXPECT_GE(light_frame_frames, 70u);      // every case's two faceted modes, both angles (74)
+  const std::size_t a = test::sweep_angles({0.0f, 37.0f}).size();  // 2, or 1 under the sanitizers
+  EXPECT_GT(small_edge_frames, 50u * a);     // the 32-bit path ran, and was checked
+  EXPECT_GE(depth_tests_left_out, 7u * a);   // the cube, every filled mode, each angle
+  EXPECT_GE(wire_resolves_left_out, 10u * a);  // the direct wireframe ran, and was checked
+  EXPECT_GE(several_colour_wireframes, 1u * a);  // including outlines of several colours, in order
+  EXPECT_GE(resolves_left_out, 7u * a);      // the cube, every filled mode, each angle
+  EXPECT_GE(wide_resolves, 7u * a);          // the default scene, every filled mode, each angle
+  EXPECT_GE(narrow_tiled_resolves, 7u * a);  // the default scene at 322x181 likewise
+  EXPECT_GE(split_frames, 14u * a);          // the multi-object scene and the two cubes, every filled mode, each angle
+  EXPECT_GE(white_split_frames, 4u * a);     // the multi-object scene's four texture modes (its cube has no texture)
+  EXPECT_GE(quad_frames, 21u * a);           // the cube, the multi-object scene and the two cubes, every filled mode, each angle
+  EXPECT_GE(small_quad_frames, 7u * a);      // the two small cubes likewise
+  EXPECT_GE(light_frame_frames, 35u * a);    // every case's two faceted modes, each angle (37 a case)
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <span>
 #include <cstdio>
 #include <memory>
 
@@ -92,7 +93,8 @@ TEST_P(VkRasterAgreement, WithinTheDocumentedLimits) {
   Scene scene = SCENES[std::get<0>(GetParam())].second();
   const Mode mode = static_cast<Mode>(std::get<1>(GetParam()));
   const struct { int w, h; float angle; } VIEWS[] = {{333, 217, 0.0f}, {160, 90, 37.5f}};
-  for (const auto& v : VIEWS) {
+  // Under the sanitizers the last view only (test_support.h, SANITIZED).
+  for (const auto& v : std::span(VIEWS).subspan(test::SANITIZED ? std::size(VIEWS) - 1 : 0)) {
     scene.width = v.w, scene.height = v.h;
     expect_within(load_scene(scene), mode, v.angle);
   }

@@ -17,9 +17,7 @@ cd "$work/elsewhere"
 run() { echo "+ raster $*"; "$raster" "$@"; }
 run render --mode texture-smooth --size 160x90 --out cpu.png
 run render --backend gpu --mode texture-smooth --size 160x90 --out gpu.png
-# lavapipe's graphics path leaks 112 bytes once per process (docs/vk-raster.md): under ASan,
-# vk-raster runs without LeakSanitizer, as in its other tests.
-ASAN_OPTIONS=detect_leaks=0 run render --backend vk-raster --mode texture-smooth --size 160x90 --out vk.png
+run render --backend vk-raster --mode texture-smooth --size 160x90 --out vk.png
 set +e
 run compare --set "$set" --out report --junit report/junit.xml; status=$?  # 1: a case over its thresholds
 set -e
@@ -50,7 +48,7 @@ cat err.txt
 test "$status" -eq 2 && grep -qF "$data/spirv/rasterizer.spv" err.txt
 printf 'not spir-v' >"$data/spirv/vk_raster.frag.spv"
 set +e
-ASAN_OPTIONS=detect_leaks=0 "$raster" render --backend vk-raster --mode faceted --size 160x90 --out broken_vk.png 2>err.txt; status=$?
+"$raster" render --backend vk-raster --mode faceted --size 160x90 --out broken_vk.png 2>err.txt; status=$?
 set -e
 cat err.txt
 test "$status" -eq 2 && grep -qF "$data/spirv/vk_raster.frag.spv" err.txt

@@ -71,7 +71,7 @@ states=1
 changed=0
 
 # Synchronization validation too: it checks the presenter's barriers and semaphores (hazards).
-# RASTER_VIEW_SYNC_VALIDATION=0 turns it off (the asan build does: see tests/CMakeLists.txt).
+# RASTER_VIEW_SYNC_VALIDATION=0 turns it off (for a run by hand).
 layer_enables=""
 [[ "${RASTER_VIEW_SYNC_VALIDATION:-1}" == 1 ]] && layer_enables=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
 echo "synchronization validation: ${layer_enables:-off}"
