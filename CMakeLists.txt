@@ -80,6 +80,17 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/gpu)
 endif()
+# The sanitizer build compiles at -O0 (the asan preset), except the code its tests spend their
+# time in, at -O1: the reference rasterizer, the frame, images and compare, and the tests' own
+# sweeps (docs/decisions.md, "Test time": the whole build at -O1 took twice as long to compile,
+# at -O0 everywhere the tests ran 3.6 times as long).
+if(RASTER_SANITIZE)
+  set(hot raster_cpu raster_frame raster_scene raster_compare)
+  if(BUILD_TESTING)
+    list(APPEND hot raster_tests raster_gpu_tests)
+  endif()
+  set_property(TARGET ${hot} APPEND PROPERTY COMPILE_OPTIONS -O1)
+endif()
 
 option(RASTER_BENCH "Build the benchmarks in bench/" ON)
 if(RASTER_BENCH)

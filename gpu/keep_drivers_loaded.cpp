@@ -22,3 +22,18 @@ void keep_drivers_loaded() {
 }
 
 }  // namespace ro::gpu
+
+#ifdef RASTER_SANITIZED
+// LeakSanitizer's suppressions for every sanitizer-built process that opens Vulkan (defined in
+// this file because every such process links it: create_instance calls keep_drivers_loaded).
+// Each line names a module that is not the project's, for a leak measured inside it; the
+// project's own leaks are still reported (gpu.asan.deliberate_leak_is_caught), and a Vulkan
+// object the project forgets is reported by the validation layer at vkDestroyDevice.
+//   Khronos validation layer 1.3.239 with synchronization validation on: 5-12 KB of indirect
+//   leaks of its own state per process (seen in compare --backends gpu-full,gpu and the window
+//   test; with the layer unloaded at exit they used to show as "<unknown module>").
+extern "C" const char* __lsan_default_suppressions() { return "leak:libVkLayer_khronos_validation.so\n"; }
+// Without the "Suppressions used" table LeakSanitizer prints at exit when one matched: tests read
+// stderr for validation messages (the table names the validation layer).
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif

@@ -7,7 +7,8 @@
 // suppress. With every module that is loaded once the instance (or device) exists marked
 // RTLD_NODELETE, the driver's globals stay mapped: what they reference is reachable, and what
 // a driver really leaks is reported with its module's name, which a suppression can match
-// (tests/lsan.supp, docs/decisions.md "Leak checking with a Vulkan driver").
+// (__lsan_default_suppressions in keep_drivers_loaded.cpp; docs/decisions.md, "Leak checking
+// with a Vulkan driver").
 #pragma once
 
 namespace ro::gpu {

@@ -41,11 +41,15 @@ gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 # (lavapipe), over the bundled scene set in all 8 modes, validation layers on. It fails on any
 # coverage or visibility disagreement (and on the other classes' default limits); the HTML
 # report is kept as a folder of files in the build tree.
-# Under the sanitizers the ci-set compares run every other case (--shard 1/2; the release build
-# runs them all): the same commands and code paths, checked for memory errors (test_support.h).
+# Under the sanitizers the compares run a shard of their set (the release build runs them
+# whole): every third case of the CI sets (cases go scene, mode, angle, so a third of them
+# still reaches every mode at both angles) and every other stiff case. The same commands and
+# code paths, checked for memory errors (test_support.h, "SANITIZED").
 set(ci_half "")
+set(stiff_half "")
 if(RASTER_SANITIZE)
-  set(ci_half --shard 1/2)
+  set(ci_half --shard 1/3)
+  set(stiff_half --shard 1/2)
 endif()
 add_test(NAME compare.ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json ${ci_half}
@@ -55,7 +59,7 @@ set_tests_properties(compare.ci_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDAT
 # Leaving out (docs/numerics.md, "Leaving out"): each backend with and without its frame plan,
 # every pixel, buffer and count equal, over the CI and the stiff sets.
 foreach(set ci stiff)
-  set(half "")
+  set(half ${stiff_half})
   if(set STREQUAL ci)
     set(half ${ci_half})
   endif()
@@ -85,7 +89,7 @@ set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_sc
   ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
 add_test(NAME compare.stiff_scene_set
-  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json --strict
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json ${stiff_half} --strict
           --out ${PROJECT_BINARY_DIR}/compare-report-stiff)
 set_tests_properties(compare.stiff_scene_set PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 600 LABELS gpu)
 
@@ -149,10 +153,19 @@ if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_IMPORT)
             $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_window)
   # Frame after frame in the window: with the rotation stopped, the frame S saves in each mode W
   # reaches equals `raster render` of that mode at the state line's angle, on every backend.
+  # Under the sanitizers vk-raster only, whose bug it was, and against --mode all's frames only
+  # (the release build's run checks those against single renders).
+  set(frames_backends "cpu gpu vk-raster")
+  set(frames_singles 1)
+  if(RASTER_SANITIZE)
+    set(frames_backends vk-raster)
+    set(frames_singles 0)
+  endif()
   add_test(NAME view.frames_equal_render
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_frames.sh
-            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_frames ${RASTER_SHARED_ASSET_DIR})
-  set_tests_properties(view.frames_equal_render PROPERTIES TIMEOUT 300 LABELS "view;gpu" RESOURCE_LOCK xvfb)
+            $<TARGET_FILE:raster> ${CMAKE_CURRENT_BINARY_DIR}/view_frames ${RASTER_SHARED_ASSET_DIR} ${frames_backends})
+  set_tests_properties(view.frames_equal_render PROPERTIES TIMEOUT 300 LABELS "view;gpu" RESOURCE_LOCK xvfb
+    ENVIRONMENT RASTER_FRAMES_SINGLE_RENDERS=${frames_singles})
   # A display but no Vulkan driver: a clear message and status 2, not a crash.
   add_test(NAME view.no_driver_exits_2
     COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" sh -c "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json \"$0\" view --size 64x36 --frames 3 2>\"$1\"; s=$?; cat \"$1\"; test $s -eq 2 && grep -q 'raster render' \"$1\""

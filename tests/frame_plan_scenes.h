@@ -58,4 +58,20 @@ inline std::vector<PlanCase> plan_cases(bool with_shared = true) {
   return cases;
 }
 
+// The cases of the bit-for-bit sweeps: all of plan_cases(); under the sanitizers (SANITIZED,
+// test_support.h) the bundled scenes and every third stiff case but the million triangles,
+// without the shared meshes (the release build sweeps them all; the agreement tests draw the
+// shared meshes under ASan too, StiffMillion and the stiff compare the million triangles).
+inline std::vector<PlanCase> sweep_cases() {
+  std::vector<PlanCase> all = plan_cases(!SANITIZED);
+  if (!SANITIZED) return all;
+  std::vector<PlanCase> part;
+  int stiff = 0;
+  for (PlanCase& c : all) {
+    if (c.name == "stiff/million") continue;
+    if (c.name.rfind("stiff/", 0) != 0 || stiff++ % 3 == 0) part.push_back(std::move(c));
+  }
+  return part;
+}
+
 }  // namespace ro::test

@@ -36,7 +36,7 @@ void expect_same_frame(const RenderResult& full, const RenderResult& planned, bo
 
 TEST(FramePlan, EveryCaseEveryModeIsBitIdenticalWithAndWithoutLeavingOut) {
   size_t frames = 0, depth_tests_left_out = 0, near_far_left_out = 0;
-  for (const test::PlanCase& c : test::plan_cases()) {
+  for (const test::PlanCase& c : test::sweep_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     const bool heavy = loaded.objects[0].mesh->triangles.size() > 100000;
     for (int m = 0; m < MODE_COUNT; ++m) {

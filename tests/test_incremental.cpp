@@ -10,6 +10,7 @@
 
 #include "rasterizer.h"
 #include "span_raster.h"
+#include "test_support.h"
 
 namespace ro {
 namespace {
@@ -23,7 +24,7 @@ TEST(Incremental, EqualsDirectEvaluationOnRandomTriangles) {
   std::uniform_real_distribution<float> small(-3.0f, 3.0f);
   const int width = 200, height = 150;
   int tested = 0;
-  for (int n = 0; n < 5000; ++n) {
+  for (int n = 0; n < test::sweep_count(5000); ++n) {
     glm::vec3 a(coord(rng), coord(rng), 0.5f), b, c;
     if (n % 3 == 0) {  // a third are tiny triangles, as in a dense mesh
       b = a + glm::vec3(small(rng), small(rng), 0.0f), c = a + glm::vec3(small(rng), small(rng), 0.0f);
@@ -55,7 +56,7 @@ TEST(Incremental, EqualsDirectEvaluationOnRandomTriangles) {
       }
     ASSERT_EQ(stepped, direct) << "triangle " << n;
   }
-  EXPECT_GT(tested, 3000);
+  EXPECT_GT(tested, test::sweep_count(3000));
 }
 
 // The block fill (span_raster.h) gives the scalar path's pixels, each once, with its weights and
@@ -71,7 +72,7 @@ TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
   std::uniform_real_distribution<float> depth(0.0f, 1.0f);
   const int width = 200, height = 150;
   int tested = 0, on_edge = 0, big = 0, narrow = 0, wide = 0, fallback = 0;
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < test::sweep_count(3000); ++n) {
     glm::vec3 v[3];
     for (glm::vec3& p : v) p = glm::vec3(0.5f * float(half(rng)), 0.5f * float(half(rng)), depth(rng));
     if (n % 50 == 0) v[2] = glm::vec3(9000.0f, 7000.0f, 0.5f);         // edge values beyond int32: doubles
@@ -103,12 +104,12 @@ TEST(Incremental, FourPixelFillEqualsTheScalarPath) {
     });
     ASSERT_TRUE(scalar.empty()) << "triangle " << n << ": " << scalar.size() << " covered pixels not drawn";
   }
-  EXPECT_GT(big, 100) << "triangles with whole blocks inside and outside were tested";
-  EXPECT_GT(narrow, 1000);
-  EXPECT_GT(wide, 20) << "edge values beyond int32";
-  EXPECT_GT(fallback, 20) << "edge values beyond exact doubles";
-  EXPECT_GT(tested, 1000);
-  EXPECT_GT(on_edge, 100) << "samples exactly on edges were tested";
+  EXPECT_GT(big, test::sweep_count(100)) << "triangles with whole blocks inside and outside were tested";
+  EXPECT_GT(narrow, test::sweep_count(1000));
+  EXPECT_GT(wide, test::sweep_count(20)) << "edge values beyond int32";
+  EXPECT_GT(fallback, test::sweep_count(20)) << "edge values beyond exact doubles";
+  EXPECT_GT(tested, test::sweep_count(1000));
+  EXPECT_GT(on_edge, test::sweep_count(100)) << "samples exactly on edges were tested";
 }
 
 }  // namespace

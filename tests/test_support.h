@@ -26,6 +26,9 @@ inline constexpr bool SANITIZED = true;
 inline constexpr bool SANITIZED = false;
 #endif
 
+// A random sweep's count: n, or a quarter of it under the sanitizers.
+inline constexpr int sweep_count(int n) { return SANITIZED ? n / 4 : n; }
+
 // A sweep's angles: all of them, or under the sanitizers the last one only.
 inline std::vector<float> sweep_angles(std::vector<float> angles) {
   if (SANITIZED && angles.size() > 1) angles.erase(angles.begin(), angles.end() - 1);

@@ -38,7 +38,7 @@ std::uint64_t frame_hash(const RenderResult& r) {
 
 TEST(Threads, EveryCaseEveryModeIsBitIdenticalOnOneTwoThreeAndSevenThreads) {
   size_t frames = 0, drawn = 0;
-  for (const test::PlanCase& c : test::plan_cases()) {
+  for (const test::PlanCase& c : test::sweep_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     const bool heavy = loaded.objects[0].mesh->triangles.size() > 100000;
     for (int m = 0; m < MODE_COUNT; ++m) {

@@ -24,7 +24,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
          several_colour_wireframes = 0, resolves_left_out = 0, wide_resolves = 0, narrow_tiled_resolves = 0,
          split_frames = 0, white_split_frames = 0, quad_frames = 0, small_quad_frames = 0,
          light_frame_frames = 0;
-  for (const test::PlanCase& c : test::plan_cases()) {
+  for (const test::PlanCase& c : test::sweep_cases()) {
     const LoadedScene loaded = load_scene(c.scene);
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
     for (int m = 0; m < MODE_COUNT; ++m) {
@@ -95,19 +95,21 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
       }
     }
   }
-  const std::size_t a = test::sweep_angles({0.0f, 37.0f}).size();  // 2, or 1 under the sanitizers
-  EXPECT_GT(small_edge_frames, 50u * a);     // the 32-bit path ran, and was checked
-  EXPECT_GE(depth_tests_left_out, 7u * a);   // the cube, every filled mode, each angle
-  EXPECT_GE(wire_resolves_left_out, 10u * a);  // the direct wireframe ran, and was checked
-  EXPECT_GE(several_colour_wireframes, 1u * a);  // including outlines of several colours, in order
-  EXPECT_GE(resolves_left_out, 7u * a);      // the cube, every filled mode, each angle
-  EXPECT_GE(wide_resolves, 7u * a);          // the default scene, every filled mode, each angle
-  EXPECT_GE(narrow_tiled_resolves, 7u * a);  // the default scene at 322x181 likewise
-  EXPECT_GE(split_frames, 14u * a);          // the multi-object scene and the two cubes, every filled mode, each angle
-  EXPECT_GE(white_split_frames, 4u * a);     // the multi-object scene's four texture modes (its cube has no texture)
-  EXPECT_GE(quad_frames, 21u * a);           // the cube, the multi-object scene and the two cubes, every filled mode, each angle
-  EXPECT_GE(small_quad_frames, 7u * a);      // the two small cubes likewise
-  EXPECT_GE(light_frame_frames, 35u * a);    // every case's two faceted modes, each angle (37 a case)
+  // Each plan item ran and was checked: counts over every case and both angles in the release
+  // build; under the sanitizers, on their part of the cases (sweep_cases), at least once each.
+  auto at_least = [](std::size_t n) { return test::SANITIZED ? std::size_t(1) : n; };
+  EXPECT_GT(small_edge_frames, at_least(100));     // the 32-bit path ran, and was checked
+  EXPECT_GE(depth_tests_left_out, at_least(14));   // the cube, every filled mode, both angles
+  EXPECT_GE(wire_resolves_left_out, at_least(20));  // the direct wireframe ran, and was checked
+  EXPECT_GE(several_colour_wireframes, at_least(2));  // including outlines of several colours, in order
+  EXPECT_GE(resolves_left_out, at_least(14));      // the cube, every filled mode, both angles
+  EXPECT_GE(wide_resolves, at_least(14));          // the default scene, every filled mode, both angles
+  EXPECT_GE(narrow_tiled_resolves, at_least(14));  // the default scene at 322x181 likewise
+  EXPECT_GE(split_frames, at_least(28));           // the multi-object scene and the two cubes, every filled mode, both angles
+  EXPECT_GE(white_split_frames, at_least(8));      // the multi-object scene's four texture modes (its cube has no texture)
+  EXPECT_GE(quad_frames, at_least(42));            // the cube, the multi-object scene and the two cubes, every filled mode, both angles
+  EXPECT_GE(small_quad_frames, at_least(14));      // the two small cubes likewise
+  EXPECT_GE(light_frame_frames, at_least(70));     // every case's two faceted modes, both angles (74)
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the
