@@ -32,6 +32,10 @@ class Backends {
   std::string gpu_device_name() const { return gpu_ ? gpu_->device_name() : ""; }
   // The vk-raster device, its subPixelPrecisionBits and line mode; "" until it has rendered.
   std::string vk_raster_description() const { return vk_raster_ ? vk_raster_->describe() : ""; }
+  // Short, for a plot: "llvmpipe (...), 8 subpixel bits"; "" until it has rendered.
+  std::string vk_raster_label() const {
+    return vk_raster_ ? vk_raster_->device_name() + ", " + std::to_string(vk_raster_->sub_pixel_precision_bits()) + " subpixel bits" : "";
+  }
 
  private:
   int device_;  // for gpu: physical device index, < 0 for RASTER_DEVICE or the first suitable

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct StudyOptions {
   std::string set;
   std::string numeric;  // comma-separated; "" = all
-  std::string backends = "cpu,gpu";
+  std::string backends = "cpu,gpu,vk-raster";  // vk-raster: the driver's own rasterizer, one point
   int frames = 5;
   std::string out = "study";
   int device = -1;
@@ -61,14 +61,25 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// One (variant, backend) of a case while it runs: its last frame and its frame times.
+// One (variant, backend) of a case while it runs: its last frame and its frame times. The
+// driver's job (backend vk-raster) has the contract's variant, which Backends asks of it.
 struct Job {
   NumericVariant variant;
   std::string backend;
   StudyRun* run;
   RenderResult result;
   std::vector<double> ms;
+  std::string label() const { return backend == "vk-raster" ? backend : variant.name + "_" + backend; }
 };
+
+// The code path a run took, from what its renderer reports: the study's times compare paths as
+// well as arithmetic wherever these differ (docs/study.md, "What the times compare").
+std::string path_of(const Job& j) {
+  if (j.backend == "vk-raster") return "the driver's graphics pipeline";
+  const std::string plan = j.result.stats.left_out.empty() ? "whole pipeline" : "frame plan (leaves work out)";
+  if (j.backend == "cpu") return (j.variant.is_contract() ? "production renderer, " : "generic variant renderer, ") + plan;
+  return plan;
+}
 
 class Study {
  public:
@@ -79,10 +90,12 @@ class Study {
       variants_.push_back(*v);
     }
     if (variants_.empty()) variants_ = numeric_variants();
-    backend_names_ = split(o.backends);
-    for (const std::string& b : backend_names_)
-      if (b != "cpu" && b != "gpu") input_error("--backends", "unknown backend '" + b + "' (cpu, gpu)");
-    if (backend_names_.empty()) input_error("--backends", "expected a list such as cpu,gpu");
+    for (const std::string& b : split(o.backends)) {
+      if (b != "cpu" && b != "gpu" && b != "vk-raster") input_error("--backends", "unknown backend '" + b + "' (cpu, gpu, vk-raster)");
+      if (b == "vk-raster") driver_ = true;
+      else if (std::find(backend_names_.begin(), backend_names_.end(), b) == backend_names_.end()) backend_names_.push_back(b);
+    }
+    if (backend_names_.empty()) input_error("--backends", "expected a list with cpu or gpu, such as cpu,gpu,vk-raster");
     if (o.frames < 1 || o.frames > 1000) input_error("--frames", "expected 1 to 1000 frames");
   }
 
@@ -92,11 +105,12 @@ class Study {
     report.frames = o_.frames;
     for (const NumericVariant& v : variants_) report.numeric.push_back(v.name);
     report.backends = backend_names_;
+    if (driver_) report.backends.push_back("vk-raster");
     size_t total = 0, done = 0;
     for (const SceneSetEntry& e : set_.scenes) total += e.modes.size() * e.angles.size();
     SceneCache scenes;
     for (const SceneSetEntry& e : set_.scenes) {
-      StudyScene scene{e.name, e.comment, 0, 0, {}};
+      StudyScene scene{e.name, e.comment, 0, 0, "", {}};
       scene_name_ = e.name;
       std::map<float, std::vector<std::optional<WatertightCounts>>> cracks;  // per angle, per variant
       for (Mode mode : e.modes) {
@@ -105,7 +119,9 @@ class Study {
         for (float angle : e.angles) {
           std::fprintf(stderr, "study [%zu/%zu] %s/%s/%g\n", ++done, total, e.name.c_str(), std::string(mode_name(mode)).c_str(), angle);
           if (mode != Mode::wireframe && !cracks.count(angle))
-            for (const NumericVariant& v : variants_) cracks[angle].push_back(count_cracks(loaded, angle, v));
+            for (const NumericVariant& v : variants_)
+              cracks[angle].push_back(v.size_problem(scene.width, scene.height).empty() ? count_cracks(loaded, angle, v)
+                                                                                      : std::optional<WatertightCounts>());
           scene.cases.push_back(run_case(loaded, mode, angle, mode == Mode::wireframe ? nullptr : &cracks[angle]));
         }
       }
@@ -113,6 +129,8 @@ class Study {
       report.scenes.push_back(std::move(scene));
     }
     report.device = backends_.gpu_device_name();
+    report.driver = backends_.vk_raster_description();
+    for (StudyScene& scene : report.scenes) scene.driver = backends_.vk_raster_label();
     return report;
   }
 
@@ -130,6 +148,7 @@ class Study {
       v.numeric = variants_[i].name;
       if (cracks) v.watertight = (*cracks)[i];
       v.runs.resize(backend_names_.size());
+      const std::string beyond_band = variants_[i].size_problem(loaded.scene.width, loaded.scene.height);
       for (size_t b = 0; b < backend_names_.size(); ++b) {
         StudyRun& r = v.runs[b];
         r.backend = backend_names_[b];
@@ -137,11 +156,24 @@ class Study {
           r.skipped = "exact is the cpu's reference";
           continue;
         }
+        if (!beyond_band.empty()) {  // not run is a result: the other variants go on
+          r.skipped = beyond_band;
+          continue;
+        }
         jobs.push_back({variants_[i], r.backend, &r, {}, {}});
       }
     }
+    if (driver_) {
+      c.driver = StudyRun{};
+      c.driver->backend = "vk-raster";
+      jobs.push_back({*parse_numeric("fixed8"), "vk-raster", &*c.driver, {}, {}});
+    }
     // Warm-up frame (the gpu compiles its pipelines at first use), then interleaved timed rounds.
-    for (Job& j : jobs) render(j);
+    // A run the device cannot do (float64 without shaderFloat64, vk-raster without a graphics
+    // queue) is not run, with the device's reason.
+    for (Job& j : jobs)
+      if (!render_first(j)) j.run = nullptr;
+    std::erase_if(jobs, [](const Job& j) { return j.run == nullptr; });
     for (int f = 0; f < o_.frames; ++f)
       for (Job& j : jobs) {
         const auto start = std::chrono::steady_clock::now();
@@ -156,7 +188,12 @@ class Study {
       clears.push_back(ms_since(start));
     }
     c.clear_ms = median(clears);
-    const RenderResult exact = render_cpu_numeric(loaded, mode, angle, *parse_numeric("exact"));
+    // The reference: the exact job's last frame where the study runs exact on the cpu (the
+    // same deterministic render), else one rendered for it.
+    const Job* exact_job = nullptr;
+    for (const Job& j : jobs)
+      if (j.backend == "cpu" && j.variant.kind == NumericKind::exact) exact_job = &j;
+    const RenderResult exact = exact_job ? exact_job->result : render_cpu_numeric(loaded, mode, angle, *parse_numeric("exact"));
     const FrameData reference = frame_from_render(exact);
     const std::string folder = "cases/" + scene_name_ + "/" + c.mode + "_" + fmt_angle(angle) + "/";
     if (o_.keep_images) c.exact_png = keep(folder + "exact", exact);
@@ -165,9 +202,10 @@ class Study {
       j.run->frames = o_.frames;
       j.run->ms_median = median(j.ms);
       j.run->ms_min = *std::min_element(j.ms.begin(), j.ms.end());
+      j.run->path = path_of(j);
       PairDiff d = compare_frames(reference, frame_from_render(j.result));
       for (int k = 1; k < DIFF_CLASS_COUNT; ++k) j.run->classes[k] = d.per_class[k].pixels;
-      if (o_.keep_images) j.run->png = keep(folder + j.variant.name + "_" + j.backend, j.result);
+      if (o_.keep_images) j.run->png = keep(folder + j.label(), j.result);
       keep_if_worst(j, d, reference, c);
     }
     return c;
@@ -181,6 +219,20 @@ class Study {
     write_files_atomically({{base.string() + ".png", encode_png(fb.width, fb.height, fb.colour)},
                             {base.string() + ".ids.pfm", id_pfm(fb, r.objects)}});
     return stem + ".png";
+  }
+
+  // The first frame of a job; false (and the run marked not run) where the device cannot run it.
+  // The gpu's own contract frame failing means no usable device: that stays an error.
+  bool render_first(Job& j) {
+    try {
+      backends_.render(j.backend + ":" + j.variant.name, *current_scene_, current_mode_, current_angle_, j.result);
+      return true;
+    } catch (const DeviceError& e) {
+      if (j.backend == "gpu" && j.variant.is_contract())
+        throw DeviceError(std::string(e.what()) + " (raster study --backends cpu runs without a device)");
+      j.run->skipped = e.what();
+      return false;
+    }
   }
 
   void render(Job& j) {
@@ -200,9 +252,9 @@ class Study {
     FrameData reference;
   };
   void keep_if_worst(const Job& j, PairDiff& d, const FrameData& reference, const StudyCase& c) {
-    Worst& w = worst_of_[{j.variant.name, j.backend}];
+    Worst& w = worst_of_[j.label()];
     if (j.run->wrong() == 0 || j.run->wrong() <= w.wrong) return;
-    w = {j.run->wrong(), j.run, c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.variant.name + "_" + j.backend, std::move(d), reference};
+    w = {j.run->wrong(), j.run, c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.label(), std::move(d), reference};
   }
   void mark_worst_cases(StudyScene& scene) {
     for (auto& [key, w] : worst_of_) {
@@ -229,7 +281,8 @@ class Study {
   Backends backends_;
   std::vector<NumericVariant> variants_;
   std::vector<std::string> backend_names_;
-  std::map<std::pair<std::string, std::string>, Worst> worst_of_;
+  bool driver_ = false;  // vk-raster asked for: one run a case, beside the variants
+  std::map<std::string, Worst> worst_of_;  // by Job::label()
   const LoadedScene* current_scene_ = nullptr;  // the case run_case is running
   std::string scene_name_;
   Mode current_mode_ = Mode::depth;
@@ -264,7 +317,8 @@ void add_study_command(CLI::App& app, int& exit_status) {
   CLI::App* c = app.add_subcommand("study", "Error against run time for each numeric variant, against the exact one");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/study.json");
   c->add_option("--numeric", o->numeric, "comma-separated variants (default: all: " + numeric_names() + ")");
-  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (the gpu runs every variant but exact)")->capture_default_str();
+  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (every variant but exact), vk-raster (the driver's "
+                                           "own rasterizer: one point, no variants)")->capture_default_str();
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");

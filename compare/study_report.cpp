@@ -27,7 +27,7 @@ json classes_json(const StudyRun& r) {
 
 json run_json(const StudyRun& r, std::size_t pixels) {
   if (!r.ran) return {{"backend", r.backend}, {"ran", false}, {"skipped", r.skipped}};
-  json j = {{"backend", r.backend},   {"ran", true},         {"ms_median", r.ms_median},
+  json j = {{"backend", r.backend},   {"ran", true},         {"path", r.path},  {"ms_median", r.ms_median},
             {"ms_min", r.ms_min},     {"frames", r.frames},  {"classes", classes_json(r)},
             {"wrong", r.wrong()},     {"wrong_percent", 100.0 * double(r.wrong()) / double(pixels)}};
   j["heatmap"] = r.heatmap_png.empty() ? json(nullptr) : json(r.heatmap_png);
@@ -55,7 +55,24 @@ Axes axes_for(const std::vector<StudyPoint>& points) {
   return {std::floor(lo), std::max(std::ceil(hi), std::floor(lo) + 1.0), std::ceil(top + 0.01)};
 }
 
-const char* backend_colour(const std::string& backend) { return backend == "gpu" ? "#e8590c" : "#1c7ed6"; }
+const char* backend_colour(const std::string& backend) {
+  return backend == "gpu" ? "#e8590c" : backend == "vk-raster" ? "#7048e8" : "#1c7ed6";
+}
+
+// Every run of a scene with the point it sums into: (numeric or "driver", backend).
+template <class F>
+void for_each_run(const StudyScene& scene, F f) {
+  for (const StudyCase& c : scene.cases) {
+    for (const StudyVariant& v : c.variants)
+      for (const StudyRun& r : v.runs) f(v.numeric, r, &v);
+    if (c.driver) f(std::string("driver"), *c.driver, static_cast<const StudyVariant*>(nullptr));
+  }
+}
+
+std::string point_label(const StudyPoint& p) {
+  if (p.backend == "vk-raster") return "vk-raster";
+  return p.numeric + (p.backend == "cpu" ? "" : " (" + p.backend + ")");
+}
 
 }  // namespace
 
@@ -63,27 +80,29 @@ std::vector<StudyPoint> study_points(const StudyScene& scene) {
   std::map<std::pair<std::string, std::string>, StudyPoint> sums;
   std::vector<std::pair<std::string, std::string>> order;
   std::map<std::pair<std::string, std::string>, bool> complete;
-  for (const StudyCase& c : scene.cases)
-    for (const StudyVariant& v : c.variants)
-      for (const StudyRun& r : v.runs) {
-        const auto key = std::make_pair(v.numeric, r.backend);
-        if (!sums.count(key)) order.push_back(key), sums[key] = {v.numeric, r.backend}, complete[key] = true;
-        if (!r.ran) {
-          complete[key] = false;
-          continue;
-        }
-        StudyPoint& p = sums[key];
-        p.ms += r.ms_median;
-        p.wrong += r.wrong();
-        if (v.watertight) p.holes += v.watertight->holes, p.double_hits += v.watertight->double_hits;
-      }
+  for_each_run(scene, [&](const std::string& numeric, const StudyRun& r, const StudyVariant* v) {
+    const auto key = std::make_pair(numeric, r.backend);
+    if (!sums.count(key)) order.push_back(key), sums[key] = {numeric, r.backend}, complete[key] = true;
+    if (!r.ran) {
+      complete[key] = false;
+      return;
+    }
+    StudyPoint& p = sums[key];
+    p.ms += r.ms_median;
+    p.wrong += r.wrong();
+    p.cracks_counted = v != nullptr;
+    if (v && v->watertight) p.holes += v->watertight->holes, p.double_hits += v->watertight->double_hits;
+  });
   std::vector<StudyPoint> points;
   for (const auto& key : order)
     if (complete[key]) points.push_back(sums[key]);
+  // The front is over the variants, the choices this project offers; the driver is a point to
+  // compare with, not one of them.
   for (StudyPoint& p : points) {
-    p.pareto = true;
+    p.pareto = p.backend != "vk-raster";
     for (const StudyPoint& q : points)
-      if (&q != &p && q.ms <= p.ms && q.wrong <= p.wrong && (q.ms < p.ms || q.wrong < p.wrong)) p.pareto = false;
+      if (&q != &p && q.backend != "vk-raster" && q.ms <= p.ms && q.wrong <= p.wrong && (q.ms < p.ms || q.wrong < p.wrong))
+        p.pareto = false;
   }
   return points;
 }
@@ -105,18 +124,21 @@ std::string study_json(const StudyReport& report) {
         variants.push_back({{"numeric", v.numeric}, {"watertight", w}, {"runs", runs}});
       }
       cases.push_back({{"mode", c.mode}, {"angle_deg", c.angle_deg}, {"clear_ms", c.clear_ms},
-                       {"exact_image", c.exact_png.empty() ? json(nullptr) : json(c.exact_png)}, {"variants", variants}});
+                       {"exact_image", c.exact_png.empty() ? json(nullptr) : json(c.exact_png)}, {"variants", variants},
+                       {"driver", c.driver ? run_json(*c.driver, pixels) : json(nullptr)}});
     }
     json points = json::array();
     for (const StudyPoint& p : study_points(s))
       points.push_back({{"numeric", p.numeric}, {"backend", p.backend}, {"ms", p.ms}, {"wrong", p.wrong},
-                        {"holes", p.holes}, {"double_hits", p.double_hits}, {"pareto", p.pareto}});
+                        {"holes", p.cracks_counted ? json(p.holes) : json(nullptr)},
+                        {"double_hits", p.cracks_counted ? json(p.double_hits) : json(nullptr)}, {"pareto", p.pareto}});
     scenes.push_back({{"name", s.name}, {"comment", s.comment}, {"width", s.width}, {"height", s.height},
                       {"pixels", pixels}, {"cases", cases}, {"points", points}});
   }
   const json j = {{"schema", "raster-oracle-study"}, {"version", STUDY_SCHEMA_VERSION}, {"scene_set", report.scene_set},
                   {"frames", report.frames}, {"numeric", report.numeric}, {"backends", report.backends},
-                  {"device", report.device.empty() ? json(nullptr) : json(report.device)}, {"scenes", scenes}};
+                  {"device", report.device.empty() ? json(nullptr) : json(report.device)},
+                  {"driver", report.driver.empty() ? json(nullptr) : json(report.driver)}, {"scenes", scenes}};
   return j.dump(2) + "\n";
 }
 
@@ -174,16 +196,39 @@ std::string study_svg(const StudyScene& scene) {
     labels.push_back({x, ly});
     s += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"" + (p.pareto ? "5" : "3.5") + "\" fill=\"" +
          backend_colour(p.backend) + "\"" + (p.pareto ? " stroke=\"#2b8a3e\" stroke-width=\"2\"" : "") + "><title>" +
-         escape(p.numeric + " on " + p.backend + ": " + fmt("%.3g", p.ms) + " ms, " + std::to_string(p.wrong) + " wrong") +
-         "</title></circle><text x=\"" + fmt("%.1f", x + 7) + "\" y=\"" + fmt("%.1f", ly) + "\">" + escape(p.numeric) +
-         (p.backend == "cpu" ? "" : " (" + escape(p.backend) + ")") + "</text>\n";
+         escape((p.backend == "vk-raster" ? "vk-raster (" + scene.driver + ")" : p.numeric + " on " + p.backend) + ": " +
+                fmt("%.3g", p.ms) + " ms, " + std::to_string(p.wrong) + " wrong") +
+         "</title></circle><text x=\"" + fmt("%.1f", x + 7) + "\" y=\"" + fmt("%.1f", ly) + "\">" + escape(point_label(p)) + "</text>\n";
   }
   const double lx = right + 14;
   s += "<circle cx=\"" + fmt("%g", lx) + "\" cy=\"40\" r=\"4\" fill=\"" + backend_colour("cpu") + "\"/><text x=\"" + fmt("%g", lx + 8) +
        "\" y=\"44\">cpu</text>\n<circle cx=\"" + fmt("%g", lx) + "\" cy=\"58\" r=\"4\" fill=\"" + backend_colour("gpu") +
-       "\"/><text x=\"" + fmt("%g", lx + 8) + "\" y=\"62\">gpu</text>\n<line x1=\"" + fmt("%g", lx - 6) + "\" y1=\"76\" x2=\"" +
-       fmt("%g", lx + 6) + "\" y2=\"76\" stroke=\"#2b8a3e\" stroke-dasharray=\"5,3\"/><text x=\"" + fmt("%g", lx + 8) +
-       "\" y=\"80\">Pareto front</text>\n</svg>\n";
+       "\"/><text x=\"" + fmt("%g", lx + 8) + "\" y=\"62\">gpu</text>\n<circle cx=\"" + fmt("%g", lx) +
+       "\" cy=\"76\" r=\"4\" fill=\"" + backend_colour("vk-raster") + "\"/><text x=\"" + fmt("%g", lx + 8) +
+       "\" y=\"80\">vk-raster (driver)</text>\n<line x1=\"" + fmt("%g", lx - 6) + "\" y1=\"94\" x2=\"" +
+       fmt("%g", lx + 6) + "\" y2=\"94\" stroke=\"#2b8a3e\" stroke-dasharray=\"5,3\"/><text x=\"" + fmt("%g", lx + 8) +
+       "\" y=\"98\">Pareto front</text>\n";
+  // The driver's device under the legend, wrapped at word boundaries to the legend's width.
+  double line_y = 116;
+  std::string line;
+  auto flush = [&] {
+    s += "<text x=\"" + fmt("%g", lx - 6) + "\" y=\"" + fmt("%g", line_y) + "\" font-size=\"9\">" + escape(line) + "</text>\n";
+    line.clear(), line_y += 11;
+  };
+  if (!scene.driver.empty()) {
+    std::string word, text = "vk-raster: " + scene.driver + " ";
+    for (char ch : text) {
+      if (ch != ' ') {
+        word += ch;
+        continue;
+      }
+      if (!line.empty() && line.size() + 1 + word.size() > 26) flush();
+      line += (line.empty() ? "" : " ") + word;
+      word.clear();
+    }
+    if (!line.empty()) flush();
+  }
+  s += "</svg>\n";
   return s;
 }
 
@@ -198,32 +243,38 @@ std::string study_html(const StudyReport& report) {
        " timed frames per case (median). Error: pixels whose coverage, winner or texel differ from the <code>exact</code> "
        "variant; shading-only differences are in the case table of study.json. Holes and double hits: pixel centres along "
        "edges shared by two front-facing neighbours that neither or both cover. Pareto-front rows are green." +
-       (report.device.empty() ? std::string() : " GPU: " + escape(report.device) + ".") + "</p>\n";
+       (report.device.empty() ? std::string() : " GPU: " + escape(report.device) + ".") +
+       (report.driver.empty() ? std::string()
+                              : " vk-raster, the driver's own rasterizer (not on the Pareto front, which is over the variants): " +
+                                    escape(report.driver) + ".") +
+       " The path column names the code each run took: where it differs, the times compare paths as well as arithmetic.</p>\n";
   for (const StudyScene& s : report.scenes) {
     h += "<h2>" + escape(s.name) + "</h2>\n";
     if (!s.comment.empty()) h += "<p class=\"note\">" + escape(s.comment) + "</p>\n";
     h += "<div class=\"scene\">" + study_svg(s);
-    h += "<table><tr><th>numeric</th><th>backend</th><th>ms</th><th>wrong</th><th>holes</th><th>double hits</th><th>worst case</th></tr>\n";
+    h += "<table><tr><th>numeric</th><th>backend</th><th>ms</th><th>wrong</th><th>holes</th><th>double hits</th><th>path</th>"
+         "<th>worst case</th></tr>\n";
     for (const StudyPoint& p : study_points(s)) {
-      std::string link;
-      for (const StudyCase& c : s.cases)
-        for (const StudyVariant& v : c.variants)
-          for (const StudyRun& r : v.runs)
-            if (v.numeric == p.numeric && r.backend == p.backend && !r.heatmap_png.empty())
-              link = "<a href=\"" + href(r.heatmap_png) + "\">heatmap</a> <a href=\"" + href(r.mask_png) + "\">classes</a>";
+      std::string link, paths;
+      for_each_run(s, [&](const std::string& numeric, const StudyRun& r, const StudyVariant*) {
+        if (numeric != p.numeric || r.backend != p.backend) return;
+        if (!r.heatmap_png.empty())
+          link = "<a href=\"" + href(r.heatmap_png) + "\">heatmap</a> <a href=\"" + href(r.mask_png) + "\">classes</a>";
+        if (paths.find(r.path) == std::string::npos) paths += (paths.empty() ? "" : "; ") + r.path;
+      });
+      const std::string backend = p.backend == "vk-raster" && !s.driver.empty() ? "vk-raster (" + s.driver + ")" : p.backend;
+      auto count = [&](std::size_t n) { return p.cracks_counted ? std::to_string(n) : std::string("-"); };
       h += std::string("<tr") + (p.pareto ? " class=\"pareto\"" : "") + "><td>" + escape(p.numeric) + "</td><td>" +
-           escape(p.backend) + "</td><td class=\"num\">" + fmt("%.3g", p.ms) + "</td><td class=\"num\">" + std::to_string(p.wrong) +
-           "</td><td class=\"num\">" + std::to_string(p.holes) + "</td><td class=\"num\">" + std::to_string(p.double_hits) +
-           "</td><td>" + link + "</td></tr>\n";
+           escape(backend) + "</td><td class=\"num\">" + fmt("%.3g", p.ms) + "</td><td class=\"num\">" + std::to_string(p.wrong) +
+           "</td><td class=\"num\">" + count(p.holes) + "</td><td class=\"num\">" + count(p.double_hits) + "</td><td>" +
+           escape(paths) + "</td><td>" + link + "</td></tr>\n";
     }
     h += "</table></div>\n";
     std::map<std::pair<std::string, std::string>, std::vector<std::string>> skipped;  // (backend, why) -> variants
-    for (const StudyCase& c : s.cases)
-      for (const StudyVariant& v : c.variants)
-        for (const StudyRun& r : v.runs) {
-          std::vector<std::string>& names = skipped[{r.backend, r.skipped}];
-          if (!r.ran && std::find(names.begin(), names.end(), v.numeric) == names.end()) names.push_back(v.numeric);
-        }
+    for_each_run(s, [&](const std::string& numeric, const StudyRun& r, const StudyVariant*) {
+      std::vector<std::string>& names = skipped[{r.backend, r.skipped}];
+      if (!r.ran && std::find(names.begin(), names.end(), numeric) == names.end()) names.push_back(numeric);
+    });
     for (const auto& [why, names] : skipped) {
       if (names.empty()) continue;
       std::string list;

@@ -12,12 +12,15 @@
 
 namespace ro {
 
-inline constexpr int STUDY_SCHEMA_VERSION = 1;
+// 2: vk-raster (the driver) beside the variants, each run's code path, "not run" for a frame
+// beyond a variant's guard band.
+inline constexpr int STUDY_SCHEMA_VERSION = 2;
 
 struct StudyRun {  // one backend's run of one variant on one case
   std::string backend;
   bool ran = false;
   std::string skipped;  // why it did not run (ran == false)
+  std::string path;     // the code path it took (ran == true): the times compare paths too
   double ms_median = 0.0, ms_min = 0.0;
   int frames = 0;
   std::array<std::size_t, DIFF_CLASS_COUNT> classes{};  // pixels per class against exact; [same] unused
@@ -43,19 +46,24 @@ struct StudyCase {
   double clear_ms = 0.0;  // median time to clear the framebuffer: the floor of every frame
   std::string exact_png;  // --keep-images: the exact variant's frame (and STEM.ids.pfm)
   std::vector<StudyVariant> variants;
+  std::optional<StudyRun> driver;  // vk-raster, when the study was asked for it
 };
 
 struct StudyScene {
   std::string name, comment;
   int width = 0, height = 0;
+  std::string driver;  // vk-raster's device and subpixel bits, for its point's label
   std::vector<StudyCase> cases;
 };
 
-// One point of a scene's plot: a variant on a backend, summed over the scene's cases.
+// One point of a scene's plot: a variant on a backend, summed over the scene's cases. The
+// driver's point has numeric "driver", backend "vk-raster" and no crack counts (they count a
+// variant's arithmetic along shared edges; the driver's is not known to the study).
 struct StudyPoint {
   std::string numeric, backend;
   double ms = 0.0;  // sum of the cases' median frame ms
   std::size_t wrong = 0, holes = 0, double_hits = 0;
+  bool cracks_counted = true;
   bool pareto = false;  // no other point is at most as slow and at most as wrong, and better in one
 };
 
@@ -64,6 +72,7 @@ struct StudyReport {
   int frames = 0;
   std::vector<std::string> numeric, backends;
   std::string device;  // the gpu backend's device, "" when it did not run
+  std::string driver;  // vk-raster's description (device, subPixelPrecisionBits), "" when it did not run
   std::vector<StudyScene> scenes;
 };
 

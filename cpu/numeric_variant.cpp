@@ -12,13 +12,17 @@ float NumericVariant::guard_band_pixels() const {
   return std::min(2097152.0f, std::ldexp(1.0f, 29 - subpixel_bits));  // 2^25 -> 2^21; 2^17; 2^13
 }
 
-void NumericVariant::check_size(int width, int height) const {
-  if (kind != NumericKind::fixed && kind != NumericKind::fixed_i32) return;
+std::string NumericVariant::size_problem(int width, int height) const {
+  if (kind != NumericKind::fixed && kind != NumericKind::fixed_i32) return "";
   const float band = guard_band_pixels();
-  if (float(width) > band || float(height) > band)
-    input_error("--numeric", name + " draws within a guard band of " + std::to_string(int(band)) +
-                                 " pixels, smaller than the " + std::to_string(width) + "x" + std::to_string(height) +
-                                 " frame; use a smaller size or fewer subpixel bits");
+  if (float(width) <= band && float(height) <= band) return "";
+  return name + " draws within a guard band of " + std::to_string(int(band)) + " pixels, smaller than the " +
+         std::to_string(width) + "x" + std::to_string(height) + " frame";
+}
+
+void NumericVariant::check_size(int width, int height) const {
+  const std::string problem = size_problem(width, height);
+  if (!problem.empty()) input_error("--numeric", problem + "; use a smaller size or fewer subpixel bits");
 }
 
 const std::vector<NumericVariant>& numeric_variants() {

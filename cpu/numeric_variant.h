@@ -27,7 +27,9 @@ struct NumericVariant {
   // products below 2^62, edge functions below 2^63, and a clipped polygon's twice-area (at most
   // the band square's, 2 (2^30)^2) at 2^61: 2^21 pixels up to N = 8, then 2^17 and 2^13.
   float guard_band_pixels() const;
-  // Throws InputError when a width x height frame reaches beyond the guard band (fixed16: 8192).
+  // Why a width x height frame cannot be drawn in this variant (it reaches beyond the guard
+  // band; fixed16: 8192 pixels), "" when it can. check_size throws it as an InputError.
+  std::string size_problem(int width, int height) const;
   void check_size(int width, int height) const;
   bool is_contract() const { return kind == NumericKind::fixed && subpixel_bits == 8; }
 };

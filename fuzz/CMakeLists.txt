@@ -11,8 +11,10 @@ set(seeds_scene_set ${RASTER_ASSET_DIR}/scenes/sets)
 set(fuzzers)
 foreach(t IN LISTS RASTER_FUZZ_TARGETS)
   if(RASTER_FUZZ)
+    # The parsers only: raster_scene, and of compare/ the scene-set reader (the rest of
+    # raster_compare, reports and images, is most of the fuzz build's compile time).
     add_executable(fuzz_${t} fuzz_${t}.cpp)
-    target_link_libraries(fuzz_${t} PRIVATE raster_compare PkgConfig::STB)
+    target_link_libraries(fuzz_${t} PRIVATE raster_scene PkgConfig::STB)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     list(APPEND fuzzers fuzz_${t})
   elseif(BUILD_TESTING)
@@ -31,6 +33,9 @@ endforeach()
 file(RENAME ${CMAKE_CURRENT_BINARY_DIR}/seeds.txt.new ${CMAKE_CURRENT_BINARY_DIR}/seeds.txt)
 if(RASTER_FUZZ)
   target_sources(fuzz_png PRIVATE stb_image_impl.cpp)
+  target_sources(fuzz_scene_set PRIVATE ${PROJECT_SOURCE_DIR}/compare/scene_set.cpp)
+  target_include_directories(fuzz_scene_set PRIVATE ${PROJECT_SOURCE_DIR}/compare ${PROJECT_SOURCE_DIR}/frame)
+  target_link_libraries(fuzz_scene_set PRIVATE nlohmann_json::nlohmann_json)
   # Third-party code: no warnings, and no UBSan nonnull-attribute check, since stb_image's
   # stbi__getn calls memcpy(NULL, p, 0) for an empty IDAT chunk (harmless; found by fuzz_png,
   # fuzz/regressions/png/empty_idat_memcpy_null.png). Every other check stays on.

@@ -42,13 +42,14 @@ gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 # coverage or visibility disagreement (and on the other classes' default limits); the HTML
 # report is kept as a folder of files in the build tree.
 # Under the sanitizers the compares run a shard of their set (the release build runs them
-# whole): every third case of the CI sets (cases go scene, mode, angle, so a third of them
-# still reaches every mode at both angles) and every other stiff case. The same commands and
+# whole): every fifth case of the CI sets (cases go scene, mode, angle; with 16 and 14 cases a
+# scene, a fifth of them still reaches every mode at both angles, where every second or fourth
+# would keep angle 0 only) and every other stiff case. The same commands and
 # code paths, checked for memory errors (test_support.h, "SANITIZED").
 set(ci_half "")
 set(stiff_half "")
 if(RASTER_SANITIZE)
-  set(ci_half --shard 1/3)
+  set(ci_half --shard 1/5)
   set(stiff_half --shard 1/2)
 endif()
 add_test(NAME compare.ci_scene_set
@@ -105,6 +106,12 @@ add_test(NAME study.ci_run
   COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames ${study_frames} --keep-images --out ${RASTER_STUDY_DIR})
 set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu)
 find_package(Python3 COMPONENTS Interpreter)
+# Not run is a result: a frame beyond fixed16's guard band, every backend; the study finishes.
+add_test(NAME study.not_run_is_a_result
+  COMMAND sh -c "\"$0\" study --set \"$1\" --numeric fixed8,fixed16 --frames 1 --out \"$2\" && \"$3\" \"$4\" \"$2/study.json\""
+          $<TARGET_FILE:raster> ${CMAKE_CURRENT_SOURCE_DIR}/study/beyond_band.json ${PROJECT_BINARY_DIR}/study-beyond-band
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/check_not_run.py)
+set_tests_properties(study.not_run_is_a_result PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 300 LABELS gpu)
 add_test(NAME study.schema_valid
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/validate_schema.py ${PROJECT_SOURCE_DIR}/docs/study.schema.json ${RASTER_STUDY_DIR}/study.json)
 set_tests_properties(study.schema_valid PROPERTIES FIXTURES_REQUIRED study_ci)

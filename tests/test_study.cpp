@@ -53,6 +53,57 @@ TEST(Study, ReportEqualsARecountFromTheKeptImages) {
   EXPECT_GE(runs, 27u);  // 3 cases x 9 variants on the cpu, at least
 }
 
+TEST(Study, DriverRowIsARecountToo) {
+  // vk-raster beside the variants (lavapipe runs it): each case's driver run is classified
+  // against exact like a variant, from the image it kept, and it is a point off the front.
+  const json r = report();
+  ASSERT_TRUE(r["driver"].is_string());
+  EXPECT_NE(r["driver"].get<std::string>().find("subPixelPrecisionBits"), std::string::npos);
+  size_t runs = 0, points = 0;
+  for (const json& scene : r["scenes"]) {
+    for (const json& c : scene["cases"]) {
+      const json& d = c["driver"];
+      ASSERT_TRUE(d.is_object()) << scene["name"] << " " << c["mode"];
+      ASSERT_TRUE(d["ran"].get<bool>()) << d.dump();
+      EXPECT_EQ(d["backend"], "vk-raster");
+      EXPECT_EQ(d["path"], "the driver's graphics pipeline");
+      const PairDiff diff = compare_frames(kept(c["exact_image"]), kept(d["image"]));
+      for (int k = 1; k < DIFF_CLASS_COUNT; ++k)
+        EXPECT_EQ(d["classes"][DIFF_CLASS_NAMES[k]].get<size_t>(), diff.per_class[k].pixels) << scene["name"] << " " << DIFF_CLASS_NAMES[k];
+      ++runs;
+    }
+    for (const json& p : scene["points"])
+      if (p["backend"] == "vk-raster") {
+        EXPECT_EQ(p["numeric"], "driver");
+        EXPECT_TRUE(p["holes"].is_null());
+        EXPECT_FALSE(p["pareto"].get<bool>());
+        ++points;
+      }
+  }
+  EXPECT_EQ(runs, 3u);
+  EXPECT_EQ(points, r["scenes"].size());
+}
+
+TEST(Study, EveryRunNamesItsPath) {
+  // The times compare code paths as well as arithmetic where these differ: each row says which.
+  const json r = report();
+  size_t production = 0, generic = 0;
+  for (const json& scene : r["scenes"])
+    for (const json& c : scene["cases"])
+      for (const json& v : c["variants"])
+        for (const json& run : v["runs"]) {
+          if (!run["ran"]) continue;
+          const std::string path = run["path"];
+          EXPECT_FALSE(path.empty());
+          if (run["backend"] != "cpu") continue;
+          const bool contract = v["numeric"] == "fixed8";
+          EXPECT_EQ(path.rfind(contract ? "production renderer" : "generic variant renderer", 0), 0u) << v["numeric"] << ": " << path;
+          (contract ? production : generic) += 1;
+        }
+  EXPECT_EQ(production, 3u);
+  EXPECT_EQ(generic, 3u * 8u);
+}
+
 TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
   // Every fixed-point variant, whatever its subpixel bits, is watertight on the fans (exact
   // integer edge functions and the top-left rule); float32-incremental, whose edge values drift
