@@ -66,7 +66,9 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 struct Job {
   NumericVariant variant;
   std::string backend;
-  StudyRun* run;
+  StudyRun* run;  // in the case being run: valid until run_case returns
+  int variant_index;  // in the case's variants; -1 for the driver
+  std::size_t backend_index;
   RenderResult result;
   std::vector<double> ms;
   std::string label() const { return backend == "vk-raster" ? backend : variant.name + "_" + backend; }
@@ -122,6 +124,7 @@ class Study {
             for (const NumericVariant& v : variants_)
               cracks[angle].push_back(v.size_problem(scene.width, scene.height).empty() ? count_cracks(loaded, angle, v)
                                                                                       : std::optional<WatertightCounts>());
+          case_index_ = scene.cases.size();
           scene.cases.push_back(run_case(loaded, mode, angle, mode == Mode::wireframe ? nullptr : &cracks[angle]));
         }
       }
@@ -160,13 +163,13 @@ class Study {
           r.skipped = beyond_band;
           continue;
         }
-        jobs.push_back({variants_[i], r.backend, &r, {}, {}});
+        jobs.push_back({variants_[i], r.backend, &r, int(i), b, {}, {}});
       }
     }
     if (driver_) {
       c.driver = StudyRun{};
       c.driver->backend = "vk-raster";
-      jobs.push_back({*parse_numeric("fixed8"), "vk-raster", &*c.driver, {}, {}});
+      jobs.push_back({*parse_numeric("fixed8"), "vk-raster", &*c.driver, -1, 0, {}, {}});
     }
     // Warm-up frame (the gpu compiles its pipelines at first use), then interleaved timed rounds.
     // A run the device cannot do (float64 without shaderFloat64, vk-raster without a graphics
@@ -244,9 +247,13 @@ class Study {
   }
 
   // The worst case (most wrong pixels) of each variant and backend in a scene gets its heatmap.
+  // Found again by index once the scene's cases are all in place (a run's address moves with
+  // its case: the driver's run lives in the case itself).
   struct Worst {
     std::size_t wrong = 0;
-    StudyRun* run = nullptr;
+    std::size_t case_index = 0;
+    int variant_index = -1;
+    std::size_t backend_index = 0;
     std::string folder;
     PairDiff diff;
     FrameData reference;
@@ -254,19 +261,22 @@ class Study {
   void keep_if_worst(const Job& j, PairDiff& d, const FrameData& reference, const StudyCase& c) {
     Worst& w = worst_of_[j.label()];
     if (j.run->wrong() == 0 || j.run->wrong() <= w.wrong) return;
-    w = {j.run->wrong(), j.run, c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.label(), std::move(d), reference};
+    w = {j.run->wrong(), case_index_, j.variant_index, j.backend_index,
+         c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.label(), std::move(d), reference};
   }
   void mark_worst_cases(StudyScene& scene) {
     for (auto& [key, w] : worst_of_) {
-      if (!w.run) continue;
+      if (w.wrong == 0) continue;
+      StudyCase& c = scene.cases.at(w.case_index);
+      StudyRun& run = w.variant_index < 0 ? c.driver.value() : c.variants.at(std::size_t(w.variant_index)).runs.at(w.backend_index);
       const fs::path dir = fs::path(o_.out) / "cases" / scene.name / w.folder;
       fs::create_directories(dir);
       const std::string rel = "cases/" + scene.name + "/" + w.folder;
       const Image heat = heatmap_image(w.diff), mask = class_mask_image(w.diff, w.reference);
       write_files_atomically({{(dir / "heatmap.png").string(), encode_png(heat.width, heat.height, heat.rgba)},
                               {(dir / "mask.png").string(), encode_png(mask.width, mask.height, mask.rgba)}});
-      w.run->heatmap_png = rel + "/heatmap.png";
-      w.run->mask_png = rel + "/mask.png";
+      run.heatmap_png = rel + "/heatmap.png";
+      run.mask_png = rel + "/mask.png";
     }
     worst_of_.clear();
   }
@@ -283,6 +293,7 @@ class Study {
   std::vector<std::string> backend_names_;
   bool driver_ = false;  // vk-raster asked for: one run a case, beside the variants
   std::map<std::string, Worst> worst_of_;  // by Job::label()
+  std::size_t case_index_ = 0;             // of the case run_case is running, in its scene
   const LoadedScene* current_scene_ = nullptr;  // the case run_case is running
   std::string scene_name_;
   Mode current_mode_ = Mode::depth;

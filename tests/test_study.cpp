@@ -59,10 +59,11 @@ TEST(Study, DriverRowIsARecountToo) {
   const json r = report();
   ASSERT_TRUE(r["driver"].is_string());
   EXPECT_NE(r["driver"].get<std::string>().find("subPixelPrecisionBits"), std::string::npos);
-  size_t runs = 0, points = 0;
+  size_t runs = 0, points = 0, heatmaps = 0;
   for (const json& scene : r["scenes"]) {
     for (const json& c : scene["cases"]) {
       const json& d = c["driver"];
+      if (d["heatmap"].is_string()) heatmaps += std::ifstream(study_dir() + "/" + d["heatmap"].get<std::string>()).good();
       ASSERT_TRUE(d.is_object()) << scene["name"] << " " << c["mode"];
       ASSERT_TRUE(d["ran"].get<bool>()) << d.dump();
       EXPECT_EQ(d["backend"], "vk-raster");
@@ -82,6 +83,7 @@ TEST(Study, DriverRowIsARecountToo) {
   }
   EXPECT_EQ(runs, 3u);
   EXPECT_EQ(points, r["scenes"].size());
+  EXPECT_EQ(heatmaps, r["scenes"].size());  // each scene's worst driver case (both have wrong pixels)
 }
 
 TEST(Study, EveryRunNamesItsPath) {
