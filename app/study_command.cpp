@@ -61,14 +61,20 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Where a run sits in its case: a variant's run on one backend, or the driver's (variant -1).
+// An index, not a pointer: the driver's run lives in the case itself, which moves.
+struct RunAt {
+  int variant = -1;
+  std::size_t backend = 0;
+  StudyRun& in(StudyCase& c) const { return variant < 0 ? c.driver.value() : c.variants.at(std::size_t(variant)).runs.at(backend); }
+};
+
 // One (variant, backend) of a case while it runs: its last frame and its frame times. The
 // driver's job (backend vk-raster) has the contract's variant, which Backends asks of it.
 struct Job {
   NumericVariant variant;
   std::string backend;
-  StudyRun* run;  // in the case being run: valid until run_case returns
-  int variant_index;  // in the case's variants; -1 for the driver
-  std::size_t backend_index;
+  RunAt at;
   RenderResult result;
   std::vector<double> ms;
   std::string label() const { return backend == "vk-raster" ? backend : variant.name + "_" + backend; }
@@ -163,20 +169,21 @@ class Study {
           r.skipped = beyond_band;
           continue;
         }
-        jobs.push_back({variants_[i], r.backend, &r, int(i), b, {}, {}});
+        jobs.push_back({variants_[i], r.backend, {int(i), b}, {}, {}});
       }
     }
     if (driver_) {
       c.driver = StudyRun{};
       c.driver->backend = "vk-raster";
-      jobs.push_back({*parse_numeric("fixed8"), "vk-raster", &*c.driver, -1, 0, {}, {}});
+      jobs.push_back({*parse_numeric("fixed8"), "vk-raster", {}, {}, {}});
     }
     // Warm-up frame (the gpu compiles its pipelines at first use), then interleaved timed rounds.
     // A run the device cannot do (float64 without shaderFloat64, vk-raster without a graphics
     // queue) is not run, with the device's reason.
+    std::vector<Job> runnable;
     for (Job& j : jobs)
-      if (!render_first(j)) j.run = nullptr;
-    std::erase_if(jobs, [](const Job& j) { return j.run == nullptr; });
+      if (render_first(j, c)) runnable.push_back(std::move(j));
+    jobs = std::move(runnable);
     for (int f = 0; f < o_.frames; ++f)
       for (Job& j : jobs) {
         const auto start = std::chrono::steady_clock::now();
@@ -201,15 +208,16 @@ class Study {
     const std::string folder = "cases/" + scene_name_ + "/" + c.mode + "_" + fmt_angle(angle) + "/";
     if (o_.keep_images) c.exact_png = keep(folder + "exact", exact);
     for (Job& j : jobs) {
-      j.run->ran = true;
-      j.run->frames = o_.frames;
-      j.run->ms_median = median(j.ms);
-      j.run->ms_min = *std::min_element(j.ms.begin(), j.ms.end());
-      j.run->path = path_of(j);
+      StudyRun& run = j.at.in(c);
+      run.ran = true;
+      run.frames = o_.frames;
+      run.ms_median = median(j.ms);
+      run.ms_min = *std::min_element(j.ms.begin(), j.ms.end());
+      run.path = path_of(j);
       PairDiff d = compare_frames(reference, frame_from_render(j.result));
-      for (int k = 1; k < DIFF_CLASS_COUNT; ++k) j.run->classes[k] = d.per_class[k].pixels;
-      if (o_.keep_images) j.run->png = keep(folder + j.label(), j.result);
-      keep_if_worst(j, d, reference, c);
+      for (int k = 1; k < DIFF_CLASS_COUNT; ++k) run.classes[k] = d.per_class[k].pixels;
+      if (o_.keep_images) run.png = keep(folder + j.label(), j.result);
+      keep_if_worst(j, run.wrong(), d, reference, c);
     }
     return c;
   }
@@ -226,14 +234,14 @@ class Study {
 
   // The first frame of a job; false (and the run marked not run) where the device cannot run it.
   // The gpu's own contract frame failing means no usable device: that stays an error.
-  bool render_first(Job& j) {
+  bool render_first(Job& j, StudyCase& c) {
     try {
       backends_.render(j.backend + ":" + j.variant.name, *current_scene_, current_mode_, current_angle_, j.result);
       return true;
     } catch (const DeviceError& e) {
       if (j.backend == "gpu" && j.variant.is_contract())
         throw DeviceError(std::string(e.what()) + " (raster study --backends cpu runs without a device)");
-      j.run->skipped = e.what();
+      j.at.in(c).skipped = e.what();
       return false;
     }
   }
@@ -247,28 +255,24 @@ class Study {
   }
 
   // The worst case (most wrong pixels) of each variant and backend in a scene gets its heatmap.
-  // Found again by index once the scene's cases are all in place (a run's address moves with
-  // its case: the driver's run lives in the case itself).
+  // Found again by index once the scene's cases are all in place.
   struct Worst {
     std::size_t wrong = 0;
     std::size_t case_index = 0;
-    int variant_index = -1;
-    std::size_t backend_index = 0;
+    RunAt at;
     std::string folder;
     PairDiff diff;
     FrameData reference;
   };
-  void keep_if_worst(const Job& j, PairDiff& d, const FrameData& reference, const StudyCase& c) {
+  void keep_if_worst(const Job& j, std::size_t wrong, PairDiff& d, const FrameData& reference, const StudyCase& c) {
     Worst& w = worst_of_[j.label()];
-    if (j.run->wrong() == 0 || j.run->wrong() <= w.wrong) return;
-    w = {j.run->wrong(), case_index_, j.variant_index, j.backend_index,
-         c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.label(), std::move(d), reference};
+    if (wrong == 0 || wrong <= w.wrong) return;
+    w = {wrong, case_index_, j.at, c.mode + "_" + fmt_angle(c.angle_deg) + "/" + j.label(), std::move(d), reference};
   }
   void mark_worst_cases(StudyScene& scene) {
     for (auto& [key, w] : worst_of_) {
       if (w.wrong == 0) continue;
-      StudyCase& c = scene.cases.at(w.case_index);
-      StudyRun& run = w.variant_index < 0 ? c.driver.value() : c.variants.at(std::size_t(w.variant_index)).runs.at(w.backend_index);
+      StudyRun& run = w.at.in(scene.cases.at(w.case_index));
       const fs::path dir = fs::path(o_.out) / "cases" / scene.name / w.folder;
       fs::create_directories(dir);
       const std::string rel = "cases/" + scene.name + "/" + w.folder;
