@@ -178,27 +178,34 @@ std::string study_svg(const StudyScene& scene) {
     for (const StudyPoint& p : front) s += fmt("%.1f", a.px(p.ms)) + "," + fmt("%.1f", a.py(double(p.wrong))) + " ";
     s += "\"/>\n";
   }
-  std::vector<std::pair<double, double>> labels;  // placed so far: a label near another moves down
+  struct Placed { double x0, x1, y; };  // a label's extent (about 6.5 px a character) and line
+  std::vector<Placed> labels;
   for (const StudyPoint& p : points) {
     const double x = a.px(p.ms), y = a.py(double(p.wrong));
-    // Beside the point, else a line above or below it, alternating, wherever no label is yet.
+    // Right of the point, or left of it where the text would run past the plot into the legend;
+    // on its line, else a line above or below, alternating, wherever no placed label overlaps.
+    const std::string label = point_label(p);
+    const double width = 6.5 * double(label.size());
+    const bool left_of = x + 7 + width > right;
+    const double x0 = left_of ? x - 7 - width : x + 7, x1 = x0 + width;
     double ly = y + 4;
     for (int k = 0; k < 12; ++k) {
       const double cand = y + 4 + (k % 2 ? -11.0 : 11.0) * double((k + 1) / 2);
       if (cand < top + 8 || cand > bottom + 2) continue;
       bool clear = true;
-      for (const auto& [ox, oy] : labels) clear = clear && !(std::fabs(ox - x) < 70 && std::fabs(oy - cand) < 11);
+      for (const Placed& o : labels) clear = clear && !(o.x0 < x1 && x0 < o.x1 && std::fabs(o.y - cand) < 11);
       if (clear) {
         ly = cand;
         break;
       }
     }
-    labels.push_back({x, ly});
+    labels.push_back({x0, x1, ly});
     s += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"" + (p.pareto ? "5" : "3.5") + "\" fill=\"" +
          backend_colour(p.backend) + "\"" + (p.pareto ? " stroke=\"#2b8a3e\" stroke-width=\"2\"" : "") + "><title>" +
          escape((p.backend == "vk-raster" ? "vk-raster (" + scene.driver + ")" : p.numeric + " on " + p.backend) + ": " +
                 fmt("%.3g", p.ms) + " ms, " + std::to_string(p.wrong) + " wrong") +
-         "</title></circle><text x=\"" + fmt("%.1f", x + 7) + "\" y=\"" + fmt("%.1f", ly) + "\">" + escape(point_label(p)) + "</text>\n";
+         "</title></circle><text x=\"" + fmt("%.1f", left_of ? x - 7 : x + 7) + "\" y=\"" + fmt("%.1f", ly) + "\"" +
+         (left_of ? " text-anchor=\"end\"" : "") + ">" + escape(label) + "</text>\n";
   }
   const double lx = right + 14;
   s += "<circle cx=\"" + fmt("%g", lx) + "\" cy=\"40\" r=\"4\" fill=\"" + backend_colour("cpu") + "\"/><text x=\"" + fmt("%g", lx + 8) +
