@@ -36,8 +36,9 @@ struct StudyOptions {
   int frames = 5;
   std::string out = "study";
   int device = -1;
-  // cpu: render threads. Default 1: only the contract (fixed8) path is threaded, so timing it
-  // on every core would flatter it against the other variants; 0 for every core.
+  // cpu: render threads. Default 1: only the fixed-point variants' path (the production
+  // renderer) is threaded, so timing it on every core would flatter them against the float
+  // variants and exact; 0 for every core.
   int threads = 1;
   bool keep_images = false;  // every run's PNG and id PFM, so the report can be recounted
 };
@@ -85,7 +86,8 @@ struct Job {
 std::string path_of(const Job& j) {
   if (j.backend == "vk-raster") return "the driver's graphics pipeline";
   const std::string plan = j.result.stats.left_out.empty() ? "whole pipeline" : "frame plan (leaves work out)";
-  if (j.backend == "cpu") return (j.variant.is_contract() ? "production renderer, " : "generic variant renderer, ") + plan;
+  if (j.backend == "cpu")
+    return (j.variant.kind == NumericKind::fixed ? "production renderer, " : "generic variant renderer (one thread), ") + plan;
   return plan;
 }
 
@@ -337,8 +339,8 @@ void add_study_command(CLI::App& app, int& exit_status) {
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
-  c->add_option("--threads", o->threads, "cpu: render threads for the contract variant (0: every core; default 1, "
-                                         "as the other variants run on one)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--threads", o->threads, "cpu: render threads for the fixed-point variants (0: every core; "
+                                         "default 1, as the float variants and exact run on one)")->check(CLI::NonNegativeNumber)->capture_default_str();
   c->add_flag("--keep-images", o->keep_images, "write every run's PNG and id PFM beside the report (for recounting)");
   c->callback([o, &exit_status] { exit_status = run_study(*o); });
 }

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fixed_grid.h"
+
 namespace ro {
 
 enum class NumericKind {
@@ -32,6 +34,8 @@ struct NumericVariant {
   std::string size_problem(int width, int height) const;
   void check_size(int width, int height) const;
   bool is_contract() const { return kind == NumericKind::fixed && subpixel_bits == 8; }
+  // The fixed kinds' grid: subpixel_bits and guard_band_pixels (frame/fixed_grid.h).
+  FixedGrid grid() const { return {subpixel_bits, guard_band_pixels()}; }
 };
 
 // Every variant, in the study's order.

@@ -15,13 +15,12 @@ template <class Fragment>
 void rasterize_rows(const TriangleSetup& t, int y_first, int y_last, Fragment&& fragment) {
   const int min_y = std::max(t.min_y, y_first), max_y = std::min(t.max_y, y_last);
   if (t.offscreen() || min_y > max_y) return;
-  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(min_y));
+  const i64vec2 first(t.pixel_centre(t.min_x), t.pixel_centre(min_y));
   int64_t row[3], step_x[3], step_y[3];
   for (int i = 0; i < 3; ++i) {
-    const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
-    row[i] = edge_function(a, b, first);
-    step_x[i] = edge_step_x(a, b);
-    step_y[i] = edge_step_y(a, b);
+    row[i] = edge_function(t.edge_start(i), t.edge_end(i), first);
+    step_x[i] = t.step_x(i);
+    step_y[i] = t.step_y(i);
   }
   for (int y = min_y; y <= max_y; ++y) {
     int64_t e0 = row[0], e1 = row[1], e2 = row[2];

@@ -94,7 +94,8 @@ struct Rows {
 // Wireframe: the outline of every front-facing triangle, no depth test. Where outlines cross,
 // the id buffer keeps the smallest global index, so the result does not depend on order.
 // A line between snapped points, plotted where it is on the target and in the band's rows.
-void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
+void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows,
+               const FixedGrid& grid) {
   const bool ids = fb.has_ids();
   auto plot = [&](int x, int y) {
     if (x < 0 || y < rows.y0 || x >= fb.width || y > rows.y1) return;
@@ -102,21 +103,23 @@ void draw_line(i64vec2 a, i64vec2 b, std::uint32_t global, Framebuffer& fb, std:
     fb.colour[i] = colour;
     if (ids) fb.id[i] = std::min(fb.id[i], global);
   };
-  bresenham_on_target(int(a.x >> SUBPIXEL_BITS), int(a.y >> SUBPIXEL_BITS), int(b.x >> SUBPIXEL_BITS),
-                      int(b.y >> SUBPIXEL_BITS), fb.width, fb.height, plot);
+  bresenham_on_target(grid.pixel_of(a.x), grid.pixel_of(a.y), grid.pixel_of(b.x), grid.pixel_of(b.y), fb.width,
+                      fb.height, plot);
 }
 
-void draw_outline(const TriangleSetup& t, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
-  for (int e = 0; e < 3; ++e) draw_line(t.edge_start(e), t.edge_end(e), global, fb, colour, rows);
+void draw_outline(const TriangleSetup& t, std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows,
+                  const FixedGrid& grid) {
+  for (int e = 0; e < 3; ++e) draw_line(t.edge_start(e), t.edge_end(e), global, fb, colour, rows, grid);
 }
 
 // A clipped triangle's outline: its own three edges, each clipped to the guard band (not the
 // edges of its fan, nor the band's).
-void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows) {
+void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffer& fb, std::uint32_t colour, Rows rows,
+                          const FixedGrid& grid) {
   for (int e = 0; e < 3; ++e) {
     ClipVertex a = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
-    if (!clip_segment(a, b)) continue;
-    draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), global, fb, colour, rows);
+    if (!clip_segment_to_band(a, b, grid.band)) continue;
+    draw_line(grid.snap(glm::vec2(a.x, a.y)), grid.snap(glm::vec2(b.x, b.y)), global, fb, colour, rows, grid);
   }
 }
 
@@ -193,14 +196,14 @@ Rows item_rows(const Item& it, Mode mode, int height) {
   if (mode != Mode::wireframe) return {it.setup.min_y, it.setup.max_y};
   if (it.weights >= 0) return {0, height - 1};
   const TriangleSetup& t = it.setup;
-  const int lo = int(std::min({t.v[0].y, t.v[1].y, t.v[2].y}) >> SUBPIXEL_BITS);
-  const int hi = int(std::max({t.v[0].y, t.v[1].y, t.v[2].y}) >> SUBPIXEL_BITS);
+  const int lo = int(std::min({t.v[0].y, t.v[1].y, t.v[2].y}) >> t.bits);
+  const int hi = int(std::max({t.v[0].y, t.v[1].y, t.v[2].y}) >> t.bits);
   return {std::max(lo, 0), std::min(hi, height - 1)};
 }
 
 // Phase 2 for one chunk: setup, culls and counts, in draw order.
 void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const FramePlan& plan, const Scene& scene,
-                 const Framebuffer& fb, const Bands& bands, Chunk& c) {
+                 const Framebuffer& fb, const Bands& bands, const FixedGrid& grid, Chunk& c) {
   const ObjectFrame& o = objects[size_t(c.object)];
   const Mesh& mesh = *o.object->mesh;
   const bool faceted = plan.face_lighting && (mode == Mode::faceted || mode == Mode::texture_faceted);
@@ -219,11 +222,11 @@ void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const Frame
     const glm::vec3 w0 = o.vertices[tri.x].window, w1 = o.vertices[tri.y].window, w2 = o.vertices[tri.z].window;
     Item it{};
     it.global = o.first + std::uint32_t(local), it.local = std::uint32_t(local), it.object = c.object;
-    Cull cull = setup_triangle(w0, w1, w2, fb.width, fb.height, it.setup);
+    Cull cull = setup_triangle(w0, w1, w2, fb.width, fb.height, it.setup, grid);
     const bool clipped = cull == Cull::clip;
     if (clipped) {
       ++s.clipped_guard_band;
-      cull = setup_clipped(w0, w1, w2, fb.width, fb.height, clipped_setup);
+      cull = setup_clipped(w0, w1, w2, fb.width, fb.height, clipped_setup, grid);
     }
     count_cull(cull, s);
     if (cull != Cull::kept) continue;
@@ -255,7 +258,8 @@ void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const Frame
 
 // Phase 3 for one band: clear its rows, then draw every item touching it, in draw order.
 void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>& chunks, Mode mode,
-               const FramePlan& plan, std::uint32_t background, const Bands& bands, int band, Framebuffer& fb) {
+               const FramePlan& plan, std::uint32_t background, const Bands& bands, const FixedGrid& grid, int band,
+               Framebuffer& fb) {
   const Rows rows{bands.first_row(band), bands.last_row(band, fb.height)};
   fb.clear_rows(background, rows.y0, rows.y1);
   DepthRows depth{fb.depth.data(), 0};
@@ -273,12 +277,12 @@ void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>
       const Item& it = c.items[index];
       if (mode == Mode::wireframe) {
         if (it.weights < 0) {
-          draw_outline(it.setup, it.global, fb, o.wire_colour, rows);
+          draw_outline(it.setup, it.global, fb, o.wire_colour, rows, grid);
           continue;
         }
         const glm::uvec3 tri = mesh.triangles[it.local];
         const glm::vec3 w[3] = {o.vertices[tri.x].window, o.vertices[tri.y].window, o.vertices[tri.z].window};
-        draw_clipped_outline(w, it.global, fb, o.wire_colour, rows);
+        draw_clipped_outline(w, it.global, fb, o.wire_colour, rows, grid);
         continue;
       }
       const glm::uvec3 tri = mesh.triangles[it.local];
@@ -297,11 +301,12 @@ RenderResult render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, c
   return r;
 }
 
-void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
+void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request,
+                const FixedGrid& grid) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
   const int threads = resolve_threads(request.threads);
-  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full);
+  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, request.full, grid);
   begin_frame(mode, r);
   RenderStats& s = r.stats;
   s.left_out = plan.left_out;
@@ -341,14 +346,14 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
       chunks.back().object = int(k), chunks.back().first = t, chunks.back().last = std::min(t + TRIANGLE_CHUNK, n);
     }
   parallel_for(threads, int(chunks.size()),
-               [&](int k) { setup_chunk(objects, mode, plan, scene, fb, bands, chunks[size_t(k)]); });
+               [&](int k) { setup_chunk(objects, mode, plan, scene, fb, bands, grid, chunks[size_t(k)]); });
   for (const Chunk& c : chunks) add_counts(c.counts, s);
 
   // Phase 3: raster by bands.
   const std::uint32_t background = pack_rgb(scene.background);
   if (fb.height > 0)
     parallel_for(threads, bands.count,
-                 [&](int band) { draw_band(objects, chunks, mode, plan, background, bands, band, fb); });
+                 [&](int band) { draw_band(objects, chunks, mode, plan, background, bands, grid, band, fb); });
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -1,5 +1,6 @@
 // The CPU reference renderer: one frame of a loaded scene in one mode.
 #pragma once
+#include "fixed_grid.h"
 #include "frame_result.h"
 
 namespace ro {
@@ -9,6 +10,9 @@ namespace ro {
 // buffers the request does not ask for are left empty.
 RenderResult render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, const FrameRequest& request = {});
 // The same into `out`, reusing its buffers when the size matches (for animation and benchmarks).
-void render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out, const FrameRequest& request = {});
+// `grid`: the contract's, or a fixed-point numeric variant's (cpu/variant_renderer.h), which
+// then runs through this same renderer and frame plan.
+void render_cpu(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out, const FrameRequest& request = {},
+                const FixedGrid& grid = {});
 
 }  // namespace ro

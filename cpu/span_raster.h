@@ -21,11 +21,10 @@ constexpr int SPAN_BLOCK = 8;  // pixels a side of the blocks tested at their co
 // their extremes are at the box's corners: the value at the first pixel plus the steps across
 // and up where they are negative (for the low end) or positive (for the high end).
 inline bool box_values_within(const TriangleSetup& t, int y0, int y1, int64_t lo, int64_t hi) {
-  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(y0));
+  const i64vec2 first(t.pixel_centre(t.min_x), t.pixel_centre(y0));
   for (int i = 0; i < 3; ++i) {
-    const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
-    const int64_t e = edge_function(a, b, first);
-    const int64_t across = edge_step_x(a, b) * (t.max_x - t.min_x), up = edge_step_y(a, b) * (y1 - y0);
+    const int64_t e = edge_function(t.edge_start(i), t.edge_end(i), first);
+    const int64_t across = t.step_x(i) * (t.max_x - t.min_x), up = t.step_y(i) * (y1 - y0);
     if (e + std::min<int64_t>(across, 0) + std::min<int64_t>(up, 0) < lo) return false;
     if (e + std::max<int64_t>(across, 0) + std::max<int64_t>(up, 0) > hi) return false;
   }
@@ -80,12 +79,11 @@ void rasterize_quads(const TriangleSetup& t, int y_first, int y_last, float z0, 
 #if defined(__SSE2__)
   const bool narrow = box_fits_i32(t, min_y, max_y);
   if (!narrow && !box_fits_f64(t, min_y, max_y)) return scalar();
-  const i64vec2 first(pixel_centre(t.min_x), pixel_centre(min_y));
+  const i64vec2 first(t.pixel_centre(t.min_x), t.pixel_centre(min_y));
   int64_t row[3], step_x[3], step_y[3];
   for (int i = 0; i < 3; ++i) {
-    const i64vec2 a = t.edge_start(i), b = t.edge_end(i);
-    row[i] = edge_function(a, b, first);
-    step_x[i] = edge_step_x(a, b), step_y[i] = edge_step_y(a, b);
+    row[i] = edge_function(t.edge_start(i), t.edge_end(i), first);
+    step_x[i] = t.step_x(i), step_y[i] = t.step_y(i);
   }
   const __m128 area = _mm_set1_ps(float(t.area2));
   const __m128 vz0 = _mm_set1_ps(z0), vz1 = _mm_set1_ps(z1), vz2 = _mm_set1_ps(z2);

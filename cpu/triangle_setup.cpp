@@ -1,35 +1,46 @@
 #include "triangle_setup.h"
 
+#include <algorithm>
+
 namespace ro {
 namespace {
 
 // Biases and bounding box of a triangle whose snapped vertices and positive area are set.
-void finish_setup(int width, int height, TriangleSetup& t) {
+// As raster_shared.h's box_first and box_last, on the grid's bits: pixels from (min X) >> bits
+// to (max X) >> bits, clamped to [0, size-1].
+void finish_setup(int width, int height, int bits, TriangleSetup& t) {
   for (int i = 0; i < 3; ++i) t.bias[i] = edge_bias(t.edge_start(i), t.edge_end(i));
-  t.min_x = box_first(t.v[0].x, t.v[1].x, t.v[2].x);
-  t.min_y = box_first(t.v[0].y, t.v[1].y, t.v[2].y);
-  t.max_x = box_last(t.v[0].x, t.v[1].x, t.v[2].x, width);
-  t.max_y = box_last(t.v[0].y, t.v[1].y, t.v[2].y, height);
+  t.bits = bits;
+  auto first = [&](int64_t a, int64_t b, int64_t c) { return int(std::max<int64_t>(std::min({a, b, c}) >> bits, 0)); };
+  auto last = [&](int64_t a, int64_t b, int64_t c, int size) {
+    return int(std::min<int64_t>(std::max({a, b, c}) >> bits, int64_t(size) - 1));
+  };
+  t.min_x = first(t.v[0].x, t.v[1].x, t.v[2].x);
+  t.min_y = first(t.v[0].y, t.v[1].y, t.v[2].y);
+  t.max_x = last(t.v[0].x, t.v[1].x, t.v[2].x, width);
+  t.max_y = last(t.v[0].y, t.v[1].y, t.v[2].y, height);
 }
 
 }  // namespace
 
-Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& t) {
+Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, TriangleSetup& t,
+                    const FixedGrid& grid) {
   // non-finite: a window coordinate is NaN or infinite (an overflowing transform); nothing to draw
   if (!finite_xy(w0) || !finite_xy(w1) || !finite_xy(w2)) return Cull::non_finite;
   // clip: beyond the guard band the edge products could overflow int64
-  if (!inside_guard_band(w0) || !inside_guard_band(w1) || !inside_guard_band(w2)) return Cull::clip;
+  if (!grid.inside(w0) || !grid.inside(w1) || !grid.inside(w2)) return Cull::clip;
   const glm::vec3 w[3] = {w0, w1, w2};
-  for (int i = 0; i < 3; ++i) t.v[i] = i64vec2(snap(w[i].x), snap(w[i].y));
+  for (int i = 0; i < 3; ++i) t.v[i] = grid.snap(glm::vec2(w[i]));
   t.area2 = edge_function(t.v[0], t.v[1], t.v[2]);
   if (t.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
   if (t.area2 < 0) return Cull::back_facing;  // back-facing: clockwise on screen
-  finish_setup(width, height, t);
+  finish_setup(width, height, grid.bits, t);
   return Cull::kept;
 }
 
-Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out) {
-  const ClippedTriangle c = clip_to_guard_band(w0, w1, w2);
+Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out,
+                   const FixedGrid& grid) {
+  const ClippedTriangle c = clip_to_band(w0, w1, w2, grid.band, grid.bits);
   out.count = 0;
   if (c.n == 0) return Cull::outside;         // outside: wholly beyond the guard band
   if (c.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
@@ -40,7 +51,7 @@ Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int heig
     t.area2 = edge_function(t.v[0], t.v[1], t.v[2]);
     // A fan triangle that snapping made empty or inverted is a sliver of under a subpixel: skipped.
     if (t.area2 <= 0) continue;
-    finish_setup(width, height, t);
+    finish_setup(width, height, grid.bits, t);
     out.fan_index[out.count] = k;
     for (int corner = 0; corner < 3; ++corner) out.source_weights[out.count][corner] = c.b[fan_vertex(k, corner)];
     ++out.count;
@@ -49,7 +60,7 @@ Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int heig
 }
 
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y) {
-  return edge_function(t.edge_start(i), t.edge_end(i), i64vec2(pixel_centre(x), pixel_centre(y)));
+  return edge_function(t.edge_start(i), t.edge_end(i), i64vec2(t.pixel_centre(x), t.pixel_centre(y)));
 }
 
 }  // namespace ro

@@ -354,6 +354,11 @@ void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, co
                         RenderResult& out, const FrameRequest& request) {
   if (variant.is_contract()) return render_cpu(scene, mode, angle_deg, out, request);
   variant.check_size(scene.scene.width, scene.scene.height);
+  if (variant.kind == NumericKind::fixed) {  // the production renderer on the variant's grid
+    render_cpu(scene, mode, angle_deg, out, request, variant.grid());
+    out.stats.backend = "cpu:" + variant.name;
+    return;
+  }
   render(scene, mode, angle_deg, variant, out);
 }
 

@@ -7,13 +7,16 @@
 
 namespace ro {
 
-// `request` applies to fixed8 (render_cpu and its frame plan); the other variants run whole.
+// The fixed-point variants (NumericKind::fixed) run through render_cpu on their own grid, with
+// `request` and the frame plan as fixed8; the others (32-bit wrapping, float, exact) through the
+// generic variant renderer below, whole and on one thread.
 void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
                         RenderResult& out, const FrameRequest& request = {});
 RenderResult render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant);
 
-// The generic fixed-point path at any N, also at N = 8 (render_cpu_numeric sends fixed8 to
-// render_cpu; this one exists so a test can check the two agree bit for bit).
+// The generic fixed-point path at any N (render_cpu_numeric sends the fixed variants to
+// render_cpu; this one is the independent simple loop a test checks render_cpu against, bit for
+// bit, at every N).
 // The float variants' pixel box of a triangle's window coordinates (also variant_coverage.cpp).
 template <class T>
 void float_variant_box(const T x[3], const T y[3], int width, int height, int& x0, int& x1, int& y0, int& y1);

@@ -38,7 +38,8 @@ bool has_texture_pass(Mode m) {
   return m == Mode::texture || m == Mode::texture_faceted || m == Mode::texture_smooth || m == Mode::multi_object;
 }
 
-FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full) {
+FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full,
+                     const FixedGrid& grid) {
   FramePlan p;
   if (full) return p;
   auto leave_out = [&](bool& flag, std::string item, std::string reason) {
@@ -73,7 +74,7 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     const ObjectTransforms t = object_transforms(o.desc, angle_deg, frame, loaded.scene.light);
     const Range x = row_range(t.model_to_window, 0, s), y = row_range(t.model_to_window, 1, s);
     const Range z = row_range(t.model_to_window, 2, s);
-    const double band = GUARD_BAND_PIXELS;
+    const double band = grid.band;
     within_band = within_band && x.lo >= -band && x.hi <= band && y.lo >= -band && y.hi <= band;
     depths_inside = depths_inside && z.lo >= 0.0 && z.hi <= 1.0 - 0x1p-20;
   }
@@ -86,7 +87,7 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     const LoadedObject& o = loaded.objects[i];
     if (!o.mesh->shape.convex) continue;
     const ObjectTransforms t = object_transforms(o.desc, angle_deg, frame, loaded.scene.light);
-    p.covers_once[i] = fronts_cover_once(*o.mesh, t.model_to_window).empty();
+    p.covers_once[i] = fronts_cover_once(*o.mesh, t.model_to_window, grid).empty();
   }
   if (loaded.objects.size() == 1 && p.covers_once[0])
     leave_out(p.depth_test, "depth test",

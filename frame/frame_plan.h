@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fixed_grid.h"
 #include "mode.h"
 #include "scene.h"
 
@@ -47,8 +48,10 @@ struct FramePlan {
 bool has_texture_pass(Mode mode);
 bool has_gouraud_pass(Mode mode);
 
-// `full`: the whole pipeline, nothing left out (--full).
-FramePlan plan_frame(const LoadedScene& scene, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full);
+// `full`: the whole pipeline, nothing left out (--full). `grid`: the frame's fixed-point grid
+// (the guard band and the snapped positions the proofs decide on).
+FramePlan plan_frame(const LoadedScene& scene, Mode mode, float angle_deg, const FrameOutputs& outputs, bool full,
+                     const FixedGrid& grid = {});
 
 // The plan's left-out items, one line each: "left out: ITEM: REASON".
 std::string explain(const FramePlan& plan);

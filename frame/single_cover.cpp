@@ -15,7 +15,7 @@ int64_t cross(i64vec2 a, i64vec2 b) { return a.x * b.y - a.y * b.x; }
 
 }  // namespace
 
-std::string fronts_cover_once(const Mesh& mesh, const glm::mat4& m) {
+std::string fronts_cover_once(const Mesh& mesh, const glm::mat4& m, const FixedGrid& grid) {
   const MeshShape& shape = mesh.shape;
   if (!shape.analysed) return "the mesh's shape was not analysed";
   // The snapped positions, as triangle setup computes them (equal positions, equal results).
@@ -26,8 +26,8 @@ std::string fronts_cover_once(const Mesh& mesh, const glm::mat4& m) {
     if (seen[w]) continue;
     seen[w] = true;
     const glm::vec3 p = transform_point(m, mesh.positions[i]);
-    if (!finite_xy(p) || !inside_guard_band(p)) return "a vertex is beyond the guard band";
-    s[w] = i64vec2(snap(p.x), snap(p.y));
+    if (!finite_xy(p) || !grid.inside(p)) return "a vertex is beyond the guard band";
+    s[w] = grid.snap(glm::vec2(p));
   }
   // The boundary chain of the front-facing triangles: +1 for a -> b with a < b, -1 for b -> a.
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> chain;

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "fixed_grid.h"
 #include "mesh.h"
 
 namespace ro {
@@ -14,6 +15,7 @@ namespace ro {
 // convex counter-clockwise loop that turns once. Its winding number, 1 inside and 0 outside,
 // is then the number of front-facing triangles covering every sample (with the top-left rule,
 // a consistent infinitesimal shift of the sample). Returns "" when that holds, else why not.
-std::string fronts_cover_once(const Mesh& mesh, const glm::mat4& model_to_window);
+// Snapped to `grid`, as the frame's triangle setup snaps.
+std::string fronts_cover_once(const Mesh& mesh, const glm::mat4& model_to_window, const FixedGrid& grid = {});
 
 }  // namespace ro

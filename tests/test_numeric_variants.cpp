@@ -1,5 +1,6 @@
-// The numeric variants (cpu/numeric_variant.h): the generic fixed-point path equals the contract's
-// renderer at 8 bits, and `exact` equals an independent exact rasterizer written here.
+// The numeric variants (cpu/numeric_variant.h): the production renderer on each fixed variant's
+// grid equals the generic fixed-point loop, and `exact` equals an independent exact rasterizer
+// written here.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -26,21 +27,47 @@ bool same_frames(const RenderResult& a, const RenderResult& b, std::string& wher
   return a.stats.same_counts(b.stats);
 }
 
-TEST(NumericVariants, GenericFixedAtEightBitsIsTheContract) {
-  // The study times fixed4/12/16 on the generic path and fixed8 on render_cpu; the comparison is
-  // fair only if the generic path at N = 8 is the contract bit for bit (colour, depth, ids,
-  // texels, counts), also where triangles are clipped to the guard band.
+TEST(NumericVariants, ProductionRendererOnEveryGridEqualsTheGenericLoop) {
+  // The fixed variants run through render_cpu on their own grid (its frame plan, row fill and
+  // threads), and the generic loop is the simple statement of their arithmetic: the two must give
+  // the same bits (colour, depth, ids, texels, counts) at every N, also where triangles are
+  // clipped to the variant's guard band, planned and whole, on one thread and on three.
   std::vector<Scene> scenes = {test::one_object_scene(test::asset("meshes/torus_knot.obj"), test::asset("textures/checker.tex")),
                                load_scene_file(test::asset("scenes/stiff/huge_knot.json")),
-                               load_scene_file(test::asset("scenes/stiff/fan.json"))};
+                               load_scene_file(test::asset("scenes/stiff/fan.json")),
+                               load_scene_file(multi_object_scene_path())};
+  std::size_t clipped = 0;
   for (const Scene& scene : scenes) {
     const LoadedScene loaded = load_scene(scene);
-    for (int m = 0; m < MODE_COUNT; ++m) {
-      RenderResult generic;
-      render_cpu_fixed_generic(loaded, Mode(m), 20.0f, 8, generic);
-      std::string where;
-      EXPECT_TRUE(same_frames(render_cpu(loaded, Mode(m), 20.0f), generic, where)) << scene.path << " mode " << m << " " << where;
+    for (const char* name : {"fixed4", "fixed8", "fixed12", "fixed16"}) {
+      const NumericVariant v = *parse_numeric(name);
+      for (int m = 0; m < MODE_COUNT; ++m) {
+        RenderResult generic, planned, whole;
+        render_cpu_fixed_generic(loaded, Mode(m), 20.0f, v.subpixel_bits, generic);
+        render_cpu_numeric(loaded, Mode(m), 20.0f, v, planned, {FrameOutputs::all(), false, 1});
+        render_cpu_numeric(loaded, Mode(m), 20.0f, v, whole, {FrameOutputs::all(), true, 3});
+        const std::string what = scene.path + " " + name + " mode " + std::to_string(m);
+        std::string where;
+        EXPECT_TRUE(same_frames(planned, generic, where)) << what << " planned, " << where;
+        EXPECT_TRUE(same_frames(whole, generic, where)) << what << " whole, " << where;
+        EXPECT_EQ(planned.stats.backend, v.is_contract() ? "cpu" : "cpu:" + v.name) << what;
+        clipped += generic.stats.clipped_guard_band;
+      }
     }
+  }
+  EXPECT_GT(clipped, 0u);  // the guard band's clipping ran, at some N
+}
+
+// The grid changes the pixels: a frame at 4 bits is not the contract's (else the test above
+// could pass with every variant drawn at 8 bits).
+TEST(NumericVariants, EachGridDrawsItsOwnFrame) {
+  const LoadedScene loaded = load_scene(test::one_object_scene(test::asset("meshes/torus_knot.obj")));
+  const RenderResult contract = render_cpu(loaded, Mode::depth, 20.0f);
+  for (const char* name : {"fixed4", "fixed12", "fixed16"}) {
+    const RenderResult r = render_cpu_numeric(loaded, Mode::depth, 20.0f, *parse_numeric(name));
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < r.framebuffer.id.size(); ++i) differ += r.framebuffer.id[i] != contract.framebuffer.id[i];
+    EXPECT_GT(differ, 0u) << name;
   }
 }
 

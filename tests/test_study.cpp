@@ -98,12 +98,14 @@ TEST(Study, EveryRunNamesItsPath) {
           const std::string path = run["path"];
           EXPECT_FALSE(path.empty());
           if (run["backend"] != "cpu") continue;
-          const bool contract = v["numeric"] == "fixed8";
-          EXPECT_EQ(path.rfind(contract ? "production renderer" : "generic variant renderer", 0), 0u) << v["numeric"] << ": " << path;
-          (contract ? production : generic) += 1;
+          // Every fixed-point variant on the production renderer (the same path, other arithmetic).
+          const std::string name = v["numeric"];
+          const bool fixed = name.rfind("fixed", 0) == 0 && name != "fixed4-i32";
+          EXPECT_EQ(path.rfind(fixed ? "production renderer" : "generic variant renderer", 0), 0u) << name << ": " << path;
+          (fixed ? production : generic) += 1;
         }
-  EXPECT_EQ(production, 3u);
-  EXPECT_EQ(generic, 3u * 8u);
+  EXPECT_EQ(production, 3u * 4u);
+  EXPECT_EQ(generic, 3u * 5u);
 }
 
 TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
