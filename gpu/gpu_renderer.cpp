@@ -419,6 +419,14 @@ namespace {
 
 void copy4(float out[4], glm::vec3 v) { out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = 0.0f; }
 
+// A small-edge extent of `units` at `bits` subpixel bits, for the left-out reason: "127 pixels",
+// or below a pixel "2047/4096 pixel".
+std::string extent_text(int units, int bits) {
+  const int pixels = units >> bits;
+  if (pixels >= 1) return std::to_string(pixels) + (pixels == 1 ? " pixel" : " pixels");
+  return std::to_string(units) + "/" + std::to_string(1 << bits) + " pixel";
+}
+
 // Where an object's vertices, triangles and texels sit in the concatenated device arrays.
 struct Placement {
   std::uint32_t first_vertex, vertex_count, first_triangle, triangle_count;
@@ -593,11 +601,13 @@ RenderResult GpuRenderer::render(const LoadedScene& loaded, Mode mode, float ang
 
 void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
   const Scene& scene = loaded.scene;
-  // The plan applies to the contract's arithmetic; the study's variants run whole.
-  const bool contract = subpixel_bits_ == SUBPIXEL_BITS && !edge32_ && float_edges_ == 0;
-  // The plan, and the gpu's own left-out items below, apply to planned frames of the contract.
-  const bool leaving_out = !request.full && contract;
-  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, !leaving_out);
+  // The plan applies to the fixed-point grids, the contract's and the study's fixed variants'
+  // (the same pipelines, specialised to their bits); the 32-bit wrapping and float variants run whole.
+  const bool int64_edges = !edge32_ && float_edges_ == 0;
+  // The plan, and the gpu's own left-out items below, apply to planned frames of those.
+  const bool leaving_out = !request.full && int64_edges;
+  const FixedGrid grid{subpixel_bits_, guard_band_};
+  const FramePlan plan = plan_frame(loaded, mode, angle_deg, request.outputs, !leaving_out, grid);
   begin_frame(mode, r);
   Framebuffer& fb = r.framebuffer;
   if (fb.width != scene.width || fb.height != scene.height || fb.has_depth() != plan.write_depth ||
@@ -632,6 +642,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.tiles_x = (params.width + TILE_SIZE - 1) / TILE_SIZE;
   params.background = pack_rgb(scene.background);
   params.guard_band = guard_band_;
+  params.small_edge_extent = gpu::small_edge_extent(subpixel_bits_);
   const std::uint64_t pixels = std::uint64_t(params.width) * params.height;
 
   b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
@@ -832,7 +843,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
                           "no triangle ids were asked for: the outlines are drawn object by object, storing their colour"});
   if (small_edges)
     s.left_out.push_back({"64-bit edge functions",
-                          "every kept triangle spans at most 126 pixels, so every edge value fits in 31 bits"});
+                          "every kept triangle spans at most " + extent_text(params.small_edge_extent, subpixel_bits_) +
+                              ", so every edge value fits in 31 bits"});
   if (split_tiles)
     s.left_out.push_back({"depth test and resolve of tiles one object covers once",
                           "setup marked each tile with the objects whose triangles touch it; a tile only an object whose front faces cover each pixel once reaches gets one fragment a pixel: the raster shades it"});

@@ -110,16 +110,32 @@ RO_CONST uint COUNTER_WORK_ITEMS = 3u;
 RO_CONST uint COUNTER_CLIPPED = 4u;      // triangles clipped to the guard band
 RO_CONST uint COUNTER_NON_FINITE = 5u;
 RO_CONST uint COUNTER_CLIP_PARTS = 6u;   // GpuClipPart records wanted
-RO_CONST uint COUNTER_LARGE_EDGES = 7u;  // kept triangles wider or taller than SMALL_EDGE_EXTENT
+RO_CONST uint COUNTER_LARGE_EDGES = 7u;  // kept triangles wider or taller than params.small_edge_extent
 RO_CONST uint COUNTER_BACK_ITEMS = 8u;  // work items of single-cover objects, from the work buffer's end (split tiles)
 RO_CONST uint COUNTER_COUNT = 9u;
 
-// A kept triangle whose snapped vertices span at most this many fixed-point units in x and in y
-// (126 pixels at 8 bits) has every edge value the rasterizer and the resolve compute inside 31
-// bits: with E this extent, the sample within E + 2 pixels of a vertex, |e| <= 2 E (E + 512)
-// < 2^31. A frame where every kept triangle is this small can use 32-bit edge arithmetic, the
-// same integers (docs/numerics.md, "Leaving out").
-RO_CONST int SMALL_EDGE_EXTENT = 32256;
+// A kept triangle whose snapped vertices span at most E fixed-point units in x and in y has every
+// edge value the rasterizer and the resolve compute inside 31 bits: every sample they evaluate
+// lies within E + 2 pixels (E + 2^(N+1) units at N subpixel bits) of each vertex, so
+// |e| <= 2 E (E + 2^(N+1)) < 2^31; and each step, at most E 2^N, stays below 2^23, the range
+// first_inside's proof covers. A frame where every kept triangle is this small can use 32-bit
+// edge arithmetic, the same integers (docs/numerics.md, "Leaving out"). E for N bits is
+// small_edge_extent(N) (the host's; setup reads it as params.small_edge_extent): 32512 units
+// (127 pixels) at the contract's 8, 2047 pixels at 4, half a pixel at 12, 1/512 at 16.
+#ifdef __cplusplus
+constexpr int small_edge_extent(int bits) {
+  const std::int64_t two_pixels = std::int64_t(2) << bits;
+  auto fits = [&](std::int64_t e) { return 2 * e * (e + two_pixels) < (std::int64_t(1) << 31); };
+  std::int64_t lo = 0, hi = ((std::int64_t(1) << 23) - 1) >> bits;  // the step bound
+  while (lo < hi) {  // the largest e <= hi that fits (fits(0) holds; fits falls as e grows)
+    const std::int64_t mid = (lo + hi + 1) / 2;
+    if (fits(mid)) lo = mid;
+    else hi = mid - 1;
+  }
+  return int(lo);
+}
+static_assert(small_edge_extent(8) == 32512 && small_edge_extent(4) == 32752);
+#endif
 
 // Triangle setup flags.
 RO_CONST uint TRIANGLE_KEPT = 1u;      // front-facing and non-degenerate
@@ -157,6 +173,7 @@ struct GpuParams {
   uint first_triangle;  // wireframe: its dispatch's first triangle (outlines drawn object by object)
   uint work_front;      // raster: of its work_count items, those from the buffer's start (the rest from its end)
   uint copies_first;    // split tiles' keyed copies: the front's item count, where the copies start
+  int small_edge_extent;  // small_edge_extent(SUBPIXEL_BITS), above
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

@@ -177,7 +177,7 @@ void row_bounds(ivec3 e, ivec3 step, ivec3 bias, vec3 inv, int w, out int first,
   }
 }
 
-// A frame of small triangles only (gpu_shared.h's SMALL_EDGE_EXTENT; no clipped parts): the
+// A frame of small triangles only (gpu_shared.h's small_edge_extent; no clipped parts): the
 // same edge values in 32-bit integers, which llvmpipe multiplies and converts natively.
 void raster_small(uint key_low, ShadeInputs inputs, i64vec2 v64[3], int64_t bias64[3], int64_t area2, vec3 z, int x0, int x1, int y0, int y1,
                   uint mine, ivec2 first_tile) {

@@ -119,7 +119,7 @@ bool setup_unclipped(vec3 w[3], inout Triangle tr) {
   tr.flags = TRIANGLE_KEPT;
   const int64_t extent_x = max(v[0].x, max(v[1].x, v[2].x)) - min(v[0].x, min(v[1].x, v[2].x));
   const int64_t extent_y = max(v[0].y, max(v[1].y, v[2].y)) - min(v[0].y, min(v[1].y, v[2].y));
-  if (extent_x > int64_t(SMALL_EDGE_EXTENT) || extent_y > int64_t(SMALL_EDGE_EXTENT)) count(COUNTER_LARGE_EDGES);
+  if (extent_x > int64_t(params.small_edge_extent) || extent_y > int64_t(params.small_edge_extent)) count(COUNTER_LARGE_EDGES);
   return true;
 }
 

@@ -206,8 +206,9 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
                          : v.kind == NumericKind::float32_incremental ? 2u
                          : v.kind == NumericKind::float64             ? 3u
                                                                       : 0u);
+    // The whole pipeline (gpu-full); the planned fixed-point frames are GpuLeaveOut's and the study's.
     for (int m = 0; m < MODE_COUNT; ++m) {
-      const RenderResult gpu = renderer.render(s, Mode(m), 0.0f);
+      const RenderResult gpu = renderer.render(s, Mode(m), 0.0f, {FrameOutputs::all(), true});
       const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
       EXPECT_TRUE(a.counts_equal) << name << " mode " << m;
       EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ + a.texel_differ, 0u) << name << " mode " << m << ": " << a.where;

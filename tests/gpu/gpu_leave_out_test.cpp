@@ -8,6 +8,7 @@
 
 #include "../frame_plan_scenes.h"
 #include "gpu_test_util.h"
+#include "variant_renderer.h"
 
 namespace ro {
 namespace {
@@ -110,6 +111,65 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   EXPECT_GE(quad_frames, at_least(42));            // the cube, the multi-object scene and the two cubes, every filled mode, both angles
   EXPECT_GE(small_quad_frames, at_least(14));      // the two small cubes likewise
   EXPECT_GE(light_frame_frames, at_least(70));     // every case's two faceted modes, both angles (74)
+}
+
+// The study's fixed-point variants take the same planned pipelines on their own grid (the
+// shaders specialised to their bits, the plan made on their snapped positions and guard band,
+// 32-bit edges where the bound for their bits allows): every buffer equal to the cpu's variant.
+TEST(GpuLeaveOut, FixedVariantsPlannedEqualTheCpuOnTheirGrid) {
+  GpuRenderer& gpu = test::gpu_renderer();
+  struct Contract {  // the shared renderer goes back to the contract's grid, whatever fails
+    GpuRenderer& gpu;
+    ~Contract() { gpu.set_numeric(SUBPIXEL_BITS, GUARD_BAND_PIXELS); }
+  } contract{gpu};
+  // Scenes that reach each plan item (one object or several, split tiles, clipping, fans), at
+  // the bits of each edge width: fixed4 (32-bit edges where triangles are small) and fixed16
+  // (64-bit, the smallest guard band); fixed12 takes fixed16's paths (EdgeCases checks it, the
+  // study runs it on every case). Each variant's pipelines are compiled for it: under the
+  // sanitizers, fixed4 on two scenes.
+  struct Run {
+    const char* variant;
+    std::vector<std::string> scenes;
+  };
+  const std::vector<Run> runs =
+      test::SANITIZED ? std::vector<Run>{{"fixed4", {"two small cubes", "stiff/huge_knot"}}}
+                      : std::vector<Run>{{"fixed4", {"default 322x181", "two small cubes", "stiff/huge_knot", "stiff/fan"}},
+                                         {"fixed16", {"two small cubes"}}};
+  const std::vector<test::PlanCase> all = test::plan_cases(false);
+  for (const Run& run : runs) {
+    const char* name = run.variant;
+    const NumericVariant v = *parse_numeric(name);
+    gpu.set_numeric(v.subpixel_bits, v.guard_band_pixels());
+    std::vector<test::PlanCase> cases;
+    for (const test::PlanCase& c : all)
+      if (std::find(run.scenes.begin(), run.scenes.end(), c.name) != run.scenes.end()) cases.push_back(c);
+    ASSERT_EQ(cases.size(), run.scenes.size());
+    std::size_t planned_frames = 0, small_edge_frames = 0;
+    for (const test::PlanCase& c : cases) {
+      const LoadedScene loaded = load_scene(c.scene);
+      for (int m = 0; m < MODE_COUNT; ++m) {
+        const Mode mode = Mode(m);
+        const std::string what = std::string(name) + " " + c.name + " " + std::string(mode_name(mode));
+        const RenderResult cpu = render_cpu_numeric(loaded, mode, 37.0f, v);
+        const RenderResult planned = gpu.render(loaded, mode, 37.0f, {FrameOutputs::all(), false});
+        const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
+        EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
+        EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth";
+        EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
+        EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
+        EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
+        const RenderResult colour_only = gpu.render(loaded, mode, 37.0f, {FrameOutputs::colour_only(), false});
+        EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+        planned_frames += !planned.stats.left_out.empty();
+        small_edge_frames += has(colour_only.stats, "64-bit edge functions");
+      }
+    }
+    EXPECT_EQ(planned_frames, cases.size() * MODE_COUNT) << name;  // every frame took the plan
+    // 32-bit edges where the bound for N bits allows: triangles up to 2047 pixels at 4 bits,
+    // 127/65536 pixel at 16 (none of these frames).
+    if (v.subpixel_bits == 4) EXPECT_GT(small_edge_frames, 0u) << name;
+    else EXPECT_EQ(small_edge_frames, 0u) << name;
+  }
 }
 
 // On lavapipe the device works in host memory, and planned frames write the colour into the
