@@ -3,6 +3,7 @@ add_executable(raster
   main.cpp
   render_command.cpp
   compare_command.cpp
+  exec_backend.cpp
   compare_merge.cpp
   study_command.cpp
   devices_command.cpp

@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <tuple>
 
 #include "backends.h"
+#include "exec_backend.h"
 #include "compare_merge.h"
 #include "count_check.h"
 #include "numeric_variant.h"
@@ -42,6 +45,7 @@ struct CompareOptions {
   std::string junit;                // JUnit XML file, "" for none
   std::string shard;                // K/N, "" for the whole set
   std::vector<std::string> merge;   // report folders to join instead of running
+  double exec_timeout = 60.0;       // seconds a case may take an exec: backend
 };
 
 std::string format(const char* f, double a, double b = 0.0) {
@@ -126,6 +130,22 @@ void finish_case(const fs::path& out, const std::string& folder, const FrameData
   run.cases.push_back(std::move(c));
 }
 
+// A case an exec: command failed: the failure lines, the reference image where there is one.
+void finish_failed_case(const fs::path& out, const std::string& folder, const FrameData* reference,
+                        const std::vector<std::string>& reasons, CaseReport& c, RunReport& run, size_t count) {
+  for (const std::string& r : reasons)
+    if (!r.empty()) c.failures.push_back("render failed: " + r);
+  if (reference) {
+    fs::create_directories(out / "cases" / folder);
+    c.reference_png = "cases/" + folder + "/reference.png";
+    write_files_atomically({{(out / c.reference_png).string(), encode_png(reference->width, reference->height, reference->colour)}});
+  }
+  std::printf("[%3zu/%zu] %-40s FAIL  not compared\n", run.cases.size() + 1, count, c.name.c_str());
+  for (const std::string& f : c.failures) std::printf("          %s\n", f.c_str());
+  std::fflush(stdout);
+  run.cases.push_back(std::move(c));
+}
+
 void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) {
   const FrameData a = frame_from_files(o.files[0], o.depth_a, o.id_a);
   const FrameData b = frame_from_files(o.files[1], o.depth_b, o.id_b);
@@ -150,11 +170,48 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+// REFERENCE,TEST split at the comma outside quotes (an exec: command may quote one).
+std::pair<std::string, std::string> split_backends(const std::string& list) {
+  char quote = 0;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const char c = list[i];
+    if (quote) quote = c == quote ? 0 : quote;
+    else if (c == '\'' || c == '"') quote = c;
+    else if (c == '\\') ++i;
+    else if (c == ',') return {list.substr(0, i), list.substr(i + 1)};
+  }
+  input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu or cpu,exec:COMMAND");
+}
+
+// One side of a case: a frame rendered in this process, or one an exec: command wrote.
+struct Side {
+  std::optional<FrameData> frame;
+  BackendFigures figures;
+  std::optional<RenderStats> stats;  // this process's backends only
+  std::string failure;                // an exec: command's, "" when it gave a frame
+};
+
+Side render_side(Backends& backends, const std::optional<ExecBackend>& exec, const std::string& spec,
+                 const LoadedScene& scene, Mode mode, float angle, const CompareOptions& o, const std::string& name,
+                 const fs::path& dir) {
+  Side side;
+  if (!exec) {
+    const RenderResult r = backends.render(spec, scene, mode, angle);
+    side.frame = frame_from_render(r), side.figures = figures_of(spec, r.stats), side.stats = r.stats;
+    return side;
+  }
+  ExecOutcome e = exec->run(scene, mode, angle, o.numeric, name, dir);
+  side.frame = std::move(e.frame), side.failure = std::move(e.failure);
+  side.figures = BackendFigures{spec, 0, 0, e.ms, false};
+  return side;
+}
+
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
   Backends backends(o.device, o.numeric, o.full, o.threads);
-  const size_t comma = o.backends.find(',');
-  if (comma == std::string::npos) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu");
-  run.reference_backend = o.backends.substr(0, comma), run.test_backend = o.backends.substr(comma + 1);
+  std::tie(run.reference_backend, run.test_backend) = split_backends(o.backends);
+  std::optional<ExecBackend> exec_reference, exec_test;
+  if (is_exec_backend(run.reference_backend)) exec_reference.emplace(run.reference_backend, o.exec_timeout);
+  if (is_exec_backend(run.test_backend)) exec_test.emplace(run.test_backend, o.exec_timeout);
   // Cases in the set's order (scene, mode, angle); a shard takes every N-th from the K-th.
   size_t total = 0, count = 0;
   for (const SceneSetEntry& e : set.scenes)
@@ -176,17 +233,24 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
       const LoadedScene& frame_scene = scenes.get(mode, choice);
       for (float angle : e.angles) {
         if (!run.shard.covers(index++)) continue;
-        const RenderResult ra = backends.render(run.reference_backend, frame_scene, mode, angle);
-        const RenderResult rb = backends.render(run.test_backend, frame_scene, mode, angle);
-        const FrameData a = frame_from_render(ra), b = frame_from_render(rb);
         CaseReport c;
         c.index = index - 1;
         c.scene = e.name, c.mode = std::string(mode_name(mode)), c.angle_deg = angle;
         c.name = e.name + "/" + c.mode + "/" + format("%g", angle);
-        c.diff = compare_frames(a, b);
-        c.backends = {figures_of(run.reference_backend, ra.stats), figures_of(run.test_backend, rb.stats)};
-        finish_case(out, e.name + "/" + c.mode + "_" + format("%g", angle), a, b, run.thresholds, c, run, count,
-                    count_failures(ra.stats, rb.stats, run.thresholds));
+        const std::string folder = e.name + "/" + c.mode + "_" + format("%g", angle);
+        const fs::path exec_dir = out / "cases" / folder;
+        const Side a = render_side(backends, exec_reference, run.reference_backend, frame_scene, mode, angle, o, c.name,
+                                   exec_dir / "exec-reference");
+        const Side b = render_side(backends, exec_test, run.test_backend, frame_scene, mode, angle, o, c.name,
+                                   exec_dir / "exec-test");
+        c.backends = {a.figures, b.figures};
+        if (!a.frame || !b.frame) {  // an exec: command failed this case: the run goes on
+          finish_failed_case(out, folder, a.frame ? &*a.frame : nullptr, {a.failure, b.failure}, c, run, count);
+          continue;
+        }
+        c.diff = compare_frames(*a.frame, *b.frame);
+        finish_case(out, folder, *a.frame, *b.frame, run.thresholds, c, run, count,
+                    a.stats && b.stats ? count_failures(*a.stats, *b.stats, run.thresholds) : std::vector<std::string>{});
       }
     }
   }
@@ -263,7 +327,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--depth-b", o->depth_b, "depth PFM of image B");
   c->add_option("--id-b", o->id_b, "id PFM of image B");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/default.json");
-  c->add_option("--backends", o->backends, "REFERENCE,TEST of cpu, gpu, vk-raster; a backend may name a numeric variant, "
+  c->add_option("--backends", o->backends, "REFERENCE,TEST of cpu, gpu, vk-raster, exec:COMMAND (an external rasterizer, "
+                                           "docs/external.md); a backend may name a numeric variant, "
                                            "cpu:exact,cpu:float32 (docs/study.md); cpu-full and gpu-full run the whole pipeline "
                                            "(docs/numerics.md, \"Leaving out\")")->capture_default_str();
   c->add_option("--numeric", o->numeric, "numeric variant of the backends named without one: " + numeric_names())
@@ -276,6 +341,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_flag("--strict", o->strict, "fail on any differing pixel");
   c->add_flag("--full", o->full, "every backend runs the whole pipeline, leaving nothing out");
   c->add_option("--junit", o->junit, "also write JUnit XML here (one test case per scene/mode/angle)");
+  c->add_option("--exec-timeout", o->exec_timeout, "seconds an exec: backend may take a case before it is killed "
+                                                   "and the case fails (docs/external.md)")->capture_default_str();
   c->add_option("--shard", o->shard, "K/N: run every N-th case of the set from the K-th (K from 1 to N)");
   c->add_option("--merge", o->merge, "join these report folders (the shards of a run) into --out instead of running")
       ->expected(1, -1);

@@ -14,6 +14,7 @@
 #include "image_io.h"
 #include "renderer.h"
 #include "scene_choice.h"
+#include "triangle_file.h"
 
 namespace ro {
 namespace {
@@ -30,9 +31,8 @@ struct RenderOptions {
   int threads = 0;       // cpu: render threads, 0 for every core
   int repeat = 1;        // render each frame this many times; the files are the last one's
   std::string out, out_dir = "out", depth_out, id_out, stats_out;
+  std::string triangles_out;  // the frame after the vertex stage (docs/external.md)
 };
-
-using OutputFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
 
 // Renders one mode and adds its files to `files`; returns the summary line.
 std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const RenderOptions& o,
@@ -57,6 +57,8 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
   files.emplace_back(png_path, encode_png(fb.width, fb.height, fb.colour));
   if (single && !o.depth_out.empty()) files.emplace_back(o.depth_out, depth_pfm(fb));
   if (single && !o.id_out.empty()) files.emplace_back(o.id_out, id_pfm(fb, r.objects));
+  if (single && !o.triangles_out.empty())
+    for (auto& f : triangle_files(loaded, mode, o.angle_deg, o.triangles_out)) files.push_back(std::move(f));
   if (single && !o.stats_out.empty()) {
     std::string j = stats_json(r.stats, fb.width, fb.height, o.angle_deg, repeated);
     files.emplace_back(o.stats_out, std::vector<std::uint8_t>(j.begin(), j.end()));
@@ -73,8 +75,9 @@ int run_render(const RenderOptions& o) {
   Backends backends(o.device, o.numeric, o.full, o.threads);  // one device for every mode of the run
   SceneCache scenes;
   if (o.mode == "all") {
-    if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty())
-      input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out and --stats-json need one --mode");
+    if (!o.out.empty() || !o.depth_out.empty() || !o.id_out.empty() || !o.stats_out.empty() || !o.triangles_out.empty())
+      input_error("--mode all", "writes DIR/<mode>.png into --out-dir; --out, --depth-out, --id-out, --stats-json and "
+                                "--triangles-out need one --mode");
     // Every mode is rendered before any file is written: a failing mode leaves no images.
     OutputFiles files;
     std::vector<std::string> lines;
@@ -124,6 +127,8 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();
   render->add_option("--depth-out", o->depth_out, "depth buffer as PFM (one channel, window z)");
   render->add_option("--id-out", o->id_out, "triangle ids as PFM (object id, triangle index, texel index; -1 for none)");
+  render->add_option("--triangles-out", o->triangles_out,
+                     "the frame's triangles after the vertex stage: FILE.json and FILE.bin beside it (docs/external.md)");
   render->add_option("--stats-json", o->stats_out, "counts, time and what was left out, as JSON");
   render->add_flag("--full", o->full, "run the whole pipeline, leaving out nothing the scene does not need (docs/numerics.md, \"Leaving out\")");
   render->add_option("--threads", o->threads, "cpu: render threads (default 0: every core; the image is the same for any count)")

@@ -73,6 +73,9 @@ std::string multi_object_scene_path();
 
 // Reads a scene file (JSON; see docs/scene-format.md). Unknown keys and wrong types are errors.
 Scene load_scene_file(const std::string& path);
+// The scene as a scene file that load_scene_file reads back to the same scene: every key
+// written, paths absolute (an external rasterizer's case file, docs/external.md).
+std::string scene_json(const Scene& scene);
 
 // Loads every object's mesh and texture, and orders the objects for drawing.
 LoadedScene load_scene(const Scene& scene);

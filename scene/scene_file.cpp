@@ -1,6 +1,7 @@
 // Scene files (JSON), read strictly (json_reader.h).
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 
 #include "../shaders/raster_shared.h"
 #include "errors.h"
@@ -143,6 +144,32 @@ LoadedScene load_scene(const Scene& scene) {
   std::stable_sort(loaded.objects.begin(), loaded.objects.end(),
                    [](const LoadedObject& a, const LoadedObject& b) { return a.desc.draw_order < b.desc.draw_order; });
   return loaded;
+}
+
+std::string scene_json(const Scene& s) {
+  auto vec = [](glm::vec3 v) { return json::array({v.x, v.y, v.z}); };
+  auto absolute = [](const std::string& path) {
+    return path.empty() || is_procedural_mesh(path) || path.rfind("procedural:", 0) == 0
+               ? path
+               : std::filesystem::absolute(path).lexically_normal().string();
+  };
+  json camera = {{"eye", vec(s.camera.eye)}, {"target", vec(s.camera.target)}, {"up", vec(s.camera.up)},
+                 {"bottom", s.camera.bottom}, {"top", s.camera.top}, {"near", s.camera.near}, {"far", s.camera.far}};
+  if (s.camera.left) camera["left"] = *s.camera.left, camera["right"] = *s.camera.right;
+  json objects = json::array();
+  for (const ObjectDesc& o : s.objects) {
+    json j = {{"mesh", absolute(o.mesh)}, {"diffuse", vec(o.diffuse)}, {"scale", vec(o.scale)},
+              {"translation", vec(o.translation)}, {"rotation_axis", vec(o.rotation_axis)}, {"angle_deg", o.angle_deg},
+              {"rotation_speed_deg_s", o.rotation_speed_deg_s}, {"draw_order", o.draw_order}};
+    if (!o.texture.empty()) j["texture"] = absolute(o.texture);
+    objects.push_back(j);
+  }
+  const json j = {{"window", {{"width", s.width}, {"height", s.height}}},
+                  {"camera", camera},
+                  {"light", {{"position", vec(s.light.position)}, {"intensity", vec(s.light.intensity)}}},
+                  {"background", vec(s.background)},
+                  {"objects", objects}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace ro

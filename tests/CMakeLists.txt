@@ -106,6 +106,14 @@ add_test(NAME study.ci_run
   COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames ${study_frames} --keep-images --out ${RASTER_STUDY_DIR})
 set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu)
 find_package(Python3 COMPONENTS Interpreter)
+# The external backend (docs/external.md): the self adapter (raster render itself) gives 0
+# differing pixels with --strict; broken on purpose, each way fails as it should, case by case.
+foreach(kind ok yflip column size garbage nopng crash exit timeout missing)
+  add_test(NAME external.${kind}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_external.py $<TARGET_FILE:raster>
+            ${CMAKE_CURRENT_SOURCE_DIR}/external/external.json ${PROJECT_BINARY_DIR}/external-${kind} ${kind})
+  set_tests_properties(external.${kind} PROPERTIES TIMEOUT 120 LABELS external)
+endforeach()
 # Not run is a result: a frame beyond fixed16's guard band, every backend; the study finishes.
 add_test(NAME study.not_run_is_a_result
   COMMAND sh -c "\"$0\" study --set \"$1\" --numeric fixed8,fixed16 --frames 1 --out \"$2\" && \"$3\" \"$4\" \"$2/study.json\""
