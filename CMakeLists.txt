@@ -63,6 +63,7 @@ add_subdirectory(vk_raster)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(assets)
+add_subdirectory(examples)  # external rasterizers for exec: backends (docs/external.md)
 # Unity builds where files share heavy headers (CLI11 in every command, nlohmann-json in the
 # scene and compare files): the project's build time on 2 cores halves (docs/decisions.md,
 # "Build time"). gpu/ and the GPU tests stay file by file (their anonymous namespaces reuse names).

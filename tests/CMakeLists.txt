@@ -114,6 +114,22 @@ foreach(kind ok yflip column size garbage nopng crash exit timeout missing)
             ${CMAKE_CURRENT_SOURCE_DIR}/external/external.json ${PROJECT_BINARY_DIR}/external-${kind} ${kind})
   set_tests_properties(external.${kind} PROPERTIES TIMEOUT 120 LABELS external)
 endforeach()
+# The worked example (examples/student-raster): a naive rasterizer's known faults, found.
+if(TARGET student-raster)
+  add_test(NAME external.student_raster
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_adapter.py $<TARGET_FILE:raster>
+            $<TARGET_FILE:student-raster> ${CMAKE_CURRENT_SOURCE_DIR}/external/student.json
+            ${PROJECT_BINARY_DIR}/external-student ${CMAKE_CURRENT_SOURCE_DIR}/external/student_expect.json)
+  set_tests_properties(external.student_raster PROPERTIES TIMEOUT 120 LABELS external)
+endif()
+# Mesa's OpenGL (examples/gl-raster): the same coverage as the contract on the same small cases.
+if(TARGET gl-raster)
+  add_test(NAME external.gl_raster
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_adapter.py $<TARGET_FILE:raster>
+            $<TARGET_FILE:gl-raster> ${CMAKE_CURRENT_SOURCE_DIR}/external/student.json
+            ${PROJECT_BINARY_DIR}/external-gl ${CMAKE_CURRENT_SOURCE_DIR}/external/gl_expect.json)
+  set_tests_properties(external.gl_raster PROPERTIES TIMEOUT 120 LABELS external)
+endif()
 # Not run is a result: a frame beyond fixed16's guard band, every backend; the study finishes.
 add_test(NAME study.not_run_is_a_result
   COMMAND sh -c "\"$0\" study --set \"$1\" --numeric fixed8,fixed16 --frames 1 --out \"$2\" && \"$3\" \"$4\" \"$2/study.json\""
