@@ -172,15 +172,9 @@ Shard parse_shard(const std::string& text) {
 
 // REFERENCE,TEST split at the comma outside quotes (an exec: command may quote one).
 std::pair<std::string, std::string> split_backends(const std::string& list) {
-  char quote = 0;
-  for (size_t i = 0; i < list.size(); ++i) {
-    const char c = list[i];
-    if (quote) quote = c == quote ? 0 : quote;
-    else if (c == '\'' || c == '"') quote = c;
-    else if (c == '\\') ++i;
-    else if (c == ',') return {list.substr(0, i), list.substr(i + 1)};
-  }
-  input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu or cpu,exec:COMMAND");
+  const std::vector<std::string> items = split_backend_list(list);
+  if (items.size() != 2) input_error("--backends", "expected REFERENCE,TEST such as cpu,gpu or cpu,exec:COMMAND");
+  return {items[0], items[1]};
 }
 
 // One side of a case: a frame rendered in this process, or one an exec: command wrote.

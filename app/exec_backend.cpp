@@ -25,6 +25,23 @@ namespace fs = std::filesystem;
 
 bool is_exec_backend(const std::string& spec) { return spec.rfind("exec:", 0) == 0; }
 
+std::vector<std::string> split_backend_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  char quote = 0;
+  for (std::size_t i = 0; i <= list.size(); ++i) {
+    const char c = i < list.size() ? list[i] : ',';
+    if (quote) quote = c == quote ? 0 : quote;
+    else if (c == '\'' || c == '"') quote = c;
+    else if (c == '\\') ++i;
+    else if (c == ',') {
+      if (i > start) items.push_back(list.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return items;
+}
+
 std::vector<std::string> split_command_line(const std::string& where, const std::string& line) {
   std::vector<std::string> words;
   std::string word;

@@ -41,5 +41,8 @@ class ExecBackend {
 };
 
 bool is_exec_backend(const std::string& spec);
+// A comma-separated backend list split at the commas outside quotes (an exec: command may
+// quote one), empty items dropped.
+std::vector<std::string> split_backend_list(const std::string& list);
 
 }  // namespace ro

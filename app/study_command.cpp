@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "backends.h"
 #include "errors.h"
+#include "exec_backend.h"
 #include "frame_data.h"
 #include "frame_outputs.h"
 #include "image_io.h"
@@ -41,6 +43,7 @@ struct StudyOptions {
   // variants and exact; 0 for every core.
   int threads = 1;
   bool keep_images = false;  // every run's PNG and id PFM, so the report can be recounted
+  double exec_timeout = 60.0;  // seconds an exec: backend may take a case
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -100,8 +103,14 @@ class Study {
       variants_.push_back(*v);
     }
     if (variants_.empty()) variants_ = numeric_variants();
-    for (const std::string& b : split(o.backends)) {
-      if (b != "cpu" && b != "gpu" && b != "vk-raster") input_error("--backends", "unknown backend '" + b + "' (cpu, gpu, vk-raster)");
+    for (const std::string& b : split_backend_list(o.backends)) {
+      if (is_exec_backend(b)) {  // an external rasterizer: one run a case, beside the variants
+        if (exec_) input_error("--backends", "one exec: backend at a time");
+        exec_.emplace(b, o.exec_timeout);
+        continue;
+      }
+      if (b != "cpu" && b != "gpu" && b != "vk-raster")
+        input_error("--backends", "unknown backend '" + b + "' (cpu, gpu, vk-raster, exec:COMMAND)");
       if (b == "vk-raster") driver_ = true;
       else if (std::find(backend_names_.begin(), backend_names_.end(), b) == backend_names_.end()) backend_names_.push_back(b);
     }
@@ -116,6 +125,7 @@ class Study {
     for (const NumericVariant& v : variants_) report.numeric.push_back(v.name);
     report.backends = backend_names_;
     if (driver_) report.backends.push_back("vk-raster");
+    if (exec_) report.backends.push_back(exec_->spec());
     size_t total = 0, done = 0;
     for (const SceneSetEntry& e : set_.scenes) total += e.modes.size() * e.angles.size();
     SceneCache scenes;
@@ -209,6 +219,7 @@ class Study {
     const FrameData reference = frame_from_render(exact);
     const std::string folder = "cases/" + scene_name_ + "/" + c.mode + "_" + fmt_angle(angle) + "/";
     if (o_.keep_images) c.exact_png = keep(folder + "exact", exact);
+    if (exec_) c.external = run_external(loaded, mode, angle, reference, folder);
     for (Job& j : jobs) {
       StudyRun& run = j.at.in(c);
       run.ran = true;
@@ -222,6 +233,28 @@ class Study {
       keep_if_worst(j, run.wrong(), d, reference, c);
     }
     return c;
+  }
+
+  // The external rasterizer's run of a case: its error against exact, the command's wall time
+  // (its start and its files included: one run, not --frames), or not run with the reason.
+  StudyRun run_external(const LoadedScene& loaded, Mode mode, float angle, const FrameData& reference,
+                        const std::string& folder) {
+    StudyRun run;
+    run.backend = exec_->spec();
+    const std::string name = scene_name_ + "/" + std::string(mode_name(mode)) + "/" + fmt_angle(angle);
+    const ExecOutcome e = exec_->run(loaded, mode, angle, "fixed8", name, fs::path(o_.out) / folder / "exec");
+    if (!e.frame) {
+      run.skipped = e.failure;
+      return run;
+    }
+    run.ran = true;
+    run.frames = 1;
+    run.ms_median = run.ms_min = e.ms;
+    run.path = "an external command (its start and files included)";
+    const PairDiff d = compare_frames(reference, *e.frame);
+    for (int k = 1; k < DIFF_CLASS_COUNT; ++k) run.classes[k] = d.per_class[k].pixels;
+    if (o_.keep_images) run.png = folder + "exec/out/color.png";
+    return run;
   }
 
   // Writes a frame's PNG and id PFM (docs/formats.md) under the report; returns the PNG's path in it.
@@ -298,6 +331,7 @@ class Study {
   std::vector<NumericVariant> variants_;
   std::vector<std::string> backend_names_;
   bool driver_ = false;  // vk-raster asked for: one run a case, beside the variants
+  std::optional<ExecBackend> exec_;  // an external rasterizer asked for, likewise
   std::map<std::string, Worst> worst_of_;  // by Job::label()
   std::size_t case_index_ = 0;             // of the case run_case is running, in its scene
   const LoadedScene* current_scene_ = nullptr;  // the case run_case is running
@@ -334,13 +368,16 @@ void add_study_command(CLI::App& app, int& exit_status) {
   CLI::App* c = app.add_subcommand("study", "Error against run time for each numeric variant, against the exact one");
   c->add_option("--set", o->set, "scene-set file (JSON); default: assets/scenes/sets/study.json");
   c->add_option("--numeric", o->numeric, "comma-separated variants (default: all: " + numeric_names() + ")");
-  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (every variant but exact), vk-raster (the driver's "
+  c->add_option("--backends", o->backends, "comma-separated: cpu, gpu (every variant but exact), exec:COMMAND (an external "
+                                           "rasterizer, one point: docs/external.md), vk-raster (the driver's "
                                            "own rasterizer: one point, no variants)")->capture_default_str();
   c->add_option("--frames", o->frames, "timed frames per case and variant (median reported)")->capture_default_str();
   c->add_option("--out", o->out, "report folder (study.json, index.html, plot-SCENE.svg)")->capture_default_str();
   c->add_option("--device", o->device, "gpu: Vulkan device index from `raster devices`");
   c->add_option("--threads", o->threads, "cpu: render threads for the fixed-point variants (0: every core; "
                                          "default 1, as the float variants and exact run on one)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--exec-timeout", o->exec_timeout, "seconds an exec: backend may take a case (docs/external.md)")
+      ->capture_default_str();
   c->add_flag("--keep-images", o->keep_images, "write every run's PNG and id PFM beside the report (for recounting)");
   c->callback([o, &exit_status] { exit_status = run_study(*o); });
 }

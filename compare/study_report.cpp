@@ -56,7 +56,28 @@ Axes axes_for(const std::vector<StudyPoint>& points) {
 }
 
 const char* backend_colour(const std::string& backend) {
-  return backend == "gpu" ? "#e8590c" : backend == "vk-raster" ? "#7048e8" : "#1c7ed6";
+  return backend == "gpu" ? "#e8590c" : backend == "vk-raster" ? "#7048e8" : backend.rfind("exec:", 0) == 0 ? "#c2255c" : "#1c7ed6";
+}
+
+// A point of the project's own variants (the Pareto front is over these), not the driver's or
+// an external rasterizer's.
+bool is_variant(const StudyPoint& p) { return p.numeric != "driver" && p.numeric != "external"; }
+
+// An exec: backend's program, for labels: the file name of the command's first word, or of its
+// second where the first is an interpreter (python3 adapter.py).
+std::string program_of(const std::string& backend) {
+  std::vector<std::string> words;
+  std::size_t start = 5;
+  for (std::size_t i = 5; i <= backend.size(); ++i)
+    if (i == backend.size() || backend[i] == ' ') {
+      if (i > start) words.push_back(backend.substr(start, i - start));
+      start = i + 1;
+    }
+  auto name = [](const std::string& w) { return w.substr(w.rfind('/') == std::string::npos ? 0 : w.rfind('/') + 1); };
+  if (words.empty()) return backend;
+  const std::string first = name(words[0]);
+  const bool interpreter = first.rfind("python", 0) == 0 || first == "sh" || first == "bash" || first == "node";
+  return interpreter && words.size() > 1 ? name(words[1]) : first;
 }
 
 // Every run of a scene with the point it sums into: (numeric or "driver", backend).
@@ -66,11 +87,13 @@ void for_each_run(const StudyScene& scene, F f) {
     for (const StudyVariant& v : c.variants)
       for (const StudyRun& r : v.runs) f(v.numeric, r, &v);
     if (c.driver) f(std::string("driver"), *c.driver, static_cast<const StudyVariant*>(nullptr));
+    if (c.external) f(std::string("external"), *c.external, static_cast<const StudyVariant*>(nullptr));
   }
 }
 
 std::string point_label(const StudyPoint& p) {
   if (p.backend == "vk-raster") return "vk-raster";
+  if (p.numeric == "external") return program_of(p.backend);
   return p.numeric + (p.backend == "cpu" ? "" : " (" + p.backend + ")");
 }
 
@@ -96,12 +119,12 @@ std::vector<StudyPoint> study_points(const StudyScene& scene) {
   std::vector<StudyPoint> points;
   for (const auto& key : order)
     if (complete[key]) points.push_back(sums[key]);
-  // The front is over the variants, the choices this project offers; the driver is a point to
-  // compare with, not one of them.
+  // The front is over the variants, the choices this project offers; the driver and an external
+  // rasterizer are points to compare with, not among them.
   for (StudyPoint& p : points) {
-    p.pareto = p.backend != "vk-raster";
+    p.pareto = is_variant(p);
     for (const StudyPoint& q : points)
-      if (&q != &p && q.backend != "vk-raster" && q.ms <= p.ms && q.wrong <= p.wrong && (q.ms < p.ms || q.wrong < p.wrong))
+      if (&q != &p && is_variant(q) && q.ms <= p.ms && q.wrong <= p.wrong && (q.ms < p.ms || q.wrong < p.wrong))
         p.pareto = false;
   }
   return points;
@@ -125,7 +148,8 @@ std::string study_json(const StudyReport& report) {
       }
       cases.push_back({{"mode", c.mode}, {"angle_deg", c.angle_deg}, {"clear_ms", c.clear_ms},
                        {"exact_image", c.exact_png.empty() ? json(nullptr) : json(c.exact_png)}, {"variants", variants},
-                       {"driver", c.driver ? run_json(*c.driver, pixels) : json(nullptr)}});
+                       {"driver", c.driver ? run_json(*c.driver, pixels) : json(nullptr)},
+                       {"external", c.external ? run_json(*c.external, pixels) : json(nullptr)}});
     }
     json points = json::array();
     for (const StudyPoint& p : study_points(s))
@@ -215,8 +239,14 @@ std::string study_svg(const StudyScene& scene) {
        "\" y=\"80\">vk-raster (driver)</text>\n<line x1=\"" + fmt("%g", lx - 6) + "\" y1=\"94\" x2=\"" +
        fmt("%g", lx + 6) + "\" y2=\"94\" stroke=\"#2b8a3e\" stroke-dasharray=\"5,3\"/><text x=\"" + fmt("%g", lx + 8) +
        "\" y=\"98\">Pareto front</text>\n";
+  const auto external = std::find_if(points.begin(), points.end(), [](const StudyPoint& p) { return p.numeric == "external"; });
   // The driver's device under the legend, wrapped at word boundaries to the legend's width.
   double line_y = 116;
+  if (external != points.end()) {
+    s += "<circle cx=\"" + fmt("%g", lx) + "\" cy=\"112\" r=\"4\" fill=\"" + backend_colour(external->backend) +
+         "\"/><text x=\"" + fmt("%g", lx + 8) + "\" y=\"116\">" + escape(program_of(external->backend)) + " (exec)</text>\n";
+    line_y = 134;
+  }
   std::string line;
   auto flush = [&] {
     s += "<text x=\"" + fmt("%g", lx - 6) + "\" y=\"" + fmt("%g", line_y) + "\" font-size=\"9\">" + escape(line) + "</text>\n";

@@ -13,8 +13,8 @@
 namespace ro {
 
 // 2: vk-raster (the driver) beside the variants, each run's code path, "not run" for a frame
-// beyond a variant's guard band.
-inline constexpr int STUDY_SCHEMA_VERSION = 2;
+// beyond a variant's guard band. 3: an external rasterizer (exec:COMMAND) beside them too.
+inline constexpr int STUDY_SCHEMA_VERSION = 3;
 
 struct StudyRun {  // one backend's run of one variant on one case
   std::string backend;
@@ -47,6 +47,7 @@ struct StudyCase {
   std::string exact_png;  // --keep-images: the exact variant's frame (and STEM.ids.pfm)
   std::vector<StudyVariant> variants;
   std::optional<StudyRun> driver;  // vk-raster, when the study was asked for it
+  std::optional<StudyRun> external;  // an exec: backend (docs/external.md), when asked for
 };
 
 struct StudyScene {
@@ -58,7 +59,8 @@ struct StudyScene {
 
 // One point of a scene's plot: a variant on a backend, summed over the scene's cases. The
 // driver's point has numeric "driver", backend "vk-raster" and no crack counts (they count a
-// variant's arithmetic along shared edges; the driver's is not known to the study).
+// variant's arithmetic along shared edges; the driver's is not known to the study); an
+// external rasterizer's has numeric "external" and its exec: backend, likewise.
 struct StudyPoint {
   std::string numeric, backend;
   double ms = 0.0;  // sum of the cases' median frame ms

@@ -114,6 +114,11 @@ foreach(kind ok yflip column size garbage nopng crash exit timeout missing)
             ${CMAKE_CURRENT_SOURCE_DIR}/external/external.json ${PROJECT_BINARY_DIR}/external-${kind} ${kind})
   set_tests_properties(external.${kind} PROPERTIES TIMEOUT 120 LABELS external)
 endforeach()
+add_test(NAME external.study
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_study.py $<TARGET_FILE:raster>
+          ${CMAKE_CURRENT_SOURCE_DIR}/external/study.json ${PROJECT_BINARY_DIR}/external-study
+          ${PROJECT_SOURCE_DIR}/docs/study.schema.json)
+set_tests_properties(external.study PROPERTIES TIMEOUT 180 LABELS external)
 # The worked example (examples/student-raster): a naive rasterizer's known faults, found.
 if(TARGET student-raster)
   add_test(NAME external.student_raster
