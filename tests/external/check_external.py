@@ -5,7 +5,7 @@ self adapter working or broken one way, and checks what the report says (docs/ex
     check_external.py RASTER SET OUT KIND
 
 KIND: ok (0 differing with --strict), yflip and column (colour differences, exit 1), size,
-garbage, nopng, crash, exit, timeout (every case fails with its reason, the run goes on, exit 1),
+garbage, nopng, badpfm, crash, exit, timeout (every case fails with its reason, the run goes on, exit 1),
 missing (a command that cannot start: exit 2 naming it, no report)."""
 import json
 import os
@@ -57,7 +57,7 @@ if kind in ("yflip", "column"):
         if c["failures"] and any(f.startswith("render failed") for f in c["failures"]):
             fail(f"{c['name']}: rendered, so no render failure expected")
     sys.exit(0)
-expected = {"size": "size 80x45, the case is 160x90", "garbage": "not a PNG", "nopng": "wrote no color.png",
+expected = {"size": "size 80x45, the case is 160x90", "garbage": "not a PNG", "nopng": "wrote no color.png", "badpfm": "ids.pfm: ",
             "crash": "killed by signal 11", "exit": "exited with status 3; stderr: self_adapter: failing on purpose",
             "timeout": "ran past the --exec-timeout of 3 s"}[kind]
 for c in cases:

@@ -5,7 +5,8 @@ with --break KIND, one that is broken on purpose, for tests/CMakeLists.txt's ext
     self_adapter.py RASTER [--break KIND] CASE_JSON OUT_DIR
 
 KIND: yflip, column (shifted one pixel right), size (half size), timeout (sleeps), garbage
-(random bytes as color.png), crash (SIGSEGV), exit (status 3 with a message), nopng."""
+(random bytes as color.png), crash (SIGSEGV), exit (status 3 with a message), nopng, badpfm
+(a truncated ids.pfm)."""
 import json
 import os
 import signal
@@ -38,6 +39,10 @@ png = os.path.join(out, "color.png")
 subprocess.run([raster, "render", "--scene", case["scene_file"], "--mode", case["mode"], "--angle", repr(case["angle_deg"]),
                 "--numeric", case["numeric"], "--out", png, "--id-out", os.path.join(out, "ids.pfm"),
                 "--depth-out", os.path.join(out, "depth.pfm")], check=True, stdout=subprocess.DEVNULL)
+if kind == "badpfm":
+    ids = os.path.join(out, "ids.pfm")
+    data = open(ids, "rb").read()
+    open(ids, "wb").write(data[: len(data) // 2])
 edit = {"yflip": ["-flip"], "column": ["-roll", "+1+0"], "size": ["-resize", "50%"]}.get(kind)
 if edit:  # the image only: ids and depth are dropped, so the classes come from colour
     subprocess.run(["convert", png] + edit + [png], check=True)
