@@ -39,6 +39,7 @@ std::vector<std::string> split_backend_list(const std::string& list) {
       start = i + 1;
     }
   }
+  if (quote) input_error("--backends", std::string("unterminated ") + quote + " in '" + list + "'");
   return items;
 }
 
