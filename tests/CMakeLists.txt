@@ -114,6 +114,12 @@ foreach(kind ok yflip column size garbage nopng badpfm crash exit timeout missin
             ${CMAKE_CURRENT_SOURCE_DIR}/external/external.json ${PROJECT_BINARY_DIR}/external-${kind} ${kind})
   set_tests_properties(external.${kind} PROPERTIES TIMEOUT 120 LABELS external)
 endforeach()
+set_tests_properties(external.ok PROPERTIES FIXTURES_SETUP external_cases)
+# The case and triangle files it wrote, against their schemas (docs/case.schema.json, docs/triangles.schema.json).
+add_test(NAME external.case_files_valid
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/validate_case_files.py ${PROJECT_SOURCE_DIR}/docs
+          ${PROJECT_BINARY_DIR}/external-ok)
+set_tests_properties(external.case_files_valid PROPERTIES FIXTURES_REQUIRED external_cases LABELS external)
 add_test(NAME external.study
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_study.py $<TARGET_FILE:raster>
           ${CMAKE_CURRENT_SOURCE_DIR}/external/study.json ${PROJECT_BINARY_DIR}/external-study
