@@ -93,9 +93,13 @@ std::string stderr_tail(const fs::path& path) {
   std::string text = read_text(path);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   if (text.empty()) return "";
-  std::size_t start = text.size();
-  for (int lines = 0; lines < 5 && start > 0; ++lines) start = text.rfind('\n', start - 1) == std::string::npos ? 0 : text.rfind('\n', start - 1);
-  std::string tail = text.substr(start == 0 ? 0 : start + 1);
+  std::size_t start = 0, end = text.size();  // after the fifth newline from the end
+  for (int lines = 0; lines < 5; ++lines) {
+    const std::size_t newline = end == 0 ? std::string::npos : text.rfind('\n', end - 1);
+    if (newline == std::string::npos) break;
+    start = newline + 1, end = newline;
+  }
+  std::string tail = text.substr(start);
   if (tail.size() > 800) tail = "..." + tail.substr(tail.size() - 800);
   for (char& c : tail)
     if (c == '\n') c = '|';

@@ -1,24 +1,17 @@
 #include "triangle_setup.h"
 
-#include <algorithm>
-
 namespace ro {
 namespace {
 
-// Biases and bounding box of a triangle whose snapped vertices and positive area are set.
-// As raster_shared.h's box_first and box_last, on the grid's bits: pixels from (min X) >> bits
-// to (max X) >> bits, clamped to [0, size-1].
+// Biases and bounding box (on the grid's bits) of a triangle whose snapped vertices and positive
+// area are set.
 void finish_setup(int width, int height, int bits, TriangleSetup& t) {
   for (int i = 0; i < 3; ++i) t.bias[i] = edge_bias(t.edge_start(i), t.edge_end(i));
   t.bits = bits;
-  auto first = [&](int64_t a, int64_t b, int64_t c) { return int(std::max<int64_t>(std::min({a, b, c}) >> bits, 0)); };
-  auto last = [&](int64_t a, int64_t b, int64_t c, int size) {
-    return int(std::min<int64_t>(std::max({a, b, c}) >> bits, int64_t(size) - 1));
-  };
-  t.min_x = first(t.v[0].x, t.v[1].x, t.v[2].x);
-  t.min_y = first(t.v[0].y, t.v[1].y, t.v[2].y);
-  t.max_x = last(t.v[0].x, t.v[1].x, t.v[2].x, width);
-  t.max_y = last(t.v[0].y, t.v[1].y, t.v[2].y, height);
+  t.min_x = box_first_bits(t.v[0].x, t.v[1].x, t.v[2].x, bits);
+  t.min_y = box_first_bits(t.v[0].y, t.v[1].y, t.v[2].y, bits);
+  t.max_x = box_last_bits(t.v[0].x, t.v[1].x, t.v[2].x, width, bits);
+  t.max_y = box_last_bits(t.v[0].y, t.v[1].y, t.v[2].y, height, bits);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ struct TriangleSetup {
   i64vec2 edge_start(int i) const { return v[(i + 1) % 3]; }
   i64vec2 edge_end(int i) const { return v[(i + 2) % 3]; }
   // Pixel i's centre in fixed units; how edge i changes a pixel right (x) and a pixel up (y).
-  int64_t pixel_centre(int i) const { return (int64_t(i) << bits) + (int64_t(1) << (bits - 1)); }
+  int64_t pixel_centre(int i) const { return pixel_centre_bits(i, bits); }
   int64_t step_x(int i) const { return -(edge_end(i).y - edge_start(i).y) * (int64_t(1) << bits); }
   int64_t step_y(int i) const { return (edge_end(i).x - edge_start(i).x) * (int64_t(1) << bits); }
 };

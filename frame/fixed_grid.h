@@ -17,7 +17,7 @@ struct FixedGrid {
   int64_t snap(float window_coord) const { return snap_bits(window_coord, bits); }
   i64vec2 snap(glm::vec2 w) const { return i64vec2(snap(w.x), snap(w.y)); }
   // Pixel i's centre, i + 1/2, in fixed units.
-  int64_t pixel_centre(int i) const { return (int64_t(i) << bits) + (int64_t(1) << (bits - 1)); }
+  int64_t pixel_centre(int i) const { return pixel_centre_bits(i, bits); }
   // The pixel holding fixed coordinate X (an arithmetic shift: floor for negative X too).
   int pixel_of(int64_t X) const { return int(X >> bits); }
   // Window x and y within the band (false for NaN), as inside_guard_band for the contract.

@@ -144,8 +144,10 @@ RO_FN int64_t snap_bits(float window_coord, int bits) {
 // The contract's SUBPIXEL_BITS.
 RO_FN int64_t snap(float window_coord) { return snap_bits(window_coord, SUBPIXEL_BITS); }
 
-// Fixed-point position of pixel i's centre, i + 0.5.
-RO_FN int64_t pixel_centre(int i) { return (int64_t(i) << SUBPIXEL_BITS) + SUBPIXEL_HALF; }
+// Fixed-point position of pixel i's centre, i + 0.5, with `bits` fraction bits (the study's
+// fixed variants, frame/fixed_grid.h), and with the contract's SUBPIXEL_BITS.
+RO_FN int64_t pixel_centre_bits(int i, int bits) { return (int64_t(i) << bits) + (int64_t(1) << (bits - 1)); }
+RO_FN int64_t pixel_centre(int i) { return pixel_centre_bits(i, SUBPIXEL_BITS); }
 
 // Edge function of the directed edge a->b at p: twice the signed area of (a, b, p).
 // Positive when p lies to the left of a->b, i.e. inside a counter-clockwise triangle (y up).
@@ -161,12 +163,14 @@ RO_FN int64_t edge_step_y(i64vec2 a, i64vec2 b) { return (b.x - a.x) * SUBPIXEL_
 // Pixel bounding box of snapped coordinates a, b, c along one axis, clamped to [0, size-1].
 // Pixel i's centre is (i + 1/2) * ONE, so the pixels from (min X) >> S to (max X) >> S hold
 // every centre the triangle can cover (arithmetic shifts: floor for negative X too).
-RO_FN int box_first(int64_t a, int64_t b, int64_t c) {
-  return int(max(min(min(a, b), c) >> SUBPIXEL_BITS, int64_t(0)));
+RO_FN int box_first_bits(int64_t a, int64_t b, int64_t c, int bits) {
+  return int(max(min(min(a, b), c) >> bits, int64_t(0)));
 }
-RO_FN int box_last(int64_t a, int64_t b, int64_t c, int size) {
-  return int(min(max(max(a, b), c) >> SUBPIXEL_BITS, int64_t(size) - int64_t(1)));
+RO_FN int box_last_bits(int64_t a, int64_t b, int64_t c, int size, int bits) {
+  return int(min(max(max(a, b), c) >> bits, int64_t(size) - int64_t(1)));
 }
+RO_FN int box_first(int64_t a, int64_t b, int64_t c) { return box_first_bits(a, b, c, SUBPIXEL_BITS); }
+RO_FN int box_last(int64_t a, int64_t b, int64_t c, int size) { return box_last_bits(a, b, c, size, SUBPIXEL_BITS); }
 
 // The float numeric variants' pixel box (docs/study.md): the centres i + 1/2 within [lo, hi] of
 // the unsnapped coordinates, one pixel to spare, clamped in float before converting (the

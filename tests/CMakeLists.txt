@@ -125,22 +125,17 @@ add_test(NAME external.study
           ${CMAKE_CURRENT_SOURCE_DIR}/external/study.json ${PROJECT_BINARY_DIR}/external-study
           ${PROJECT_SOURCE_DIR}/docs/study.schema.json)
 set_tests_properties(external.study PROPERTIES TIMEOUT 180 LABELS external)
-# The worked example (examples/student-raster): a naive rasterizer's known faults, found.
-if(TARGET student-raster)
-  add_test(NAME external.student_raster
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_adapter.py $<TARGET_FILE:raster>
-            $<TARGET_FILE:student-raster> ${CMAKE_CURRENT_SOURCE_DIR}/external/student.json
-            ${PROJECT_BINARY_DIR}/external-student ${CMAKE_CURRENT_SOURCE_DIR}/external/student_expect.json)
-  set_tests_properties(external.student_raster PROPERTIES TIMEOUT 120 LABELS external)
-endif()
-# Mesa's OpenGL (examples/gl-raster): the same coverage as the contract on the same small cases.
-if(TARGET gl-raster)
-  add_test(NAME external.gl_raster
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_adapter.py $<TARGET_FILE:raster>
-            $<TARGET_FILE:gl-raster> ${CMAKE_CURRENT_SOURCE_DIR}/external/student.json
-            ${PROJECT_BINARY_DIR}/external-gl ${CMAKE_CURRENT_SOURCE_DIR}/external/gl_expect.json)
-  set_tests_properties(external.gl_raster PROPERTIES TIMEOUT 120 LABELS external)
-endif()
+# The adapters in examples/ on four small cases: the worked example (student-raster) gets its
+# known faults found, Mesa's OpenGL (gl-raster) the contract's coverage (tests/external/*_expect.json).
+foreach(adapter student gl)
+  if(TARGET ${adapter}-raster)
+    add_test(NAME external.${adapter}_raster
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_adapter.py $<TARGET_FILE:raster>
+              $<TARGET_FILE:${adapter}-raster> ${CMAKE_CURRENT_SOURCE_DIR}/external/adapters.json
+              ${PROJECT_BINARY_DIR}/external-${adapter} ${CMAKE_CURRENT_SOURCE_DIR}/external/${adapter}_expect.json)
+    set_tests_properties(external.${adapter}_raster PROPERTIES TIMEOUT 120 LABELS external)
+  endif()
+endforeach()
 # Not run is a result: a frame beyond fixed16's guard band, every backend; the study finishes.
 add_test(NAME study.not_run_is_a_result
   COMMAND sh -c "\"$0\" study --set \"$1\" --numeric fixed8,fixed16 --frames 1 --out \"$2\" && \"$3\" \"$4\" \"$2/study.json\""

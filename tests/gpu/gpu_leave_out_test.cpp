@@ -19,6 +19,19 @@ bool has(const RenderStats& s, const std::string& item) {
   return false;
 }
 
+// Every buffer and count of a planned gpu frame equal to the cpu's whole frame, and the colour
+// of the colour-only one.
+void expect_same_frames(const RenderResult& cpu, const RenderResult& planned, const RenderResult& colour_only,
+                        const std::string& what) {
+  const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
+  EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
+  EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth";
+  EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
+  EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
+  EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
+  EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+}
+
 TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
   GpuRenderer& gpu = test::gpu_renderer();
   size_t small_edge_frames = 0, depth_tests_left_out = 0, wire_resolves_left_out = 0,
@@ -34,14 +47,8 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
         const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
-        const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
-        EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
-        EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth";
-        EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
-        EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
-        EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
         const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
-        EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+        expect_same_frames(cpu, planned, colour_only, what);
         EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
         // No ids asked for: the outlines are drawn object by object, storing colour, no resolve;
         // scenes whose objects outline in several colours (the multi-object scene) check the order.
@@ -152,14 +159,8 @@ TEST(GpuLeaveOut, FixedVariantsPlannedEqualTheCpuOnTheirGrid) {
         const std::string what = std::string(name) + " " + c.name + " " + std::string(mode_name(mode));
         const RenderResult cpu = render_cpu_numeric(loaded, mode, 37.0f, v);
         const RenderResult planned = gpu.render(loaded, mode, 37.0f, {FrameOutputs::all(), false});
-        const Framebuffer &a = cpu.framebuffer, &b = planned.framebuffer;
-        EXPECT_EQ(test::differing(a.colour, b.colour), 0u) << what << ": colour";
-        EXPECT_EQ(test::differing(a.depth, b.depth), 0u) << what << ": depth";
-        EXPECT_EQ(test::differing(a.id, b.id), 0u) << what << ": ids";
-        EXPECT_EQ(test::differing(a.texel, b.texel), 0u) << what << ": texels";
-        EXPECT_TRUE(cpu.stats.same_counts(planned.stats)) << what;
         const RenderResult colour_only = gpu.render(loaded, mode, 37.0f, {FrameOutputs::colour_only(), false});
-        EXPECT_EQ(test::differing(a.colour, colour_only.framebuffer.colour), 0u) << what << ": colour only";
+        expect_same_frames(cpu, planned, colour_only, what);
         planned_frames += !planned.stats.left_out.empty();
         small_edge_frames += has(colour_only.stats, "64-bit edge functions");
       }
