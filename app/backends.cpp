@@ -34,7 +34,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
       options.device = device_;
       gpu_ = std::make_unique<GpuRenderer>(options);
     }
-    variant->check_size(scene.scene.width, scene.scene.height);
+    variant->check_frame(scene.scene);
     const bool fixed = variant->kind == NumericKind::fixed || variant->kind == NumericKind::fixed_i32;
     gpu_->set_numeric(fixed ? variant->subpixel_bits : SUBPIXEL_BITS, fixed ? variant->guard_band_pixels() : GUARD_BAND_PIXELS,
                       variant->kind == NumericKind::fixed_i32,

@@ -213,7 +213,7 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
   SceneCache scenes;
   size_t index = 0;
   for (const SceneSetEntry& e : set.scenes) {
-    const SceneChoice choice{e.scene, e.mesh, e.texture, e.size};
+    const SceneChoice choice{e.scene, e.mesh, e.texture, e.size, {}, {}};
     for (Mode mode : e.modes) {
       const bool any = [&] {
         for (size_t k = 0; k < e.angles.size(); ++k)

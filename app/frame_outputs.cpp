@@ -46,6 +46,7 @@ std::string stats_json(const RenderStats& s, int width, int height, float angle_
                       {"culled_degenerate", s.culled_degenerate},
                       {"culled_outside", s.culled_outside},
                       {"clipped_guard_band", s.clipped_guard_band},
+                      {"clipped_near", s.clipped_near},
                       {"rejected_non_finite", s.rejected_non_finite},
                       {"mode", s.mode},
                       {"backend", s.backend},

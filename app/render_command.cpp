@@ -122,6 +122,9 @@ void add_render_command(CLI::App& app, int& exit_status) {
   render->add_option("--mesh", o->scene.mesh, "OBJ that replaces the first object's mesh");
   render->add_option("--texture", o->scene.texture, "texture (.tex or PNG) for the first object");
   render->add_option("--size", o->scene.size, "framebuffer size WIDTHxHEIGHT (default from the scene: 1600x900)");
+  render->add_option("--projection", o->scene.projection, "camera: orthographic (the seed) or perspective "
+                                                         "(fovy 40, near 1, far 100 unless the scene is perspective; docs/perspective.md)");
+  render->add_option("--fovy", o->scene.fovy_deg, "perspective: vertical field of view in degrees, in (0, 180)");
   render->add_option("--angle", o->angle_deg, "rotation angle in degrees, added to each object's own")->capture_default_str();
   render->add_option("--out", o->out, "PNG to write (default: MODE.png)");
   render->add_option("--out-dir", o->out_dir, "folder for --mode all")->capture_default_str();

@@ -2,6 +2,7 @@
 // render and compare so both pick scenes by the same rules (docs/decisions.md, Modes).
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -15,6 +16,8 @@ struct SceneChoice {
   std::string mesh;     // replaces the first object's mesh
   std::string texture;  // replaces the first object's texture
   std::string size;     // WIDTHxHEIGHT
+  std::string projection;       // --projection: "", "orthographic" or "perspective"
+  std::optional<float> fovy_deg;  // --fovy (perspective)
 };
 
 // --scene, else the bundled two-object scene for multi-object and the default scene for the
@@ -33,7 +36,7 @@ class SceneCache {
 
  private:
   // The choice, and whether the mode draws the bundled multi-object scene (choose_scene's rule).
-  using Key = std::tuple<std::string, std::string, std::string, std::string, bool>;
+  using Key = std::tuple<std::string, std::string, std::string, std::string, bool, std::string, float>;
   std::map<Key, LoadedScene> cache_;
 };
 

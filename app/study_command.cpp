@@ -134,13 +134,13 @@ class Study {
       scene_name_ = e.name;
       std::map<float, std::vector<std::optional<WatertightCounts>>> cracks;  // per angle, per variant
       for (Mode mode : e.modes) {
-        const LoadedScene& loaded = scenes.get(mode, SceneChoice{e.scene, e.mesh, e.texture, e.size});
+        const LoadedScene& loaded = scenes.get(mode, SceneChoice{e.scene, e.mesh, e.texture, e.size, {}, {}});
         scene.width = loaded.scene.width, scene.height = loaded.scene.height;
         for (float angle : e.angles) {
           std::fprintf(stderr, "study [%zu/%zu] %s/%s/%g\n", ++done, total, e.name.c_str(), std::string(mode_name(mode)).c_str(), angle);
           if (mode != Mode::wireframe && !cracks.count(angle))
             for (const NumericVariant& v : variants_)
-              cracks[angle].push_back(v.size_problem(scene.width, scene.height).empty() ? count_cracks(loaded, angle, v)
+              cracks[angle].push_back(v.frame_problem(loaded.scene).empty() ? count_cracks(loaded, angle, v)
                                                                                       : std::optional<WatertightCounts>());
           case_index_ = scene.cases.size();
           scene.cases.push_back(run_case(loaded, mode, angle, mode == Mode::wireframe ? nullptr : &cracks[angle]));
@@ -169,7 +169,7 @@ class Study {
       v.numeric = variants_[i].name;
       if (cracks) v.watertight = (*cracks)[i];
       v.runs.resize(backend_names_.size());
-      const std::string beyond_band = variants_[i].size_problem(loaded.scene.width, loaded.scene.height);
+      const std::string beyond_band = variants_[i].frame_problem(loaded.scene);
       for (size_t b = 0; b < backend_names_.size(); ++b) {
         StudyRun& r = v.runs[b];
         r.backend = backend_names_[b];

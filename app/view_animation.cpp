@@ -18,6 +18,8 @@ float AnimationClock::angle_deg() const {
 LoadedScene animated_scene(const LoadedScene& base, const ViewerState& s, const AnimationClock& c, int width, int height) {
   LoadedScene out = base;
   out.scene.width = width, out.scene.height = height;
+  // P: perspective (fovy 40, near 1, far 100, the scene's eye), or back to the seed's orthographic camera.
+  out.scene.camera = s.perspective ? perspective_camera(base.scene.camera) : orthographic_camera(base.scene.camera);
   const float angle = c.angle_deg();
   for (LoadedObject& o : out.objects) {
     // As render_cpu adds --angle (angle_deg + extra, in float), so the default speed's frames

@@ -85,7 +85,8 @@ int run_view(const ViewOptions& o) {
   parse_size("--size", o.size, width, height);
   if (!std::filesystem::is_directory(o.save_dir)) input_error("--save-dir", "'" + o.save_dir + "' is not a folder");
   ViewScenes scenes(o.sources);
-  scenes.get(state.mode, state.model);  // bad files are reported before a window opens
+  // Bad files are reported before a window opens; P starts from the scene's projection.
+  state.perspective = scenes.get(state.mode, state.model).scene.camera.projection == Projection::perspective;
 
   std::unique_ptr<ViewWindow> window;
   std::unique_ptr<gpu::Presenter> presenter;
@@ -189,6 +190,8 @@ void add_view_command(CLI::App& app, int& exit_status) {
   view->add_option("--scene", o->sources.scene, "scene file (JSON); default: the built-in default scene");
   view->add_option("--mesh", o->sources.mesh, "OBJ for the model (default: ../shared/assets/meshes/ogre.obj if present, else the scene's)");
   view->add_option("--texture", o->sources.texture, "texture (.tex or PNG) for the model");
+  view->add_option("--projection", o->sources.projection, "first camera (P toggles): orthographic or perspective (docs/perspective.md)");
+  view->add_option("--fovy", o->sources.fovy_deg, "perspective: vertical field of view in degrees");
   view->add_option("--size", o->size, "initial window size WIDTHxHEIGHT (frames follow the window's size)")->capture_default_str();
   view->add_option("--numeric", o->numeric, "numeric variant: " + numeric_names() + " (the gpu backend runs all but exact)")
       ->capture_default_str();

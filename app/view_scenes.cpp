@@ -10,6 +10,7 @@ SceneChoice view_scene_choice(const ViewSources& src, Mode mode, ViewModel model
                               const std::string& asset_dir) {
   SceneChoice c;
   c.scene = src.scene;
+  c.projection = src.projection, c.fovy_deg = src.fovy_deg;
   if (model == ViewModel::cube) {
     c.mesh = asset_dir + "/meshes/cube.obj";
     c.texture = src.texture;

@@ -2,6 +2,7 @@
 // or model again costs nothing. docs/view.md gives the rules.
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -12,6 +13,8 @@ namespace ro {
 
 struct ViewSources {
   std::string scene, mesh, texture;  // --scene, --mesh, --texture ("" when not given)
+  std::string projection;            // --projection
+  std::optional<float> fovy_deg;     // --fovy
 };
 
 // The primary model: --mesh; else, without --scene and outside multi-object mode, the shared

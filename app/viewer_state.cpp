@@ -18,6 +18,7 @@ std::optional<ViewKey> key_for_char(int c) {
     case 'M': return ViewKey::toggle_model;
     case 'B': return ViewKey::toggle_backend;
     case 'D': return ViewKey::toggle_diff;
+    case 'P': return ViewKey::toggle_projection;
     case 'S': return ViewKey::save;
     default: return std::nullopt;
   }
@@ -50,6 +51,7 @@ KeyEffect apply_key(ViewerState& s, ViewKey key) {
       e.changed = true;
       break;
     case ViewKey::toggle_diff: s.diff = !s.diff, e.changed = true; break;
+    case ViewKey::toggle_projection: s.perspective = !s.perspective, e.changed = true; break;
     case ViewKey::save: e.save = true; break;
     case ViewKey::quit: e.quit = true; break;
   }
@@ -72,11 +74,13 @@ const char* axis_name(Axis a) {
   }
 }
 
+const char* projection_name(const ViewerState& s) { return s.perspective ? "perspective" : "orthographic"; }
+
 std::string window_title(const ViewerState& s, const FrameFacts& f) {
   char buffer[512];
-  std::snprintf(buffer, sizeof buffer, "%s | %zu vertices | %zu triangles | %zu culled | %s | %s | %.1f ms",
+  std::snprintf(buffer, sizeof buffer, "%s | %zu vertices | %zu triangles | %zu culled | %s | %s | %s | %.1f ms",
                 f.model.c_str(), f.vertices, f.triangles, f.culled, std::string(mode_name(s.mode)).c_str(),
-                s.backend.c_str(), f.ms);
+                s.backend.c_str(), projection_name(s), f.ms);
   std::string title = buffer;
   if (f.diff_pixels) title += " | diff: " + std::to_string(*f.diff_pixels) + " px";
   return title;
@@ -84,9 +88,11 @@ std::string window_title(const ViewerState& s, const FrameFacts& f) {
 
 std::string state_line(const ViewerState& s, const FrameFacts& f) {
   char buffer[512];
-  std::snprintf(buffer, sizeof buffer, "state mode=%s backend=%s model=%s rotating=%d axis=%s light=%d diff=%d size=%dx%d angle=%.9g ms=%.2f",
+  std::snprintf(buffer, sizeof buffer,
+                "state mode=%s backend=%s model=%s rotating=%d axis=%s light=%d diff=%d projection=%s size=%dx%d angle=%.9g ms=%.2f",
                 std::string(mode_name(s.mode)).c_str(), s.backend.c_str(), f.model.c_str(), int(s.rotating),
-                axis_name(s.axis), int(s.light_rotating), int(s.diff), f.width, f.height, double(f.angle_deg), f.ms);
+                axis_name(s.axis), int(s.light_rotating), int(s.diff), projection_name(s), f.width, f.height,
+                double(f.angle_deg), f.ms);
   std::string line = buffer;
   if (f.diff_pixels) line += " diff_px=" + std::to_string(*f.diff_pixels);
   return line;

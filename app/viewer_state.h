@@ -10,7 +10,7 @@
 
 namespace ro {
 
-enum class ViewKey { next_mode, toggle_rotation, axis_x, axis_y, axis_z, toggle_light, toggle_model, toggle_backend, toggle_diff, save, quit };
+enum class ViewKey { next_mode, toggle_rotation, axis_x, axis_y, axis_z, toggle_light, toggle_model, toggle_backend, toggle_diff, toggle_projection, save, quit };
 
 // The model's rotation axis while R rotates it: Y (0,1,0), X (1,1,0), Z (1,1,1).
 enum class Axis { y, xy, xyz };
@@ -25,6 +25,7 @@ struct ViewerState {
   Axis axis = Axis::y;
   bool light_rotating = false;
   bool diff = false;
+  bool perspective = false;  // P: the scene's camera made perspective (scene.h's perspective_camera)
 };
 
 struct KeyEffect {
@@ -50,11 +51,12 @@ struct FrameFacts {
   std::optional<std::size_t> diff_pixels;  // diff view: pixels where cpu and the other backend disagree
 };
 
-// "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | cpu | 12.3 ms", then
-// " | diff: N px" in the diff view.
+// "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | cpu | orthographic | 12.3 ms",
+// then " | diff: N px" in the diff view.
 std::string window_title(const ViewerState& state, const FrameFacts& frame);
+const char* projection_name(const ViewerState& state);  // "orthographic" or "perspective"
 // One line for --print-state: "state mode=... backend=... model=... rotating=0|1 axis=x,y,z
-// light=0|1 diff=0|1 size=WxH angle=A ms=..." (+ " diff_px=N" in the diff view); A with 9
+// light=0|1 diff=0|1 projection=orthographic|perspective size=WxH angle=A ms=..." (+ " diff_px=N" in the diff view); A with 9
 // significant digits, which give the float back exactly.
 std::string state_line(const ViewerState& state, const FrameFacts& frame);
 

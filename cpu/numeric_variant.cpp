@@ -25,6 +25,18 @@ void NumericVariant::check_size(int width, int height) const {
   if (!problem.empty()) input_error("--numeric", problem + "; use a smaller size or fewer subpixel bits");
 }
 
+std::string NumericVariant::frame_problem(const Scene& scene) const {
+  if (const std::string problem = size_problem(scene.width, scene.height); !problem.empty()) return problem;
+  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed)
+    return name + " draws orthographic frames only (perspective: the fixed-point variants; docs/perspective.md)";
+  return "";
+}
+
+void NumericVariant::check_frame(const Scene& scene) const {
+  const std::string problem = frame_problem(scene);
+  if (!problem.empty()) input_error("--numeric", problem);
+}
+
 const std::vector<NumericVariant>& numeric_variants() {
   static const std::vector<NumericVariant> all = {
       {"fixed4", NumericKind::fixed, 4},       {"fixed8", NumericKind::fixed, 8},

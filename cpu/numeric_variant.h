@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fixed_grid.h"
+#include "scene.h"
 
 namespace ro {
 
@@ -33,6 +34,10 @@ struct NumericVariant {
   // band; fixed16: 8192 pixels), "" when it can. check_size throws it as an InputError.
   std::string size_problem(int width, int height) const;
   void check_size(int width, int height) const;
+  // size_problem, or why the variant cannot draw the scene's camera: perspective frames are drawn
+  // by the fixed kinds only (the production renderer on their grid; docs/perspective.md).
+  std::string frame_problem(const Scene& scene) const;
+  void check_frame(const Scene& scene) const;  // frame_problem as an InputError
   bool is_contract() const { return kind == NumericKind::fixed && subpixel_bits == 8; }
   // The fixed kinds' grid: subpixel_bits and guard_band_pixels (frame/fixed_grid.h).
   FixedGrid grid() const { return {subpixel_bits, guard_band_pixels()}; }

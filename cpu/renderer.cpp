@@ -59,6 +59,7 @@ struct Chunk {
   RenderStats counts;
 };
 
+
 struct Bands {
   int rows = 1, count = 1;
   int first_row(int b) const { return b * rows; }
@@ -83,6 +84,7 @@ void count_cull(Cull c, RenderStats& s) {
 void add_counts(const RenderStats& c, RenderStats& s) {
   s.culled_back_facing += c.culled_back_facing, s.culled_degenerate += c.culled_degenerate;
   s.culled_outside += c.culled_outside, s.clipped_guard_band += c.clipped_guard_band;
+  s.clipped_near += c.clipped_near;
   s.rejected_non_finite += c.rejected_non_finite;
 }
 
@@ -121,6 +123,22 @@ void draw_clipped_outline(const glm::vec3 w[3], std::uint32_t global, Framebuffe
     if (!clip_segment_to_band(a, b, grid.band)) continue;
     draw_line(grid.snap(glm::vec2(a.x, a.y)), grid.snap(glm::vec2(b.x, b.y)), global, fb, colour, rows, grid);
   }
+}
+
+// The same in perspective: each edge clipped to the near plane, divided, clipped to the band.
+void draw_perspective_outline(const glm::vec4 h[3], float near, std::uint32_t global, Framebuffer& fb,
+                              std::uint32_t colour, Rows rows, const FixedGrid& grid) {
+  for (int e = 0; e < 3; ++e) {
+    ClipVertex a, b;
+    if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, grid.band, a, b)) continue;
+    draw_line(grid.snap(glm::vec2(a.x, a.y)), grid.snap(glm::vec2(b.x, b.y)), global, fb, colour, rows, grid);
+  }
+}
+
+// A vertex's homogeneous window coordinates (perspective frames): the vertex stage's x w, y w, z w
+// (transform_point's rows) and its clip w.
+glm::vec4 homogeneous(const ObjectFrame& o, std::uint32_t vertex) {
+  return glm::vec4(o.vertices[vertex].window, clip_w(o.transforms.model_to_window, o.object->mesh->positions[vertex]));
 }
 
 // Where a band tests depth: pixel i's depth is data[i - offset]. The framebuffer's depth where
@@ -203,7 +221,7 @@ Rows item_rows(const Item& it, Mode mode, int height) {
 
 // Phase 2 for one chunk: setup, culls and counts, in draw order.
 void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const FramePlan& plan, const Scene& scene,
-                 const Framebuffer& fb, const Bands& bands, const FixedGrid& grid, Chunk& c) {
+                 const Framebuffer& fb, const Bands& bands, const FixedGrid& grid, float near, Chunk& c) {
   const ObjectFrame& o = objects[size_t(c.object)];
   const Mesh& mesh = *o.object->mesh;
   const bool faceted = plan.face_lighting && (mode == Mode::faceted || mode == Mode::texture_faceted);
@@ -222,11 +240,27 @@ void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const Frame
     const glm::vec3 w0 = o.vertices[tri.x].window, w1 = o.vertices[tri.y].window, w2 = o.vertices[tri.z].window;
     Item it{};
     it.global = o.first + std::uint32_t(local), it.local = std::uint32_t(local), it.object = c.object;
-    Cull cull = setup_triangle(w0, w1, w2, fb.width, fb.height, it.setup, grid);
-    const bool clipped = cull == Cull::clip;
-    if (clipped) {
-      ++s.clipped_guard_band;
-      cull = setup_clipped(w0, w1, w2, fb.width, fb.height, clipped_setup, grid);
+    Cull cull;
+    bool clipped;
+    if (near > 0.0f) {  // perspective: every triangle as fan parts (a single one where nothing is cut)
+      bool near_clipped, band_clipped;
+      cull = setup_perspective(homogeneous(o, tri.x), homogeneous(o, tri.y), homogeneous(o, tri.z), near, fb.width,
+                               fb.height, clipped_setup, near_clipped, band_clipped, grid);
+      s.clipped_near += near_clipped ? 1 : 0;
+      s.clipped_guard_band += band_clipped ? 1 : 0;
+      clipped = true;
+      // An outline nothing cut is its part's three edges (the same snapped points as the divided ends).
+      if (cull == Cull::kept && mode == Mode::wireframe && !near_clipped && !band_clipped && clipped_setup.count == 1) {
+        it.setup = clipped_setup.part[0];
+        clipped = false;
+      }
+    } else {
+      cull = setup_triangle(w0, w1, w2, fb.width, fb.height, it.setup, grid);
+      clipped = cull == Cull::clip;
+      if (clipped) {
+        ++s.clipped_guard_band;
+        cull = setup_clipped(w0, w1, w2, fb.width, fb.height, clipped_setup, grid);
+      }
     }
     count_cull(cull, s);
     if (cull != Cull::kept) continue;
@@ -258,8 +292,8 @@ void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const Frame
 
 // Phase 3 for one band: clear its rows, then draw every item touching it, in draw order.
 void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>& chunks, Mode mode,
-               const FramePlan& plan, std::uint32_t background, const Bands& bands, const FixedGrid& grid, int band,
-               Framebuffer& fb) {
+               const FramePlan& plan, std::uint32_t background, const Bands& bands, const FixedGrid& grid, float near,
+               int band, Framebuffer& fb) {
   const Rows rows{bands.first_row(band), bands.last_row(band, fb.height)};
   fb.clear_rows(background, rows.y0, rows.y1);
   DepthRows depth{fb.depth.data(), 0};
@@ -281,12 +315,18 @@ void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>
           continue;
         }
         const glm::uvec3 tri = mesh.triangles[it.local];
+        if (near > 0.0f) {
+          const glm::vec4 h[3] = {homogeneous(o, tri.x), homogeneous(o, tri.y), homogeneous(o, tri.z)};
+          draw_perspective_outline(h, near, it.global, fb, o.wire_colour, rows, grid);
+          continue;
+        }
         const glm::vec3 w[3] = {o.vertices[tri.x].window, o.vertices[tri.y].window, o.vertices[tri.z].window};
         draw_clipped_outline(w, it.global, fb, o.wire_colour, rows, grid);
         continue;
       }
       const glm::uvec3 tri = mesh.triangles[it.local];
-      const TriangleAttributes a{{&o.vertices[tri.x], &o.vertices[tri.y], &o.vertices[tri.z]}, it.faceted, o.texture};
+      const TriangleAttributes a{{&o.vertices[tri.x], &o.vertices[tri.y], &o.vertices[tri.z]}, it.faceted, o.texture,
+                                 near > 0.0f};
       if (it.weights < 0) fill_triangle<false>(it.setup, a, mode, plan, it.global, fb, depth, rows);
       else fill_triangle<true>(it.setup, a, mode, plan, it.global, fb, depth, rows, c.weights[size_t(it.weights)].data());
     }
@@ -314,6 +354,7 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
   fit_framebuffer(scene, fb, plan, false);  // depth is tested by band (draw_band)
 
   const FrameTransforms frame = frame_transforms(scene);
+  const float near = frame.perspective ? frame.near : 0.0f;  // 0: orthographic
   std::vector<ObjectFrame> objects;
   objects.reserve(loaded.objects.size());
   std::uint32_t global = 0;
@@ -346,14 +387,14 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
       chunks.back().object = int(k), chunks.back().first = t, chunks.back().last = std::min(t + TRIANGLE_CHUNK, n);
     }
   parallel_for(threads, int(chunks.size()),
-               [&](int k) { setup_chunk(objects, mode, plan, scene, fb, bands, grid, chunks[size_t(k)]); });
+               [&](int k) { setup_chunk(objects, mode, plan, scene, fb, bands, grid, near, chunks[size_t(k)]); });
   for (const Chunk& c : chunks) add_counts(c.counts, s);
 
   // Phase 3: raster by bands.
   const std::uint32_t background = pack_rgb(scene.background);
   if (fb.height > 0)
     parallel_for(threads, bands.count,
-                 [&](int band) { draw_band(objects, chunks, mode, plan, background, bands, grid, band, fb); });
+                 [&](int band) { draw_band(objects, chunks, mode, plan, background, bands, grid, near, band, fb); });
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -13,6 +13,7 @@ struct TriangleAttributes {
   const WindowVertex* v[3];
   glm::vec3 faceted;  // Lambert at the centroid
   const Texture* texture;  // null, or the mesh has no UVs: texels are white
+  bool perspective = false;  // the weights are b / w: shade renormalises them (raster_shared.h)
 };
 
 // Linear index T*width + S of the point-sampled texel at (s, t); T = 0 is the bottom row.
@@ -38,6 +39,7 @@ inline glm::vec3 sample_texture(const Texture& tex, glm::vec2 uv) { return texel
 
 // The fragment's colour; `texel` gets the sampled texel's index, or stays ID_NONE.
 inline glm::vec3 shade(Mode mode, const TriangleAttributes& a, glm::vec3 w, float z, std::uint32_t& texel_index_out) {
+  if (a.perspective) w = perspective_weights(w);
   auto texel = [&] {
     if (!a.texture) return glm::vec3(1.0f);
     texel_index_out = texel_at(*a.texture, glm::vec2(interpolate(a.v[0]->uv.x, a.v[1]->uv.x, a.v[2]->uv.x, w),

@@ -31,9 +31,8 @@ Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int hei
   return Cull::kept;
 }
 
-Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out,
-                   const FixedGrid& grid) {
-  const ClippedTriangle c = clip_to_band(w0, w1, w2, grid.band, grid.bits);
+// The fan parts of a clipped polygon, culled on its area.
+static Cull fan_parts(const ClippedTriangle& c, int width, int height, ClippedSetup& out, const FixedGrid& grid) {
   out.count = 0;
   if (c.n == 0) return Cull::outside;         // outside: wholly beyond the guard band
   if (c.area2 == 0) return Cull::degenerate;  // degenerate: zero area after snapping
@@ -50,6 +49,21 @@ Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int heig
     ++out.count;
   }
   return Cull::kept;
+}
+
+Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out,
+                   const FixedGrid& grid) {
+  return fan_parts(clip_to_band(w0, w1, w2, grid.band, grid.bits), width, height, out, grid);
+}
+
+Cull setup_perspective(glm::vec4 h0, glm::vec4 h1, glm::vec4 h2, float near, int width, int height, ClippedSetup& out,
+                       bool& near_clipped, bool& band_clipped, const FixedGrid& grid) {
+  out.count = 0;
+  near_clipped = band_clipped = false;
+  const PerspectiveClip p = clip_perspective(h0, h1, h2, near, grid.band, grid.bits);
+  if (!p.finite) return Cull::non_finite;  // NaN or infinite coordinates, or a divide that overflows
+  near_clipped = p.near_clipped, band_clipped = p.band_clipped;
+  return fan_parts(p.c, width, height, out, grid);
 }
 
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y) {

@@ -47,6 +47,13 @@ Cull setup_triangle(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int hei
 Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int height, ClippedSetup& out,
                    const FixedGrid& grid = {});
 
+// Perspective (docs/perspective.md): h0..h2 are homogeneous window coordinates (x w, y w, z w, w).
+// Clipped to the near plane w >= near, divided and clipped to the grid's band (raster_shared.h's
+// clip_perspective), every kept triangle as fan parts whose weights are b / w. `near_clipped` and
+// `band_clipped` say which clips cut it (the caller counts them).
+Cull setup_perspective(glm::vec4 h0, glm::vec4 h1, glm::vec4 h2, float near, int width, int height, ClippedSetup& out,
+                       bool& near_clipped, bool& band_clipped, const FixedGrid& grid = {});
+
 // Direct evaluation of edge i at pixel (x, y)'s centre (the tests compare it with stepping).
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y);
 

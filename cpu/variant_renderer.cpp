@@ -353,7 +353,7 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
 void render_cpu_numeric(const LoadedScene& scene, Mode mode, float angle_deg, const NumericVariant& variant,
                         RenderResult& out, const FrameRequest& request) {
   if (variant.is_contract()) return render_cpu(scene, mode, angle_deg, out, request);
-  variant.check_size(scene.scene.width, scene.scene.height);
+  variant.check_frame(scene.scene);
   if (variant.kind == NumericKind::fixed) {  // the production renderer on the variant's grid
     render_cpu(scene, mode, angle_deg, out, request, variant.grid());
     out.stats.backend = "cpu:" + variant.name;

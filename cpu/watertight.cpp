@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exact_orient.h"
+#include "triangle_setup.h"
 #include "transforms.h"
 #include "variant_coverage.h"
 #include "vertex_stage.h"
@@ -79,11 +80,93 @@ void pixels_along(glm::dvec2 a, glm::dvec2 b, int width, int height, Visit&& vis
   }
 }
 
+// Perspective (the fixed kinds, the only ones that draw it; docs/perspective.md): a triangle as
+// the production renderer draws it, its polygon after the near clip, the divide and the band clip,
+// snapped to the variant's grid, and its fan parts, whose integer edge tests decide the hits.
+struct PerspectiveShape {
+  ClippedSetup parts;
+  std::vector<glm::dvec2> polygon;  // snapped, in pixels
+};
+
+bool perspective_shape(const glm::vec4 h[3], float near, const FixedGrid& grid, int width, int height,
+                       PerspectiveShape& out) {
+  bool near_clipped, band_clipped;
+  if (setup_perspective(h[0], h[1], h[2], near, width, height, out.parts, near_clipped, band_clipped, grid) != Cull::kept)
+    return false;
+  const PerspectiveClip p = clip_perspective(h[0], h[1], h[2], near, grid.band, grid.bits);
+  out.polygon.clear();
+  for (int i = 0; i < p.c.n; ++i) out.polygon.push_back(glm::dvec2(p.c.p[i]) / double(grid.one()));
+  return true;
+}
+
+// Strictly inside a counter-clockwise convex polygon (repeated vertices skipped).
+bool strictly_inside(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    if (a != b && orient(a, b, p) <= 0) return false;
+  }
+  return true;
+}
+
+bool covers(const ClippedSetup& s, int x, int y) {
+  for (int k = 0; k < s.count; ++k) {
+    const TriangleSetup& t = s.part[size_t(k)];
+    if (edge_at(t, 0, x, y) >= t.bias[0] && edge_at(t, 1, x, y) >= t.bias[1] && edge_at(t, 2, x, y) >= t.bias[2]) return true;
+  }
+  return false;
+}
+
+WatertightCounts count_cracks_perspective(const LoadedScene& loaded, float angle_deg, const NumericVariant& variant,
+                                          const FrameTransforms& frame) {
+  const Scene& scene = loaded.scene;
+  const FixedGrid grid = variant.grid();
+  WatertightCounts counts;
+  for (const LoadedObject& object : loaded.objects) {
+    const Mesh& mesh = *object.mesh;
+    const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
+    const std::vector<WindowVertex> v = run_vertex_stage(mesh, t, object.desc.diffuse, scene.light, false, false);
+    auto h = [&](std::uint32_t vertex) { return glm::vec4(v[vertex].window, clip_w(t.model_to_window, mesh.positions[vertex])); };
+    std::map<EdgeKey, std::vector<std::uint32_t>> edges;
+    for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
+      for (int e = 0; e < 3; ++e)
+        edges[std::minmax(key(mesh.positions[mesh.triangles[i][e]]), key(mesh.positions[mesh.triangles[i][(e + 1) % 3]]))]
+            .push_back(i);
+    PerspectiveShape s1, s2;
+    for (const auto& [edge, tris] : edges) {
+      if (tris.size() != 2) continue;
+      const glm::uvec3 t1 = mesh.triangles[tris[0]], t2 = mesh.triangles[tris[1]];
+      const glm::vec4 h1[3] = {h(t1.x), h(t1.y), h(t1.z)}, h2[3] = {h(t2.x), h(t2.y), h(t2.z)};
+      // Both kept (front-facing on their snapped polygons): a silhouette edge is no crack.
+      if (!perspective_shape(h1, frame.near, grid, scene.width, scene.height, s1) ||
+          !perspective_shape(h2, frame.near, grid, scene.width, scene.height, s2))
+        continue;
+      std::uint32_t ends[2];
+      int n = 0;
+      for (int k = 0; k < 3 && n < 2; ++k)
+        if (key(mesh.positions[t1[k]]) == edge.first || key(mesh.positions[t1[k]]) == edge.second) ends[n++] = t1[k];
+      ClipVertex a, b;  // the shared edge's visible part, as both polygons cut it
+      if (n < 2 || !clip_segment_perspective(h(ends[0]), h(ends[1]), frame.near, grid.band, a, b)) continue;
+      ++counts.shared_edges;
+      const glm::dvec2 e0 = glm::dvec2(grid.snap(glm::vec2(a.x, a.y))) / double(grid.one());
+      const glm::dvec2 e1 = glm::dvec2(grid.snap(glm::vec2(b.x, b.y))) / double(grid.one());
+      pixels_along(glm::dvec2(a.x, a.y), glm::dvec2(b.x, b.y), scene.width, scene.height, [&](int x, int y) {
+        const glm::dvec2 c(x + 0.5, y + 0.5);
+        const bool in_union = strictly_inside(s1.polygon, c) || strictly_inside(s2.polygon, c) || on_open_segment(e0, e1, c);
+        const int hits = int(covers(s1.parts, x, y)) + int(covers(s2.parts, x, y));
+        counts.holes += in_union && hits == 0;
+        counts.double_hits += hits == 2;
+      });
+    }
+  }
+  return counts;
+}
+
 }  // namespace
 
 WatertightCounts count_cracks(const LoadedScene& loaded, float angle_deg, const NumericVariant& variant) {
   const Scene& scene = loaded.scene;
   const FrameTransforms frame = frame_transforms(scene);
+  if (frame.perspective) return count_cracks_perspective(loaded, angle_deg, variant, frame);
   WatertightCounts counts;
   for (const LoadedObject& object : loaded.objects) {
     const Mesh& mesh = *object.mesh;

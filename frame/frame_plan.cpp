@@ -64,6 +64,9 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
   // Near/far: every vertex depth provably in [0, 1 - 2^-20] and no triangle clipped (so weights
   // are in [0, 1]): then every interpolated depth is in [0, 1) (docs/numerics.md).
   const FrameTransforms frame = frame_transforms(loaded.scene);
+  // The near/far and single-cover proofs are for the orthographic camera (w = 1): a perspective
+  // frame keeps the depth test and the per-fragment near/far test (docs/perspective.md).
+  if (frame.perspective) return p;
   bool depths_inside = true, within_band = true;
   for (const LoadedObject& o : loaded.objects) {
     const MeshShape& s = o.mesh->shape;

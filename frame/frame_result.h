@@ -35,8 +35,9 @@ struct RenderStats {
   size_t triangles = 0;
   size_t culled_back_facing = 0;
   size_t culled_degenerate = 0;
-  size_t culled_outside = 0;       // wholly beyond the guard band after clipping
+  size_t culled_outside = 0;       // wholly beyond the guard band, or behind the near plane, after clipping
   size_t clipped_guard_band = 0;   // crossed the guard band and were clipped to it
+  size_t clipped_near = 0;         // perspective: crossed the near plane and were clipped to it
   size_t rejected_non_finite = 0;  // a NaN or infinite window coordinate (an overflowing transform)
   double ms = 0.0;          // the frame, from clear to last fragment
   std::vector<std::pair<std::string, double>> stage_ms;  // gpu: device time per stage (timestamps)
@@ -46,7 +47,8 @@ struct RenderStats {
   bool same_counts(const RenderStats& o) const {
     return triangles == o.triangles && culled_back_facing == o.culled_back_facing &&
            culled_degenerate == o.culled_degenerate && culled_outside == o.culled_outside &&
-           clipped_guard_band == o.clipped_guard_band && rejected_non_finite == o.rejected_non_finite;
+           clipped_guard_band == o.clipped_guard_band && clipped_near == o.clipped_near &&
+           rejected_non_finite == o.rejected_non_finite;
   }
   // "back-facing/degenerate/outside/clipped/non-finite", for messages.
   std::string counts() const {

@@ -50,6 +50,20 @@ foreach(shader vk_raster.vert vk_raster.frag vk_raster_wire.vert vk_raster_wire.
     VERBATIM)
   list(APPEND RASTER_SPIRV_FILES ${spv})
 endforeach()
+# Their perspective variants (clip-space positions, perspective-correct attributes).
+foreach(shader vk_raster.vert vk_raster.frag)
+  string(REPLACE "vk_raster." "vk_raster_persp." out ${shader})
+  set(spv ${RASTER_SPIRV_DIR}/${out}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RASTER_SPIRV_DIR}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -DPERSPECTIVE -I${RASTER_SHADER_DIR}
+            -o ${spv} ${RASTER_SHADER_DIR}/${shader}
+    DEPENDS ${RASTER_SHADER_DIR}/${shader} ${RASTER_SHADER_DIR}/raster_shared.h ${RASTER_SHADER_DIR}/vk_raster_shared.h
+    COMMENT "glslangValidator ${shader} (perspective)"
+    VERBATIM)
+  list(APPEND RASTER_SPIRV_FILES ${spv})
+endforeach()
 add_custom_target(raster_shaders ALL DEPENDS ${RASTER_SPIRV_FILES})
 set(RASTER_SPIRV_FILES ${RASTER_SPIRV_FILES} PARENT_SCOPE)  # installed by the top level
 

@@ -6,11 +6,11 @@
 
 namespace ro::gpu {
 
-static_assert(sizeof(GpuParams) == 64);
+static_assert(sizeof(GpuParams) == 68);
 static_assert(offsetof(GpuParams, work_count) == 28 && offsetof(GpuParams, background) == 36);
 static_assert(offsetof(GpuParams, clip_capacity) == 40 && offsetof(GpuParams, guard_band) == 44);
 static_assert(offsetof(GpuParams, first_triangle) == 48 && offsetof(GpuParams, work_front) == 52);
-static_assert(offsetof(GpuParams, small_edge_extent) == 60);
+static_assert(offsetof(GpuParams, small_edge_extent) == 60 && offsetof(GpuParams, near_w) == 64);
 
 static_assert(sizeof(mat4) == 64 && alignof(GpuObject) <= 16);
 static_assert(offsetof(GpuObject, to_light_frame) == 64);

@@ -643,6 +643,8 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   params.background = pack_rgb(scene.background);
   params.guard_band = guard_band_;
   params.small_edge_extent = gpu::small_edge_extent(subpixel_bits_);
+  const FrameTransforms frame = frame_transforms(scene);
+  params.near_w = frame.perspective ? frame.near : 0.0f;
   const std::uint64_t pixels = std::uint64_t(params.width) * params.height;
 
   b.ensure(BINDING_VERTICES_OUT, std::uint64_t(params.vertex_count) * sizeof(GpuVertex), "window vertices");
@@ -724,7 +726,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   // Without clipping first, unless the last frame clipped; setup counts the triangles that need
   // it either way, and the pipelines without it draw none of them, so then the submission runs
   // again with clipping.
-  bool clipping = clipping_;
+  bool clipping = clipping_ || frame.perspective;  // perspective: every triangle goes through the clip
   const std::uint64_t max_parts = max_clip_parts();
   for (;;) {
     b.ensure(BINDING_WORK, std::uint64_t(work_capacity_) * 8, "work items");
@@ -805,6 +807,7 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
   clipping_ = counters[COUNTER_CLIPPED] > 0;
   s.culled_outside = counters[COUNTER_OUTSIDE];
   s.clipped_guard_band = counters[COUNTER_CLIPPED];
+  s.clipped_near = counters[COUNTER_NEAR];
   s.rejected_non_finite = counters[COUNTER_NON_FINITE];
   // The raster's items: from the buffer's start, then (split tiles' single-cover objects) its end.
   params.work_front = std::uint32_t(counters[COUNTER_WORK_ITEMS]);

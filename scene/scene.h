@@ -12,6 +12,8 @@
 
 namespace ro {
 
+enum class Projection { orthographic, perspective };
+
 struct Camera {
   glm::vec3 eye{0.0f, 0.0f, 10.0f};
   glm::vec3 target{0.0f, 0.0f, 0.0f};
@@ -19,7 +21,22 @@ struct Camera {
   float bottom = -1.5f, top = 1.5f, near = 8.0f, far = 12.0f;
   // Left and right follow the aspect ratio (l = b*ar, r = t*ar) unless a scene fixes them.
   std::optional<float> left, right;
+  // Perspective (docs/perspective.md): the vertical field of view, left/right from the aspect
+  // ratio; or, with `frustum`, left/right/bottom/top at the near plane (glFrustum).
+  Projection projection = Projection::orthographic;
+  float fovy_deg = 40.0f;
+  bool frustum = false;
 };
+
+// The window's P key and `--projection perspective` on an orthographic camera: the same eye,
+// target and up, fovy 40 degrees (or `fovy_deg`), near 1, far 100. A perspective camera keeps its
+// values, but for `fovy_deg`, which replaces a frustum.
+Camera perspective_camera(Camera c, std::optional<float> fovy_deg = std::nullopt);
+// The seed's orthographic camera with c's eye, target and up (c itself when orthographic).
+Camera orthographic_camera(const Camera& c);
+// Why a camera's projection values are invalid ("camera.KEY: problem"), or "": near > 0 and far >
+// near in perspective, fovy in (0, 180), every value finite.
+std::string camera_values_problem(const Camera& c);
 
 struct Light {
   glm::vec3 position{0.0f, 0.0f, 10.0f};

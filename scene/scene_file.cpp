@@ -18,7 +18,17 @@ namespace {
 using nlohmann::json;
 
 void read_camera(const JsonReader& r, const json& j, Camera& c) {
-  r.only_keys(j, "camera", {"eye", "target", "up", "left", "right", "bottom", "top", "near", "far"});
+  r.only_keys(j, "camera", {"projection", "fovy_deg", "eye", "target", "up", "left", "right", "bottom", "top", "near", "far"});
+  if (j.contains("projection")) {
+    const std::string p = r.string(j["projection"], "camera.projection", "\"orthographic\" or \"perspective\"");
+    if (p == "perspective") c = perspective_camera(c);
+    else if (p != "orthographic") r.fail("camera.projection", "expected \"orthographic\" or \"perspective\", not \"" + p + "\"");
+  }
+  const bool perspective = c.projection == Projection::perspective;
+  if (j.contains("fovy_deg")) {
+    if (!perspective) r.fail("camera.fovy_deg", "only for \"projection\": \"perspective\"");
+    c.fovy_deg = r.number(j["fovy_deg"], "camera.fovy_deg");
+  }
   if (j.contains("eye")) c.eye = r.vec3(j["eye"], "camera.eye");
   if (j.contains("target")) c.target = r.vec3(j["target"], "camera.target");
   if (j.contains("up")) c.up = r.vec3(j["up"], "camera.up");
@@ -29,6 +39,15 @@ void read_camera(const JsonReader& r, const json& j, Camera& c) {
   if (j.contains("near")) c.near = r.number(j["near"], "camera.near");
   if (j.contains("far")) c.far = r.number(j["far"], "camera.far");
   if (c.left.has_value() != c.right.has_value()) r.fail("camera", "give both left and right, or neither");
+  if (perspective) {
+    const int sides = int(j.contains("left")) + int(j.contains("right")) + int(j.contains("bottom")) + int(j.contains("top"));
+    if (sides > 0 && j.contains("fovy_deg"))
+      r.fail("camera.fovy_deg", "give fovy_deg or left/right/bottom/top at the near plane, not both");
+    if (sides > 0 && sides < 4) r.fail("camera", "a perspective frustum needs all of left, right, bottom and top");
+    c.frustum = sides == 4;
+  }
+  if (const std::string problem = camera_values_problem(c); !problem.empty())
+    r.fail(problem.substr(0, problem.find(':')), problem.substr(problem.find(':') + 2));
   if (!(c.top > c.bottom)) r.fail("camera", "top must be greater than bottom");
   if (c.left && !(*c.right > *c.left)) r.fail("camera", "right must be greater than left");
   if (!(c.far > c.near)) r.fail("camera", "far must be greater than near");
@@ -156,6 +175,10 @@ std::string scene_json(const Scene& s) {
   json camera = {{"eye", vec(s.camera.eye)}, {"target", vec(s.camera.target)}, {"up", vec(s.camera.up)},
                  {"bottom", s.camera.bottom}, {"top", s.camera.top}, {"near", s.camera.near}, {"far", s.camera.far}};
   if (s.camera.left) camera["left"] = *s.camera.left, camera["right"] = *s.camera.right;
+  if (s.camera.projection == Projection::perspective) {
+    camera["projection"] = "perspective";
+    if (!s.camera.frustum) camera["fovy_deg"] = s.camera.fovy_deg, camera.erase("bottom"), camera.erase("top");
+  }
   json objects = json::array();
   for (const ObjectDesc& o : s.objects) {
     json j = {{"mesh", absolute(o.mesh)}, {"diffuse", vec(o.diffuse)}, {"scale", vec(o.scale)},

@@ -29,6 +29,37 @@ bool finite(const glm::mat4& m) {
 
 }  // namespace
 
+Camera perspective_camera(Camera c, std::optional<float> fovy_deg) {
+  if (c.projection == Projection::orthographic) {
+    c.projection = Projection::perspective;
+    c.fovy_deg = 40.0f, c.near = 1.0f, c.far = 100.0f, c.frustum = false;
+    c.left.reset(), c.right.reset();
+  }
+  if (fovy_deg) c.fovy_deg = *fovy_deg, c.frustum = false, c.left.reset(), c.right.reset();
+  return c;
+}
+
+Camera orthographic_camera(const Camera& c) {
+  if (c.projection == Projection::orthographic) return c;
+  Camera seed;
+  seed.eye = c.eye, seed.target = c.target, seed.up = c.up;
+  return seed;
+}
+
+std::string camera_values_problem(const Camera& c) {
+  const float values[] = {c.bottom, c.top, c.near, c.far, c.fovy_deg, c.left.value_or(0.0f), c.right.value_or(0.0f)};
+  const char* keys[] = {"bottom", "top", "near", "far", "fovy_deg", "left", "right"};
+  for (int i = 0; i < 7; ++i)
+    if (!std::isfinite(values[i])) return std::string("camera.") + keys[i] + ": must be finite";
+  if (c.projection == Projection::perspective) {
+    if (!(c.near > 0.0f)) return "camera.near: must be greater than 0 for a perspective camera";
+    if (!c.frustum && !(c.fovy_deg > 0.0f && c.fovy_deg < 180.0f))
+      return "camera.fovy_deg: must be between 0 and 180 degrees (exclusive)";
+  }
+  if (!(c.far > c.near)) return "camera.far: must be greater than near";
+  return "";
+}
+
 std::string camera_problem(glm::vec3 eye, glm::vec3 target, glm::vec3 up) {
   // In double: the products of float32 inputs are exact, so the test sees the inputs' geometry.
   const glm::dvec3 f = glm::dvec3(target) - glm::dvec3(eye), u(up);
@@ -67,7 +98,15 @@ FrameTransforms frame_transforms(const Scene& scene) {
   const float right = c.right.value_or(c.top * aspect);
   FrameTransforms f;
   f.view = glm::lookAt(c.eye, c.target, c.up);
-  f.projection = glm::ortho(left, right, c.bottom, c.top, c.near, c.far);  // z_ndc in [-1,1]
+  if (const std::string problem = camera_values_problem(c); !problem.empty()) input_error(where, problem);
+  f.perspective = c.projection == Projection::perspective;
+  f.near = c.near;
+  if (!f.perspective)
+    f.projection = glm::ortho(left, right, c.bottom, c.top, c.near, c.far);  // z_ndc in [-1,1]
+  else if (c.frustum)
+    f.projection = glm::frustum(left, right, c.bottom, c.top, c.near, c.far);  // clip w = -z_eye
+  else
+    f.projection = glm::perspective(glm::radians(c.fovy_deg), aspect, c.near, c.far);
   // NDC -> window: x in [0,W], y in [0,H] (y up), z in [0,1].
   const float w = float(scene.width), h = float(scene.height);
   f.viewport = glm::mat4(1.0f);

@@ -11,6 +11,10 @@ namespace ro {
 struct FrameTransforms {
   glm::mat4 view, projection, viewport;
   glm::mat4 view_to_window;  // viewport * projection * view, composed once per frame
+  // Perspective: clip w is the eye-space depth, and the near plane is w = near (raster_shared.h's
+  // clip_perspective); orthographic frames have w = 1.
+  bool perspective = false;
+  float near = 0.0f;
 };
 
 // Everything the vertex stage needs for one object.

@@ -55,6 +55,8 @@ const uint PLAN_DEPTH_TEST = 1u, PLAN_NEAR_FAR = 2u, PLAN_VERTEX_LIGHTING = 4u, 
            PLAN_QUAD_STORES = 524288u,  // the shading raster stores whole groups of four pixels at once (rasterizer.comp)
            PLAN_KEYED_COPIES = 1048576u;  // split tiles' keyed raster over the front and copies only (gpu_shared.h)
 bool planned(uint bit) { return (PLAN & bit) != 0u; }
+// A perspective frame (docs/perspective.md): triangles are clipped in clip space, their weights are b / w.
+bool perspective_frame() { return params.near_w > 0.0; }
 // Faceted without Gouraud: the vertex stage stores each vertex's lighting-frame position where
 // the colour would be (vertex word 0's w, word 1's xy), and setup lights each face from those.
 bool light_frame_vertices() { return planned(PLAN_FACE_LIGHTING) && !planned(PLAN_VERTEX_LIGHTING); }
@@ -206,6 +208,11 @@ uint object_of_triangle(uint t) {
 }
 
 vec3 vertex_window(uint v) { return uintBitsToFloat(vertex_word(2u * v).xyz); }
+// Perspective: vertex v's homogeneous window coordinates, the vertex stage's x w, y w, z w and its
+// clip w from the object's matrix (cpu/renderer.cpp's homogeneous).
+vec4 vertex_homogeneous(uint v, mat4 model_to_window) {
+  return vec4(vertex_window(v), clip_w(model_to_window, model_position(v)));
+}
 
 // Triangle setup's record (gpu_shared.h's GpuTriangle words), whole in registers.
 struct Triangle {

@@ -112,7 +112,8 @@ RO_CONST uint COUNTER_NON_FINITE = 5u;
 RO_CONST uint COUNTER_CLIP_PARTS = 6u;   // GpuClipPart records wanted
 RO_CONST uint COUNTER_LARGE_EDGES = 7u;  // kept triangles wider or taller than params.small_edge_extent
 RO_CONST uint COUNTER_BACK_ITEMS = 8u;  // work items of single-cover objects, from the work buffer's end (split tiles)
-RO_CONST uint COUNTER_COUNT = 9u;
+RO_CONST uint COUNTER_NEAR = 9u;  // perspective: triangles clipped to the near plane
+RO_CONST uint COUNTER_COUNT = 10u;
 
 // A kept triangle whose snapped vertices span at most E fixed-point units in x and in y has every
 // edge value the rasterizer and the resolve compute inside 31 bits: every sample they evaluate
@@ -174,6 +175,7 @@ struct GpuParams {
   uint work_front;      // raster: of its work_count items, those from the buffer's start (the rest from its end)
   uint copies_first;    // split tiles' keyed copies: the front's item count, where the copies start
   int small_edge_extent;  // small_edge_extent(SUBPIXEL_BITS), above
+  float near_w;           // perspective: the near plane's clip w (raster_shared.h's clip_perspective); 0: orthographic
 };
 
 // One object: its composed matrices (from scene/transforms, composed on the host), lighting,

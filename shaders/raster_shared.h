@@ -237,8 +237,9 @@ RO_FN vec3 interpolate3(vec3 a0, vec3 a1, vec3 a2, vec3 w) {
 // towards the one outside (clip_intersect's argument order), whichever triangle the edge belongs
 // to, so two triangles sharing an edge get the same points bit for bit, hence the same snapped
 // segment, which the top-left rule then splits between them exactly.
-RO_CONST int CLIP_MAX_VERTICES = 9;   // a triangle cut by 4 planes has at most 7; 2 spare for rounding
-RO_CONST int CLIP_MAX_TRIANGLES = 7;  // its fan
+// A triangle cut by the near plane and 4 band planes has at most 8 vertices; 2 spare for rounding.
+RO_CONST int CLIP_MAX_VERTICES = 10;
+RO_CONST int CLIP_MAX_TRIANGLES = 8;  // its fan
 RO_CONST float FLOAT32_MIN_NORMAL = 1.17549435e-38f;
 
 struct ClipVertex {
@@ -333,14 +334,9 @@ struct ClippedTriangle {
   int64_t area2;
 };
 
-// w0, w1, w2 must be finite (finite_xy). Snapped with `bits` subpixel bits to a band of `band`
-// pixels (the contract: SUBPIXEL_BITS and GUARD_BAND_PIXELS, clip_to_guard_band below).
-RO_FN ClippedTriangle clip_to_band(vec3 w0, vec3 w1, vec3 w2, float band, int bits) {
-  ClipPolygon poly;
-  poly.n = 3;
-  poly.v[0] = clip_vertex(w0, vec3(1.0f, 0.0f, 0.0f));
-  poly.v[1] = clip_vertex(w1, vec3(0.0f, 1.0f, 0.0f));
-  poly.v[2] = clip_vertex(w2, vec3(0.0f, 0.0f, 1.0f));
+// A polygon of finite window coordinates clipped to a band of `band` pixels and snapped with
+// `bits` subpixel bits (the contract: SUBPIXEL_BITS and GUARD_BAND_PIXELS).
+RO_FN ClippedTriangle clip_polygon_to_band(ClipPolygon poly, float band, int bits) {
   for (int plane = 0; plane < 4; ++plane) poly = clip_polygon_plane(poly, plane, band);
   ClippedTriangle c;
   c.n = poly.n < 3 ? 0 : poly.n;
@@ -353,6 +349,16 @@ RO_FN ClippedTriangle clip_to_band(vec3 w0, vec3 w1, vec3 w2, float band, int bi
   // is at most 2 * (2 * GUARD_BAND_FIXED)^2 = 2^61: the sum cannot overflow.
   for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_function(c.p[0], c.p[k + 1], c.p[k + 2]);
   return c;
+}
+
+// w0, w1, w2 must be finite (finite_xy); clip_to_guard_band below is the contract's band and bits.
+RO_FN ClippedTriangle clip_to_band(vec3 w0, vec3 w1, vec3 w2, float band, int bits) {
+  ClipPolygon poly;
+  poly.n = 3;
+  poly.v[0] = clip_vertex(w0, vec3(1.0f, 0.0f, 0.0f));
+  poly.v[1] = clip_vertex(w1, vec3(0.0f, 1.0f, 0.0f));
+  poly.v[2] = clip_vertex(w2, vec3(0.0f, 0.0f, 1.0f));
+  return clip_polygon_to_band(poly, band, bits);
 }
 
 RO_FN ClippedTriangle clip_to_guard_band(vec3 w0, vec3 w1, vec3 w2) {
@@ -381,6 +387,122 @@ RO_FN bool clip_segment_to_band(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b, 
 
 RO_FN bool clip_segment(RO_INOUT(ClipVertex) a, RO_INOUT(ClipVertex) b) {
   return clip_segment_to_band(a, b, GUARD_BAND_PIXELS);
+}
+
+// ---- Perspective: the near plane in clip space (DESIGN.md, Perspective; docs/perspective.md) ----
+// A vertex's homogeneous window coordinates h = viewport * projection * view * model * (p, 1) are
+// (x w, y w, z w, w): x, y, z its window coordinates and w its clip w (the eye-space depth, -z_eye).
+// transform_point gives the first three (the rows are the same), clip_w the fourth; orthographic
+// frames have w = 1 and never come here.
+RO_FN float clip_w(mat4 m, vec3 p) {
+  PRECISE float w = ((m[0][3] * p.x + m[1][3] * p.y) + m[2][3] * p.z) + m[3][3];
+  return w;
+}
+
+// The near plane is clipped as w >= near: in exact arithmetic the same plane as z_clip >= -w_clip
+// (at the near plane w = near), and an intersection then gets w = near exactly, so w > 0 holds
+// after the clip however the lerp rounds (a near of 1e-6 beside a far of 1e6 included).
+struct HomVertex {
+  vec4 h;  // homogeneous window coordinates
+  vec3 b;  // barycentric weights of the source triangle's vertices at this point
+};
+
+RO_FN HomVertex hom_vertex(vec4 h, vec3 b) {
+  HomVertex v;
+  v.h = h;
+  v.b = b;
+  return v;
+}
+
+// The point where the segment from `inner` (w >= near) to `outer` (w < near) meets the near plane:
+// w is exactly `near`, the rest interpolated, always from the inside endpoint (as clip_intersect),
+// so two triangles sharing an edge get the same point bit for bit.
+RO_FN HomVertex near_intersect(HomVertex inner, HomVertex outer, float near) {
+  PRECISE float num = 0.5f * near - 0.5f * inner.h.w;
+  PRECISE float den = 0.5f * outer.h.w - 0.5f * inner.h.w;
+  const float t = flush_subnormal(num / den);  // in [0, 1]: num <= 0 and den < num
+  HomVertex r;
+  r.h = vec4(clip_lerp(inner.h.x, outer.h.x, t), clip_lerp(inner.h.y, outer.h.y, t),
+             clip_lerp(inner.h.z, outer.h.z, t), near);
+  r.b = vec3(clip_lerp(inner.b.x, outer.b.x, t), clip_lerp(inner.b.y, outer.b.y, t),
+             clip_lerp(inner.b.z, outer.b.z, t));
+  return r;
+}
+
+// The perspective divide of a clipped vertex: window x and y, and weights b / w, which are affine
+// in the window (as 1/w is), so the guard-band clip and the fan interpolate them linearly.
+RO_FN ClipVertex divide_vertex(HomVertex v) {
+  ClipVertex r;
+  r.x = v.h.x / v.h.w;
+  r.y = v.h.y / v.h.w;
+  r.b = vec3(v.b.x / v.h.w, v.b.y / v.h.w, v.b.z / v.h.w);
+  return r;
+}
+
+// A perspective triangle clipped to the near plane, divided, clipped to the band and snapped. The
+// polygon's weights are b / w (perspective_weights turns them back into the source triangle's
+// weights at a sample; depth is interpolated from the vertices' h.z with them as they are).
+// near_clipped: a vertex was behind the near plane; band_clipped: a divided vertex beyond the
+// band; finite: every divided vertex finite (else nothing is drawn: Cull::non_finite).
+struct PerspectiveClip {
+  ClippedTriangle c;
+  bool near_clipped;
+  bool band_clipped;
+  bool finite;
+};
+
+RO_FN PerspectiveClip clip_perspective(vec4 h0, vec4 h1, vec4 h2, float near, float band, int bits) {
+  HomVertex tri[3];
+  tri[0] = hom_vertex(h0, vec3(1.0f, 0.0f, 0.0f));
+  tri[1] = hom_vertex(h1, vec3(0.0f, 1.0f, 0.0f));
+  tri[2] = hom_vertex(h2, vec3(0.0f, 0.0f, 1.0f));
+  PerspectiveClip r;
+  r.near_clipped = false;
+  r.band_clipped = false;
+  r.finite = true;
+  ClipPolygon poly;
+  poly.n = 0;
+  for (int i = 0; i < 3; ++i)  // NaN or infinite homogeneous x, y or w: nothing to clip
+    if (!finite_xy(vec3(tri[i].h.x, tri[i].h.y, 0.0f)) || !finite_xy(vec3(tri[i].h.w, 0.0f, 0.0f))) r.finite = false;
+  for (int i = 0; i < 3 && r.finite; ++i) {
+    const HomVertex cur = tri[i], next = tri[i == 2 ? 0 : i + 1];
+    const bool cur_in = cur.h.w >= near, next_in = next.h.w >= near;
+    if (!cur_in) r.near_clipped = true;
+    if (cur_in) poly.v[poly.n++] = divide_vertex(cur);
+    if (cur_in != next_in)
+      poly.v[poly.n++] = divide_vertex(cur_in ? near_intersect(cur, next, near) : near_intersect(next, cur, near));
+  }
+  for (int i = 0; i < poly.n; ++i) {
+    const vec3 w = vec3(poly.v[i].x, poly.v[i].y, 0.0f);
+    if (!finite_xy(w)) r.finite = false;
+    if (!(abs(w.x) <= band && abs(w.y) <= band)) r.band_clipped = true;
+  }
+  if (!r.finite || poly.n < 3) poly.n = 0;
+  r.c = clip_polygon_to_band(poly, band, bits);
+  return r;
+}
+
+// The source triangle's weights at a sample from the interpolated b / w: renormalised by their sum
+// (1 / w there), so colours and texture coordinates are perspective-correct.
+RO_FN vec3 perspective_weights(vec3 q) {
+  PRECISE float s = (q.x + q.y) + q.z;
+  return vec3(q.x / s, q.y / s, q.z / s);
+}
+
+// A perspective wireframe edge a-b (homogeneous): clipped to the near plane, divided, clipped to
+// the band (inside-to-outside throughout, so an edge and its reverse give the same points); false
+// when nothing is left.
+RO_FN bool clip_segment_perspective(vec4 ha, vec4 hb, float near, float band, RO_INOUT(ClipVertex) a,
+                                    RO_INOUT(ClipVertex) b) {
+  HomVertex va = hom_vertex(ha, vec3(0.0f)), vb = hom_vertex(hb, vec3(0.0f));
+  const bool a_in = ha.w >= near, b_in = hb.w >= near;
+  if (!a_in && !b_in) return false;
+  if (!a_in) va = near_intersect(vb, va, near);
+  else if (!b_in) vb = near_intersect(va, vb, near);
+  a = divide_vertex(va);
+  b = divide_vertex(vb);
+  if (!finite_xy(vec3(a.x, a.y, 0.0f)) || !finite_xy(vec3(b.x, b.y, 0.0f))) return false;
+  return clip_segment_to_band(a, b, band);
 }
 
 // Point-sampled texel index S = floor(size * s). s outside [0,1] is clamped to [0,1] (clamp to

@@ -60,6 +60,7 @@ vec3 gouraud_at(ShadeInputs s, vec3 w) { return interpolate3(s.colour[0], s.colo
 
 // The fragment's colour in this mode, at weights w and depth z (filled modes only).
 vec3 shade_fragment(ShadeInputs s, vec3 w, float z, inout uint texel) {
+  if (perspective_frame()) w = perspective_weights(w);  // the weights were b / w
   switch (MODE) {
     case 1u: return vec3(z);                                           // depth
     case 2u: return s.faceted;                                         // faceted

@@ -10,14 +10,8 @@
 
 void count(uint counter) { atomicAdd(counters[counter], uint64_t(1)); }
 
-// Writes triangle t's parts; false when it is culled (counted).
-bool setup_clipped(uint t, vec3 w[3], inout Triangle tr) {
-  ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
-  if (EDGE32) {  // the polygon's area in wrapping 32-bit arithmetic, as the cpu's Fixed32
-    c.area2 = int64_t(0);
-    for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]);
-    c.area2 = wrap_edge(c.area2);
-  }
+// Writes the parts of triangle t's clipped polygon c; false when it is culled (counted).
+bool write_parts(uint t, ClippedTriangle c, inout Triangle tr) {
   if (c.n == 0) {  // outside: wholly beyond the guard band
     count(COUNTER_OUTSIDE);
     return false;
@@ -62,6 +56,29 @@ bool setup_clipped(uint t, vec3 w[3], inout Triangle tr) {
     ++r;
   }
   return true;
+}
+
+bool setup_clipped(uint t, vec3 w[3], inout Triangle tr) {
+  ClippedTriangle c = clip_to_band(w[0], w[1], w[2], params.guard_band, SUBPIXEL_BITS);
+  if (EDGE32) {  // the polygon's area in wrapping 32-bit arithmetic, as the cpu's Fixed32
+    c.area2 = int64_t(0);
+    for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]);
+    c.area2 = wrap_edge(c.area2);
+  }
+  return write_parts(t, c, tr);
+}
+
+// A perspective triangle (cpu/triangle_setup.cpp's setup_perspective): clipped to the near plane,
+// divided, clipped to the band; every kept one as parts. Counted as the cpu counts it.
+bool setup_perspective(uint t, vec4 h[3], inout Triangle tr) {
+  const PerspectiveClip p = clip_perspective(h[0], h[1], h[2], params.near_w, params.guard_band, SUBPIXEL_BITS);
+  if (!p.finite) {  // non-finite: NaN or infinite coordinates, or a divide that overflows
+    count(COUNTER_NON_FINITE);
+    return false;
+  }
+  if (p.near_clipped) count(COUNTER_NEAR);
+  if (p.band_clipped) count(COUNTER_CLIPPED);
+  return write_parts(t, p.c, tr);
 }
 
 // A float variant's triangle t (FLOAT_EDGES): culled on its float32 area, no snapping, no
@@ -147,6 +164,10 @@ void main() {
   const float band = params.guard_band;
   if (FLOAT_EDGES != 0u) {
     kept = setup_float(w, tr);
+  } else if (perspective_frame()) {  // the host runs perspective frames with clipping compiled in
+    vec4 h[3];
+    for (int i = 0; i < 3; ++i) h[i] = vec4(w[i], clip_w(o.model_to_window, model_position(vi[i])));
+    kept = CLIPPING && setup_perspective(t, h, tr);
   } else if (!(abs(w[0].x) <= band && abs(w[0].y) <= band && abs(w[1].x) <= band && abs(w[1].y) <= band &&
                abs(w[2].x) <= band && abs(w[2].y) <= band)) {
     // clip: beyond the guard band the edge products could overflow int64

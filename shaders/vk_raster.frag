@@ -13,8 +13,13 @@ layout(push_constant, std430) uniform Push { VkRasterPush push; };
 layout(std430, set = 0, binding = 0) readonly buffer Texels { uint texels[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Faceted { float faceted[]; };
 
+#ifdef PERSPECTIVE
+layout(location = 0) smooth in vec3 v_colour;
+layout(location = 1) smooth in vec2 v_uv;
+#else
 layout(location = 0) noperspective in vec3 v_colour;
 layout(location = 1) noperspective in vec2 v_uv;
+#endif
 
 layout(location = 0) out uint out_colour;  // pack_rgb
 layout(location = 1) out uint out_id;      // global triangle index

@@ -26,9 +26,10 @@ struct VkRasterPush {
 };
 
 // A triangle vertex: window x, Vulkan framebuffer y (H - y, the y flip) and z, the Gouraud
-// colour and the texture coordinates, all from the contract's vertex stage.
+// colour and the texture coordinates, all from the contract's vertex stage. Perspective frames
+// give the homogeneous x w, (H - y) w, z w and w (1 when orthographic), and the driver clips and divides.
 struct VkRasterVertex {
-  float x, y, z;
+  float x, y, z, w;
   float r, g, b;
   float u, v;
 };

@@ -56,6 +56,15 @@ void main() {
       draw_pixels(int(floor(a.x)), int(floor(a.y)), int(floor(b.x)), int(floor(b.y)), t);
     return;
   }
+  if (perspective_frame()) {  // each edge clipped to the near plane, divided, clipped to the band
+    const uvec3 vi = triangle_vertices(t);
+    const mat4 m = objects[object_of_triangle(t)].model_to_window;
+    ClipVertex a, b;
+    if (clip_segment_perspective(vertex_homogeneous(vi[s], m), vertex_homogeneous(vi[f], m), params.near_w,
+                                 params.guard_band, a, b))
+      draw_line(i64vec2(snap(a.x), snap(a.y)), i64vec2(snap(b.x), snap(b.y)), t);
+    return;
+  }
   if (!CLIPPING || (flags & TRIANGLE_CLIPPED) == 0u) {
     i64vec2 v[3];
     triangle_xy(t, v);

@@ -24,7 +24,8 @@ set(RASTER_TESTS
   test_numeric_variants
   test_frame_plan
   test_row_bounds
-  test_threads)
+  test_threads
+  test_perspective)
 list(TRANSFORM RASTER_TESTS APPEND .cpp)
 add_executable(raster_tests ${RASTER_TESTS})
 target_link_libraries(raster_tests PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -70,6 +70,11 @@ TEST(ViewerKeys, TogglesAndActions) {
   EXPECT_EQ(s.backend, "cpu");
   apply_key(s, ViewKey::toggle_diff);
   EXPECT_TRUE(s.diff);
+  EXPECT_EQ(key_for_char('p'), ViewKey::toggle_projection);
+  EXPECT_TRUE(apply_key(s, ViewKey::toggle_projection).changed);
+  EXPECT_TRUE(s.perspective);
+  apply_key(s, ViewKey::toggle_projection);
+  EXPECT_FALSE(s.perspective);
   // S and Esc are actions: they leave the state as it was.
   const ViewerState before = s;
   const KeyEffect save = apply_key(s, ViewKey::save);
@@ -86,10 +91,11 @@ TEST(ViewerTitle, SeedOrderThenModeBackendMsAndDiff) {
   s.mode = Mode::faceted;
   FrameFacts f;
   f.model = "ogre", f.vertices = 19985, f.triangles = 39856, f.culled = 11194, f.ms = 12.34;
-  EXPECT_EQ(window_title(s, f), "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | cpu | 12.3 ms");
+  EXPECT_EQ(window_title(s, f), "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | cpu | orthographic | 12.3 ms");
   s.backend = "gpu";
   f.diff_pixels = 0;
-  EXPECT_EQ(window_title(s, f), "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | gpu | 12.3 ms | diff: 0 px");
+  s.perspective = true;
+  EXPECT_EQ(window_title(s, f), "ogre | 19985 vertices | 39856 triangles | 11194 culled | faceted | gpu | perspective | 12.3 ms | diff: 0 px");
 }
 
 TEST(ViewerTitle, StateLineNamesEveryField) {
@@ -98,7 +104,7 @@ TEST(ViewerTitle, StateLineNamesEveryField) {
   FrameFacts f;
   f.model = "cube", f.width = 640, f.height = 360, f.ms = 1.5, f.angle_deg = 0.1f;
   // The angle with 9 significant digits: the float 0.1f back exactly, for `raster render --angle`.
-  EXPECT_EQ(state_line(s, f), "state mode=texture-smooth backend=cpu model=cube rotating=0 axis=1,1,1 light=1 diff=0 size=640x360 angle=0.100000001 ms=1.50");
+  EXPECT_EQ(state_line(s, f), "state mode=texture-smooth backend=cpu model=cube rotating=0 axis=1,1,1 light=1 diff=0 projection=orthographic size=640x360 angle=0.100000001 ms=1.50");
   EXPECT_EQ(std::stof("0.100000001"), 0.1f);
   f.diff_pixels = 7;
   EXPECT_NE(state_line(s, f).find(" diff_px=7"), std::string::npos);
@@ -183,7 +189,7 @@ TEST(ViewerScenes, PrimaryIsMeshThenSharedOgreThenSceneOwn) {
   SceneChoice c = view_scene_choice({}, Mode::faceted, ViewModel::primary, "/nonexistent", assets);
   EXPECT_EQ(c.mesh, "");
   // --mesh wins, with --texture.
-  c = view_scene_choice({"", "a.obj", "a.png"}, Mode::faceted, ViewModel::primary, "/nonexistent", assets);
+  c = view_scene_choice({"", "a.obj", "a.png", "", {}}, Mode::faceted, ViewModel::primary, "/nonexistent", assets);
   EXPECT_EQ(c.mesh, "a.obj");
   EXPECT_EQ(c.texture, "a.png");
   // The cube replaces the first object in every mode, multi-object too.

@@ -167,10 +167,16 @@ void build_frame(const LoadedScene& loaded, Mode mode, float angle_deg, bool no_
     const ObjectTransforms t = object_transforms(object.desc, angle_deg, frame, scene.light);
     const std::vector<WindowVertex> wv = run_vertex_stage(mesh, t, object.desc.diffuse, scene.light);
     const std::uint32_t base = std::uint32_t(in.vertices.size());
-    for (const WindowVertex& v : wv) {
-      VkRasterVertex k{v.window.x, no_flip ? v.window.y : flip_y(v.window.y, H, corrections), v.window.z,
+    std::vector<glm::vec4> h;  // perspective: homogeneous window coordinates (cpu/renderer.cpp)
+    for (std::size_t i = 0; i < wv.size() && frame.perspective; ++i)
+      h.emplace_back(wv[i].window, clip_w(t.model_to_window, mesh.positions[i]));
+    for (std::size_t i = 0; i < wv.size(); ++i) {
+      const WindowVertex& v = wv[i];
+      VkRasterVertex k{v.window.x, no_flip ? v.window.y : flip_y(v.window.y, H, corrections), v.window.z, 1.0f,
                        v.colour.x, v.colour.y, v.colour.z, v.uv.x, v.uv.y};
-      if (!finite_xy(v.window)) k.x = k.y = k.z = 0.0f;  // its triangles are drawn degenerate
+      if (frame.perspective)  // the y flip in homogeneous form, (H - y) w; the driver clips and divides
+        k.y = no_flip ? h[i].y : float(H) * h[i].w - h[i].y, k.w = h[i].w;
+      if (!finite_xy(v.window)) k.x = k.y = k.z = 0.0f, k.w = 1.0f;  // its triangles are drawn degenerate
       in.vertices.push_back(k);
     }
     ObjectDraw draw;
@@ -186,18 +192,33 @@ void build_frame(const LoadedScene& loaded, Mode mode, float angle_deg, bool no_
     for (const glm::uvec3& tri : mesh.triangles) {
       const std::uint32_t id = global++;
       const glm::vec3 w[3] = {wv[tri.x].window, wv[tri.y].window, wv[tri.z].window};
-      Cull cull = setup_triangle(w[0], w[1], w[2], W, H, setup);
-      const bool clipped = cull == Cull::clip;
-      if (clipped) {
-        ++s.clipped_guard_band;
-        cull = setup_clipped(w[0], w[1], w[2], W, H, clipped_setup);
+      Cull cull;
+      bool clipped;
+      if (frame.perspective) {  // counted as the cpu counts them; the driver clips what it draws
+        bool near_clipped, band_clipped;
+        cull = setup_perspective(h[tri.x], h[tri.y], h[tri.z], frame.near, W, H, clipped_setup, near_clipped, band_clipped);
+        s.clipped_near += near_clipped ? 1 : 0;
+        s.clipped_guard_band += band_clipped ? 1 : 0;
+        clipped = true;
+      } else {
+        cull = setup_triangle(w[0], w[1], w[2], W, H, setup);
+        clipped = cull == Cull::clip;
+        if (clipped) {
+          ++s.clipped_guard_band;
+          cull = setup_clipped(w[0], w[1], w[2], W, H, clipped_setup);
+        }
       }
       count_cull(cull, s);
       if (wireframe) {
         if (cull != Cull::kept) continue;
         for (int e = 0; e < 3; ++e) {  // the cpu's outline (cpu/renderer.cpp draw_outline, draw_clipped_outline)
           i64vec2 a = setup.edge_start(e), b = setup.edge_end(e);
-          if (clipped) {
+          if (frame.perspective) {
+            ClipVertex ca, cb;
+            if (!clip_segment_perspective(h[tri[(e + 1) % 3]], h[tri[(e + 2) % 3]], frame.near, GUARD_BAND_PIXELS, ca, cb))
+              continue;
+            a = i64vec2(snap(ca.x), snap(ca.y)), b = i64vec2(snap(cb.x), snap(cb.y));
+          } else if (clipped) {
             ClipVertex ca = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), cb = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
             if (!clip_segment(ca, cb)) continue;
             a = i64vec2(snap(ca.x), snap(ca.y)), b = i64vec2(snap(cb.x), snap(cb.y));
@@ -346,7 +367,7 @@ void VkRasterRenderer::render(const LoadedScene& loaded, Mode mode, float angle_
   } else {
     vkCmdBindVertexBuffers(cmd, 0, 1, &b.vertices.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, b.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-    draw_all(p.pipeline(VkRasterPass::triangles, std::uint32_t(mode)));
+    draw_all(p.pipeline(VkRasterPass::triangles, std::uint32_t(mode), frame_transforms(scene).perspective));
   }
   vkCmdEndRenderPass(cmd);
   if (b.queries) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, b.queries, 1);

@@ -11,7 +11,7 @@
 namespace ro::gpu {
 
 static_assert(sizeof(VkRasterPush) == 32 && offsetof(VkRasterPush, wire_colour) == 20);
-static_assert(sizeof(VkRasterVertex) == 32 && offsetof(VkRasterVertex, u) == 24);
+static_assert(sizeof(VkRasterVertex) == 36 && offsetof(VkRasterVertex, r) == 16 && offsetof(VkRasterVertex, u) == 28);
 static_assert(sizeof(VkRasterLineVertex) == 16 && offsetof(VkRasterLineVertex, triangle) == 8);
 
 namespace {
@@ -176,21 +176,23 @@ VkShaderModule VkRasterPipelines::module(const char* name) {
   return m;
 }
 
-VkPipeline VkRasterPipelines::pipeline(VkRasterPass pass, std::uint32_t mode) {
+VkPipeline VkRasterPipelines::pipeline(VkRasterPass pass, std::uint32_t mode, bool perspective) {
   const bool wire = pass != VkRasterPass::triangles;
-  VkPipeline& p = pipelines_[{int(pass), wire ? 0u : mode}];
+  perspective = perspective && !wire;  // lines are the host's snapped ends either way
+  VkPipeline& p = pipelines_[{int(pass), (wire ? 0u : mode) | (perspective ? 0x100u : 0u)}];
   if (p) return p;
   const VkSpecializationMapEntry entry{0, 0, 4};
   const VkSpecializationInfo spec{1, &entry, 4, &mode};
   const VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
-       module(wire ? "vk_raster_wire.vert" : "vk_raster.vert"), "main", nullptr},
+       module(wire ? "vk_raster_wire.vert" : perspective ? "vk_raster_persp.vert" : "vk_raster.vert"), "main", nullptr},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-       module(wire ? "vk_raster_wire.frag" : "vk_raster.frag"), "main", wire ? nullptr : &spec}};
+       module(wire ? "vk_raster_wire.frag" : perspective ? "vk_raster_persp.frag" : "vk_raster.frag"), "main",
+       wire ? nullptr : &spec}};
 
   const VkVertexInputBindingDescription binding{0, wire ? std::uint32_t(sizeof(VkRasterLineVertex)) : std::uint32_t(sizeof(VkRasterVertex)),
                                                 VK_VERTEX_INPUT_RATE_VERTEX};
-  const VkVertexInputAttributeDescription tri_attrs[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(VkRasterVertex, x)},
+  const VkVertexInputAttributeDescription tri_attrs[3] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(VkRasterVertex, x)},
                                                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(VkRasterVertex, r)},
                                                           {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(VkRasterVertex, u)}};
   const VkVertexInputAttributeDescription line_attrs[2] = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(VkRasterLineVertex, x)},

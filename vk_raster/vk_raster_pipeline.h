@@ -48,7 +48,7 @@ class VkRasterPipelines {
   VkRasterPipelines& operator=(const VkRasterPipelines&) = delete;
 
   // Made on first use; `mode` is scene/mode.h's (triangles only).
-  VkPipeline pipeline(VkRasterPass pass, std::uint32_t mode);
+  VkPipeline pipeline(VkRasterPass pass, std::uint32_t mode, bool perspective = false);
   // The attachments and framebuffer at width x height, recreated when the size changes.
   void ensure_size(int width, int height);
   // The descriptor set reads these two storage buffers. Written every frame: a buffer grown

@@ -155,6 +155,17 @@ size="$(identify -format '%wx%h' "$saved")"
 ok "S in the diff view: wrote $saved ($size, the heatmap with its legend)"
 
 key d; expect_state $((++states)) 'diff=0'
+# P: perspective (fovy 40, near 1, far 100, the seed's eye) and back; the title says which.
+key p; expect_state $((++states)) 'projection=perspective'
+title_has "| gpu | perspective |"
+shot_stable persp.png || fail "the perspective frame is not still"
+n="$(differ gpu.png persp.png)"
+((n > 0)) || fail "P did not change the image"
+key p; expect_state $((++states)) 'projection=orthographic'
+shot_stable ortho_again.png || fail "the orthographic frame is not still"
+n2="$(differ gpu.png ortho_again.png)"
+[[ "$n2" == 0 ]] || fail "P twice does not give the orthographic frame back ($n2 pixels differ)"
+ok "P: orthographic -> perspective ($n pixels changed) -> orthographic (the same frame again) in the title and state"
 key b; expect_state $((++states)) 'backend=vk-raster'
 title_has "| smooth | vk-raster |"
 ok "B: gpu -> vk-raster (the driver's own rasterizer) in the title"
