@@ -2,9 +2,10 @@
 // It draws a triangle file with Mesa's OpenGL (llvmpipe here) through EGL with no window, so the
 // oracle can measure a real GL implementation against the contract.
 //
-//   gl-raster [--window-floats] CASE_JSON OUT_DIR
+//   gl-raster [--window-floats] [--time N] CASE_JSON OUT_DIR
 //
-// writes OUT_DIR/color.png, ids.pfm and depth.pfm; exit 2 on errors. GL gets the contract's
+// writes OUT_DIR/color.png, ids.pfm and depth.pfm; exit 2 on errors. --time N then draws the
+// frame N more times, timed, into OUT_DIR/times.json (`raster bench`'s anchor, docs/benchmarks.md). GL gets the contract's
 // snapped vertices (X / 2^subpixel_bits), so it covers and interpolates over the same triangle;
 // --window-floats gives it the window floats instead, to snap them with its own rule (llvmpipe
 // interpolates attributes over the unsnapped triangle, so depth and texels then differ more).
@@ -14,9 +15,11 @@
 #include <GL/glcorearb.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -297,120 +300,61 @@ Frame read_frame(const fs::path& case_path) {
   return f;
 }
 
-int run(const fs::path& case_path, const fs::path& out_dir, bool window_floats) {
-  const Frame frame = read_frame(case_path);
-  const int width = frame.width, height = frame.height, mode = frame.mode;
-  const std::vector<Record>& records = frame.records;
-
-  make_context();
-  GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, VERTEX_SHADER));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, FRAGMENT_SHADER));
-  glLinkProgram(program);
-  GLint linked = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
-  if (!linked) fail("shader link failed");
-  glUseProgram(program);
-  auto uniform = [&](const char* name) { return glGetUniformLocation(program, name); };
-
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // z_ndc = z (see VERTEX_SHADER)
-  glUniform2f(uniform("size"), float(width), float(height));
-  glUniform1i(uniform("mode"), mode);
-  glUniform1i(uniform("tex"), 0);
-
-  // The offscreen target: RGBA8 colour, (object, triangle, texel) ids, 32-bit float depth.
-  GLuint fbo = 0, rb[3] = {};
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glGenRenderbuffers(3, rb);
-  const GLenum formats[3] = {GL_RGBA8, GL_RGBA32I, GL_DEPTH_COMPONENT32F};
-  const GLenum points[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
-  for (int k = 0; k < 3; ++k) {
-    glBindRenderbuffer(GL_RENDERBUFFER, rb[k]);
-    glRenderbufferStorage(GL_RENDERBUFFER, formats[k], width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, points[k], GL_RENDERBUFFER, rb[k]);
+// The frame on GL's side: the program, the offscreen target, one vertex buffer holding every
+// object's vertices and each object's texture, uploaded once; draw() then draws it again and again.
+class GlFrame {
+ public:
+  GlFrame(const Frame& frame, bool window_floats) : frame_(frame) {
+    make_context();
+    program_ = glCreateProgram();
+    glAttachShader(program_, compile(GL_VERTEX_SHADER, VERTEX_SHADER));
+    glAttachShader(program_, compile(GL_FRAGMENT_SHADER, FRAGMENT_SHADER));
+    glLinkProgram(program_);
+    GLint linked = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+    if (!linked) fail("shader link failed");
+    glUseProgram(program_);
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // z_ndc = z (see VERTEX_SHADER)
+    glUniform2f(uniform("size"), float(frame.width), float(frame.height));
+    glUniform1i(uniform("mode"), frame.mode);
+    glUniform1i(uniform("tex"), 0);
+    make_target();
+    upload(window_floats);
   }
-  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, buffers);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("GL: the framebuffer is incomplete");
-  glViewport(0, 0, width, height);
-  const std::uint32_t b = frame.background;
-  const GLfloat bg[4] = {float(b & 255u) / 255.0f, float((b >> 8) & 255u) / 255.0f, float((b >> 16) & 255u) / 255.0f, 1.0f};
-  const GLint no_ids[4] = {-1, -1, -1, -1};
-  const GLfloat far_depth = 1.0f;
-  glClearBufferfv(GL_COLOR, 0, bg);
-  glClearBufferiv(GL_COLOR, 1, no_ids);
-  glClearBufferfv(GL_DEPTH, 0, &far_depth);
 
-  GLuint vao = 0, vbo = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glGenBuffers(1, &vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  const int sizes[4] = {3, 3, 2, 3};
-  const std::size_t offsets[4] = {offsetof(Vertex, pos), offsetof(Vertex, colour), offsetof(Vertex, uv), offsetof(Vertex, face)};
-  for (GLuint k = 0; k < 4; ++k) {
-    glEnableVertexAttribArray(k);
-    glVertexAttribPointer(k, sizes[k], GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsets[k]));
-  }
-  glEnableVertexAttribArray(4);
-  glVertexAttribIPointer(4, 2, GL_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, ids)));
-
-  const bool wireframe = mode == 0;
-  GLint gl_subpixel_bits = 8;
-  glGetIntegerv(GL_SUBPIXEL_BITS, &gl_subpixel_bits);
-  glEnable(GL_DEPTH_CLAMP);  // no near/far clip planes: the shader clips depth per fragment
-  if (!wireframe) {
-    glEnable(GL_CULL_FACE);  // counter-clockwise in the file's y-up frame faces the viewer
-    glFrontFace(GL_CW);      // and is clockwise upside down
-    glCullFace(GL_BACK);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);  // strictly less: the earlier triangle wins a tie
-  }
-  for (const Object& o : frame.objects) {
-    std::vector<Vertex> v;
-    for (std::size_t i = o.first; i < o.first + o.count; ++i) {
-      const Record& r = records[i];
-      if ((r.setup & 255u) != 0) continue;  // the contract's culls (back-facing, degenerate, outside, non-finite)
-      Vertex tri[3];
-      for (int k = 0; k < 3; ++k) {
-        Vertex& x = tri[k];
-        std::memcpy(x.pos, r.window + 3 * k, sizeof x.pos);
-        std::memcpy(x.colour, r.colour + 3 * k, sizeof x.colour);
-        std::memcpy(x.uv, r.uv + 2 * k, sizeof x.uv);
-        std::memcpy(x.face, r.face_colour, sizeof x.face);
-        x.ids[0] = std::int32_t(r.object), x.ids[1] = std::int32_t(r.triangle);
-        if (!window_floats && !(r.setup & 256u))  // a clipped record has no snapped vertices
-          for (int a = 0; a < 2; ++a) x.pos[a] = std::ldexp(float(r.snapped[2 * k + a]), -frame.subpixel_bits);
-        if (wireframe) {
-          x.pos[0] = wire_point(x.pos[0], frame.subpixel_bits), x.pos[1] = wire_point(x.pos[1], frame.subpixel_bits);
-          x.pos[2] = float(i) / 16777216.0f;  // the id pass's depth: the smallest record index wins
-        }
+  // Clears and draws the frame (no glFinish). `ids`: the id attachment too, with wireframe's
+  // second pass; without it only what a GL application drawing this picture would: colour, and
+  // the depth buffer for the depth test (the timing mode, --time).
+  void draw(bool ids) {
+    const std::uint32_t b = frame_.background;
+    const GLfloat bg[4] = {float(b & 255u) / 255.0f, float((b >> 8) & 255u) / 255.0f, float((b >> 16) & 255u) / 255.0f, 1.0f};
+    const GLint no_ids[4] = {-1, -1, -1, -1};
+    const GLfloat far_depth = 1.0f;
+    const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(ids ? 2 : 1, both);
+    glClearBufferfv(GL_COLOR, 0, bg);
+    if (ids) glClearBufferiv(GL_COLOR, 1, no_ids);
+    glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    const bool wireframe = frame_.mode == 0;
+    for (const Draw& d : draws_) {
+      glUniform1i(uniform("textured"), d.texture != 0);
+      glUniform2i(uniform("tex_size"), d.object->tex_w, d.object->tex_h);
+      glUniform3fv(uniform("wire"), 1, d.object->wire);
+      glBindTexture(GL_TEXTURE_2D, d.texture);
+      if (!wireframe) {
+        glDrawArrays(GL_TRIANGLES, d.first, d.count);
+        continue;
       }
-      if (wireframe)
-        for (int e = 0; e < 3; ++e) push_edge(v, tri[e], tri[(e + 1) % 3], gl_subpixel_bits);
-      else
-        v.insert(v.end(), tri, tri + 3);
-    }
-    if (v.empty()) continue;
-    const bool textured = mode >= 4 && !o.png.empty();
-    GLuint texture = textured ? load_texture(o) : 0;
-    glUniform1i(uniform("textured"), textured);
-    glUniform2i(uniform("tex_size"), o.tex_w, o.tex_h);
-    glUniform3fv(uniform("wire"), 1, o.wire);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STREAM_DRAW);
-    if (!wireframe) {
-      glDrawArrays(GL_TRIANGLES, 0, GLsizei(v.size()));
-    } else {
       // Lines, and points on their ends: llvmpipe leaves out the first pixel of some lines that
       // start on a pixel centre, while Bresenham lights both ends.
       auto outline = [&] {
-        glDrawArrays(GL_LINES, 0, GLsizei(v.size()));
-        glDrawArrays(GL_POINTS, 0, GLsizei(v.size()));
+        glDrawArrays(GL_LINES, d.first, d.count);
+        glDrawArrays(GL_POINTS, d.first, d.count);
       };
       // Colour: every line in draw order, no depth test, the last one wins.
-      glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      if (ids) glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       outline();
+      if (!ids) continue;
       glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       // Ids: as the CPU backend, the smallest record index wins where outlines cross; a depth
       // test on the index does that (the depth buffer is not returned in wireframe).
@@ -420,46 +364,190 @@ int run(const fs::path& case_path, const fs::path& out_dir, bool window_floats) 
       glDisable(GL_DEPTH_TEST);
       glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
-    if (texture) glDeleteTextures(1, &texture);
+    if (GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + hex(e) + " while drawing");
   }
-  if (GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + hex(e) + " while drawing");
 
-  // Read back. GL's row 0 is the image's top row (upside down): as PNG wants, while PFM rows are
-  // bottom first.
-  const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  std::vector<std::uint8_t> rgba(pixels * 4), rgb(pixels * 3);
-  std::vector<GLint> ids(pixels * 4);
-  std::vector<float> depth(pixels, 1.0f), id_values(pixels * 3), depth_values(pixels);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, width, height, GL_RGBA_INTEGER, GL_INT, ids.data());
-  if (!wireframe) glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-  if (GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + hex(e) + " while reading back");
-  for (std::size_t from = 0; from < pixels; ++from) {
-    const std::size_t x = from % std::size_t(width), row = from / std::size_t(width);
-    const std::size_t to = (std::size_t(height) - 1 - row) * std::size_t(width) + x;
-    for (int k = 0; k < 3; ++k) rgb[3 * from + k] = rgba[4 * from + k], id_values[3 * to + k] = float(ids[4 * from + k]);
-    depth_values[to] = depth[from];
+  // Reads back what draw(true) drew and writes color.png, ids.pfm and depth.pfm. GL's row 0 is
+  // the image's top row (upside down): as PNG wants, while PFM rows are bottom first.
+  void write(const fs::path& out_dir) const {
+    const int width = frame_.width, height = frame_.height;
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    std::vector<std::uint8_t> rgba(pixels * 4), rgb(pixels * 3);
+    std::vector<GLint> ids(pixels * 4);
+    std::vector<float> depth(pixels, 1.0f), id_values(pixels * 3), depth_values(pixels);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, width, height, GL_RGBA_INTEGER, GL_INT, ids.data());
+    if (frame_.mode != 0) glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    if (GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + hex(e) + " while reading back");
+    for (std::size_t from = 0; from < pixels; ++from) {
+      const std::size_t x = from % std::size_t(width), row = from / std::size_t(width);
+      const std::size_t to = (std::size_t(height) - 1 - row) * std::size_t(width) + x;
+      for (int k = 0; k < 3; ++k) rgb[3 * from + k] = rgba[4 * from + k], id_values[3 * to + k] = float(ids[4 * from + k]);
+      depth_values[to] = depth[from];
+    }
+    if (!stbi_write_png((out_dir / "color.png").c_str(), width, height, 3, rgb.data(), width * 3))
+      fail("cannot write " + (out_dir / "color.png").string());
+    write_pfm(out_dir / "ids.pfm", width, height, 3, id_values);
+    write_pfm(out_dir / "depth.pfm", width, height, 1, depth_values);
   }
-  if (!stbi_write_png((out_dir / "color.png").c_str(), width, height, 3, rgb.data(), width * 3))
-    fail("cannot write " + (out_dir / "color.png").string());
-  write_pfm(out_dir / "ids.pfm", width, height, 3, id_values);
-  write_pfm(out_dir / "depth.pfm", width, height, 1, depth_values);
+
+ private:
+  struct Draw {
+    const Object* object;
+    GLint first;
+    GLsizei count;
+    GLuint texture;  // 0: none (a texture mode then uses white)
+  };
+
+  GLint uniform(const char* name) const { return glGetUniformLocation(program_, name); }
+
+  // The offscreen target: RGBA8 colour, (object, triangle, texel) ids, 32-bit float depth.
+  void make_target() {
+    GLuint fbo = 0, rb[3] = {};
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(3, rb);
+    const GLenum formats[3] = {GL_RGBA8, GL_RGBA32I, GL_DEPTH_COMPONENT32F};
+    const GLenum points[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
+    for (int k = 0; k < 3; ++k) {
+      glBindRenderbuffer(GL_RENDERBUFFER, rb[k]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[k], frame_.width, frame_.height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, points[k], GL_RENDERBUFFER, rb[k]);
+    }
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("GL: the framebuffer is incomplete");
+    glViewport(0, 0, frame_.width, frame_.height);
+    glEnable(GL_DEPTH_CLAMP);  // no near/far clip planes: the shader clips depth per fragment
+    if (frame_.mode != 0) {
+      glEnable(GL_CULL_FACE);  // counter-clockwise in the file's y-up frame faces the viewer
+      glFrontFace(GL_CW);      // and is clockwise upside down
+      glCullFace(GL_BACK);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);  // strictly less: the earlier triangle wins a tie
+    }
+  }
+
+  // Every object's kept triangles into one vertex buffer (object after object, in draw order),
+  // and the textures of the objects that sample one.
+  void upload(bool window_floats) {
+    GLuint vao = 0, vbo = 0;
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    const int sizes[4] = {3, 3, 2, 3};
+    const std::size_t offsets[4] = {offsetof(Vertex, pos), offsetof(Vertex, colour), offsetof(Vertex, uv), offsetof(Vertex, face)};
+    for (GLuint k = 0; k < 4; ++k) {
+      glEnableVertexAttribArray(k);
+      glVertexAttribPointer(k, sizes[k], GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsets[k]));
+    }
+    glEnableVertexAttribArray(4);
+    glVertexAttribIPointer(4, 2, GL_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, ids)));
+
+    const bool wireframe = frame_.mode == 0;
+    GLint gl_subpixel_bits = 8;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &gl_subpixel_bits);
+    std::vector<Vertex> v;
+    for (const Object& o : frame_.objects) {
+      const std::size_t first = v.size();
+      for (std::size_t i = o.first; i < o.first + o.count; ++i) {
+        const Record& r = frame_.records[i];
+        if ((r.setup & 255u) != 0) continue;  // the contract's culls (back-facing, degenerate, outside, non-finite)
+        Vertex tri[3];
+        for (int k = 0; k < 3; ++k) {
+          Vertex& x = tri[k];
+          std::memcpy(x.pos, r.window + 3 * k, sizeof x.pos);
+          std::memcpy(x.colour, r.colour + 3 * k, sizeof x.colour);
+          std::memcpy(x.uv, r.uv + 2 * k, sizeof x.uv);
+          std::memcpy(x.face, r.face_colour, sizeof x.face);
+          x.ids[0] = std::int32_t(r.object), x.ids[1] = std::int32_t(r.triangle);
+          if (!window_floats && !(r.setup & 256u))  // a clipped record has no snapped vertices
+            for (int a = 0; a < 2; ++a) x.pos[a] = std::ldexp(float(r.snapped[2 * k + a]), -frame_.subpixel_bits);
+          if (wireframe) {
+            x.pos[0] = wire_point(x.pos[0], frame_.subpixel_bits), x.pos[1] = wire_point(x.pos[1], frame_.subpixel_bits);
+            x.pos[2] = float(i) / 16777216.0f;  // the id pass's depth: the smallest record index wins
+          }
+        }
+        if (wireframe)
+          for (int e = 0; e < 3; ++e) push_edge(v, tri[e], tri[(e + 1) % 3], gl_subpixel_bits);
+        else
+          v.insert(v.end(), tri, tri + 3);
+      }
+      if (v.size() == first) continue;
+      const bool textured = frame_.mode >= 4 && !o.png.empty();
+      draws_.push_back({&o, GLint(first), GLsizei(v.size() - first), textured ? load_texture(o) : 0});
+    }
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+  }
+
+  const Frame& frame_;
+  GLuint program_ = 0;
+  std::vector<Draw> draws_;
+};
+
+// The timing mode (`raster bench`'s anchor, docs/benchmarks.md): after the frame written for
+// the oracle, WARMUP untimed and then `frames` timed frames of clear, draw and glFinish, no
+// read-back, each one's wall-clock ms into OUT_DIR/times.json.
+void time_frames(GlFrame& gl, int frames, const fs::path& out_dir) {
+  constexpr int WARMUP = 2;  // the colour-only state is a new shader variant for llvmpipe to compile
+  std::vector<double> ms;
+  for (int k = 0; k < WARMUP + frames; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    gl.draw(false);
+    glFinish();
+    const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (k >= WARMUP) ms.push_back(elapsed);
+  }
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  const json times = {{"frames_ms", ms}, {"warmup_frames", WARMUP},
+                      {"gl_renderer", reinterpret_cast<const char*>(glGetString(GL_RENDERER))},
+                      {"lp_num_threads", threads ? json(threads) : json(nullptr)}};
+  std::ofstream out(out_dir / "times.json");
+  out << times.dump(2) << "\n";
+  if (!out) fail("cannot write " + (out_dir / "times.json").string());
+}
+
+int run(const fs::path& case_path, const fs::path& out_dir, bool window_floats, int frames) {
+  const Frame frame = read_frame(case_path);
+  GlFrame gl(frame, window_floats);
+  gl.draw(true);
+  gl.write(out_dir);
+  if (frames > 0) time_frames(gl, frames, out_dir);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool window_floats = argc == 4 && std::strcmp(argv[1], "--window-floats") == 0;
-  if (argc != 3 + window_floats) {
-    std::cerr << "usage: gl-raster [--window-floats] CASE_JSON OUT_DIR\n";
+  bool window_floats = false;
+  int frames = 0;
+  std::vector<std::string> files;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--window-floats") {
+      window_floats = true;
+    } else if (a == "--time" && k + 1 < argc) {
+      char* end = nullptr;
+      const long n = std::strtol(argv[++k], &end, 10);
+      if (*end || n < 1 || n > 100000) {
+        std::cerr << "gl-raster: --time: expected a number of frames, 1 to 100000\n";
+        return 2;
+      }
+      frames = int(n);
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.size() != 2) {
+    std::cerr << "usage: gl-raster [--window-floats] [--time N] CASE_JSON OUT_DIR\n";
     return 2;
   }
   try {
-    return run(argv[argc - 2], argv[argc - 1], window_floats);
+    return run(files[0], files[1], window_floats, frames);
   } catch (const std::exception& e) {
     std::cerr << "gl-raster: " << e.what() << "\n";
     return 2;
