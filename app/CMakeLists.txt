@@ -6,6 +6,9 @@ add_executable(raster
   exec_backend.cpp
   compare_merge.cpp
   study_command.cpp
+  bench_command.cpp
+  bench_anchor.cpp
+  bench_report.cpp
   devices_command.cpp
   frame_outputs.cpp
   view_command.cpp

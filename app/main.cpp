@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "bench_command.h"
 #include "devices_command.h"
 #include "errors.h"
 #include "compare_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   ro::add_compare_command(app, exit_status);
   ro::add_view_command(app, exit_status);
   ro::add_study_command(app, exit_status);
+  ro::add_bench_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
