@@ -136,6 +136,22 @@ foreach(adapter student gl)
     set_tests_properties(external.${adapter}_raster PROPERTIES TIMEOUT 120 LABELS external)
   endif()
 endforeach()
+# raster bench (docs/benchmarks.md, "raster bench") on the cube at 64x64, two modes, two frames a
+# cell: every cell's samples and the table; bad options exit 2 with their message and no JSON;
+# the llvmpipe GL anchor (gl-raster --time, where it is built) timed like the other columns, and
+# "not available" with its reason, not an error, where it is not built or fails. A second or
+# less each; no wall-clock figure is asserted.
+set(bench_kinds ok bad_options anchor_unavailable)
+if(TARGET gl-raster)
+  list(APPEND bench_kinds anchor)
+endif()
+foreach(kind ${bench_kinds})
+  add_test(NAME bench.${kind}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench.py $<TARGET_FILE:raster>
+            ${CMAKE_CURRENT_SOURCE_DIR}/bench/tiny.json ${PROJECT_BINARY_DIR}/bench-${kind} ${kind})
+  set_tests_properties(bench.${kind} PROPERTIES TIMEOUT 120 LABELS bench)
+endforeach()
+set_tests_properties(bench.ok PROPERTIES LABELS "bench;gpu")
 # Not run is a result: a frame beyond fixed16's guard band, every backend; the study finishes.
 add_test(NAME study.not_run_is_a_result
   COMMAND sh -c "\"$0\" study --set \"$1\" --numeric fixed8,fixed16 --frames 1 --out \"$2\" && \"$3\" \"$4\" \"$2/study.json\""
