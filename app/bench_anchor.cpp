@@ -59,9 +59,10 @@ BenchAnchor::BenchAnchor(const std::string& choice, double timeout_s, fs::path w
     command_ = shell_word(gl.string()), shown_ = gl.string();
     return;
   }
-  const std::vector<std::string> words = split_command_line("--anchor", choice);
+  const std::string command = is_exec_backend(choice) ? choice.substr(5) : choice;  // "exec:" as --backends names it
+  const std::vector<std::string> words = split_command_line("--anchor", command);
   if (!can_spawn(words[0])) input_error("--anchor", "cannot run '" + words[0] + "': not found or not executable");
-  command_ = shown_ = choice;
+  command_ = shown_ = command;
 }
 
 std::string BenchAnchor::description() const {

@@ -238,7 +238,7 @@ void add_bench_command(CLI::App& app, int& exit_status) {
       ->capture_default_str();
   c->add_option("--out", o->out, "JSON to write (docs/benchmarks.md, \"raster bench\")")->capture_default_str();
   c->add_option("--anchor", o->anchor, "llvmpipe GL: auto (the build's examples/gl-raster; not available without it), "
-                                       "none, or an exec: command line that takes --time N")->capture_default_str();
+                                       "none, or a command line that speaks the exec protocol (docs/external.md) and takes --time N")->capture_default_str();
   c->add_option("--device", o->device, "gpu, vk-raster: Vulkan device index from `raster devices`");
   c->add_flag("--full", o->full, "every buffer returned, nothing left out (default: colour only, what `raster render --out` asks)");
   c->add_option("--exec-timeout", o->exec_timeout, "seconds the anchor may take a case")->capture_default_str();
