@@ -122,7 +122,7 @@ struct WorkDir {
 // frame costs: with glibc's dynamic thresholds, a backend freeing its big buffers can make the
 // heap shrink and the next column's frame fault its pages in again (the cpu on the million-
 // triangle grid took 230 ms a frame interleaved with the gpu, 167 ms alone; 171 ms interleaved
-// with these). No trimming and no mmap below 1 GiB: each column's frames reuse warm memory, as
+// with the thresholds fixed). No trimming and no mmap below 1 GiB: each column's frames reuse warm memory, as
 // a program rendering frame after frame does (docs/benchmarks.md, "raster bench").
 void steady_allocator() {
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
