@@ -207,7 +207,7 @@ int run_bench(const BenchOptions& o) {
   SceneCache scenes;
   for (const SceneSetEntry& e : set.scenes)
     for (Mode mode : e.modes) {
-      const LoadedScene& loaded = scenes.get(mode, SceneChoice{e.scene, e.mesh, e.texture, e.size});
+      const LoadedScene& loaded = scenes.get(mode, SceneChoice{e.scene, e.mesh, e.texture, e.size, {}, {}});
       for (float angle : e.angles) {
         std::cerr << "bench [" << ++done << "/" << total << "] " << e.name << "/" << mode_name(mode) << "/" << case_angle(angle) << "\n";
         report.cases.push_back(time_case(report, runners, anchor, o, e.name, loaded, mode, angle));

@@ -148,14 +148,17 @@ ExecOutcome ExecBackend::run(const LoadedScene& loaded, Mode mode, float angle_d
   fs::remove_all(dir);
   fs::create_directories(out);
   const Scene& scene = loaded.scene;
-  OutputFiles files = triangle_files(loaded, mode, angle_deg, (dir / "triangles.json").string());
+  // Perspective frames have no triangle file (its records are window positions after the vertex
+  // stage, an orthographic notion): the adapter projects from scene.json's camera (docs/external.md).
+  const bool perspective = scene.camera.projection == Projection::perspective;
+  OutputFiles files = perspective ? OutputFiles{} : triangle_files(loaded, mode, angle_deg, (dir / "triangles.json").string());
   const std::string scene_text = scene_json(scene);
   files.emplace_back((dir / "scene.json").string(), std::vector<std::uint8_t>(scene_text.begin(), scene_text.end()));
   const nlohmann::json c = {{"schema", "raster-oracle-case"}, {"version", 1}, {"name", case_name},
                             {"scene_file", (dir / "scene.json").string()}, {"mode", mode_name(mode)},
                             {"angle_deg", angle_deg}, {"width", scene.width}, {"height", scene.height},
                             {"numeric", numeric}, {"outputs", {"colour", "ids", "depth"}},
-                            {"triangles", (dir / "triangles.json").string()}};
+                            {"triangles", perspective ? nlohmann::json(nullptr) : nlohmann::json((dir / "triangles.json").string())}};
   const std::string case_text = c.dump(2) + "\n";
   files.emplace_back((dir / "case.json").string(), std::vector<std::uint8_t>(case_text.begin(), case_text.end()));
   write_files_atomically(files);

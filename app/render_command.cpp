@@ -57,6 +57,9 @@ std::string render_one(Backends& backends, SceneCache& scenes, Mode mode, const 
   files.emplace_back(png_path, encode_png(fb.width, fb.height, fb.colour));
   if (single && !o.depth_out.empty()) files.emplace_back(o.depth_out, depth_pfm(fb));
   if (single && !o.id_out.empty()) files.emplace_back(o.id_out, id_pfm(fb, r.objects));
+  if (single && !o.triangles_out.empty() && loaded.scene.camera.projection == Projection::perspective)
+    input_error("--triangles-out", "a perspective frame has no triangle file (its records are orthographic window "
+                                   "positions); an adapter reads the camera from the scene (docs/external.md)");
   if (single && !o.triangles_out.empty())
     for (auto& f : triangle_files(loaded, mode, o.angle_deg, o.triangles_out)) files.push_back(std::move(f));
   if (single && !o.stats_out.empty()) {

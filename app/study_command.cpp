@@ -140,7 +140,7 @@ class Study {
           std::fprintf(stderr, "study [%zu/%zu] %s/%s/%g\n", ++done, total, e.name.c_str(), std::string(mode_name(mode)).c_str(), angle);
           if (mode != Mode::wireframe && !cracks.count(angle))
             for (const NumericVariant& v : variants_)
-              cracks[angle].push_back(v.frame_problem(loaded.scene).empty() ? count_cracks(loaded, angle, v)
+              cracks[angle].push_back(v.frame_problem(loaded.scene).empty() && cracks_counted(v, loaded.scene) ? count_cracks(loaded, angle, v)
                                                                                       : std::optional<WatertightCounts>());
           case_index_ = scene.cases.size();
           scene.cases.push_back(run_case(loaded, mode, angle, mode == Mode::wireframe ? nullptr : &cracks[angle]));

@@ -27,8 +27,8 @@ void NumericVariant::check_size(int width, int height) const {
 
 std::string NumericVariant::frame_problem(const Scene& scene) const {
   if (const std::string problem = size_problem(scene.width, scene.height); !problem.empty()) return problem;
-  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed)
-    return name + " draws orthographic frames only (perspective: the fixed-point variants; docs/perspective.md)";
+  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed && kind != NumericKind::exact)
+    return name + " draws orthographic frames only (perspective: the fixed-point variants and exact; docs/perspective.md)";
   return "";
 }
 

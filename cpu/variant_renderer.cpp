@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "exact_orient.h"
 #include "shading.h"
@@ -41,9 +42,10 @@ void fragment(const Frame& f, const Triangle& t, int x, int y, glm::vec3 w) {
 }
 
 // The exact variant's fragment: weights, depth and attributes in double, quantised at the end.
-void fragment_double(const Frame& f, const Triangle& t, int x, int y, glm::dvec3 w) {
+// `z`: the depth, where the caller interpolates it otherwise (perspective: from the b / w weights).
+void fragment_double(const Frame& f, const Triangle& t, int x, int y, glm::dvec3 w, std::optional<double> z_given = {}) {
   auto mix = [&](auto get) { return get(0) * w.x + get(1) * w.y + get(2) * w.z; };
-  const double z = mix([&](int k) { return double(t.a.v[k]->window.z); });
+  const double z = z_given ? *z_given : mix([&](int k) { return double(t.a.v[k]->window.z); });
   if (!(z >= 0.0 && z <= 1.0)) return;
   const size_t i = f.fb.index(x, y);
   if (!(z < (*f.depth64)[i])) return;
@@ -302,6 +304,62 @@ void draw_exact(const Frame& f, const Triangle& t) {
     }
 }
 
+// Perspective (docs/perspective.md): the near clip and the divide in float32 as the contract
+// writes them (raster_shared.h's near_clip_divided), then coverage decided exactly on the divided
+// polygon's fan, weights in double: the fan's weights give b / w, renormalised for the attributes,
+// and depth as their dot product with the vertices' z w. No guard band: exact signs need none.
+void draw_exact_perspective(const Frame& f, const Triangle& t, const glm::vec4 h[3], float near) {
+  bool near_clipped = false, finite = true;
+  const ClipPolygon poly = near_clip_divided(h[0], h[1], h[2], near, near_clipped, finite);
+  if (!finite) return void(++f.stats.rejected_non_finite);
+  f.stats.clipped_near += near_clipped ? 1 : 0;
+  if (poly.n == 0) return void(++f.stats.culled_outside);
+  auto orient = [&](int a, int b, double px, double py) {
+    return exact_orient(poly.v[a].x, poly.v[a].y, poly.v[b].x, poly.v[b].y, px, py);
+  };
+  double area = 0.0;  // the polygon's twice-area, the sum of its fan's (facing, as the fixed kinds decide it)
+  bool any = false;
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const OrientResult o = exact_orient(poly.v[0].x, poly.v[0].y, poly.v[k].x, poly.v[k].y, poly.v[k + 1].x, poly.v[k + 1].y);
+    area += o.approx, any = any || o.sign != 0;
+  }
+  if (!any) return void(++f.stats.culled_degenerate);
+  if (!(area > 0.0)) return void(++f.stats.culled_back_facing);
+  if (f.mode == Mode::wireframe) {
+    for (int e = 0; e < 3; ++e) {
+      ClipVertex a, b;
+      if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, a, b)) continue;
+      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
+    }
+    return;
+  }
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const int c[3] = {0, k, k + 1};
+    double x[3], y[3];
+    for (int i = 0; i < 3; ++i) x[i] = poly.v[c[i]].x, y[i] = poly.v[c[i]].y;
+    if (orient(c[0], c[1], x[2], y[2]).sign <= 0) continue;  // a sliver the float divide inverted
+    bool tl[3];
+    for (int i = 0; i < 3; ++i) tl[i] = top_left(x[(i + 1) % 3], y[(i + 1) % 3], x[(i + 2) % 3], y[(i + 2) % 3]);
+    const int x0 = first_pixel(std::min({x[0], x[1], x[2]}) - 0.5), x1 = last_pixel(std::max({x[0], x[1], x[2]}) + 0.5, f.fb.width);
+    const int y0 = first_pixel(std::min({y[0], y[1], y[2]}) - 0.5), y1 = last_pixel(std::max({y[0], y[1], y[2]}) + 0.5, f.fb.height);
+    for (int py = y0; py <= y1; ++py)
+      for (int px = x0; px <= x1; ++px) {
+        OrientResult e[3];
+        bool in = true;
+        for (int i = 0; i < 3 && in; ++i) {
+          e[i] = orient(c[(i + 1) % 3], c[(i + 2) % 3], px + 0.5, py + 0.5);
+          in = e[i].sign > 0 || (e[i].sign == 0 && tl[i]);
+        }
+        if (!in) continue;
+        const double sum = e[0].approx + e[1].approx + e[2].approx;
+        glm::dvec3 q(0.0);  // b / w at the centre
+        for (int i = 0; i < 3; ++i) q += glm::dvec3(poly.v[c[i]].b) * (e[i].approx / sum);
+        const double z = q.x * double(h[0].z) + q.y * double(h[1].z) + q.z * double(h[2].z);
+        fragment_double(f, t, px, py, q / (q.x + q.y + q.z), z);
+      }
+  }
+}
+
 void render(const LoadedScene& loaded, Mode mode, float angle_deg, const NumericVariant& variant, RenderResult& r) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
@@ -327,6 +385,16 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
       const WindowVertex &v0 = vertices[tri.x], &v1 = vertices[tri.y], &v2 = vertices[tri.z];
       Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, wire_colour,
                  {v0.window, v1.window, v2.window}};
+      if (frame.perspective) {  // the exact kind only (NumericVariant::frame_problem)
+        if (mode == Mode::faceted || mode == Mode::texture_faceted)
+          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
+                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+        const glm::vec4 h[3] = {glm::vec4(v0.window, clip_w(ot.model_to_window, mesh.positions[tri.x])),
+                                glm::vec4(v1.window, clip_w(ot.model_to_window, mesh.positions[tri.y])),
+                                glm::vec4(v2.window, clip_w(ot.model_to_window, mesh.positions[tri.z]))};
+        draw_exact_perspective(f, t, h, frame.near);
+        continue;
+      }
       // non-finite: a window coordinate is NaN or infinite; nothing to draw
       if (!finite_xy(v0.window) || !finite_xy(v1.window) || !finite_xy(v2.window)) {
         ++s.rejected_non_finite;

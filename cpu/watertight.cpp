@@ -163,6 +163,10 @@ WatertightCounts count_cracks_perspective(const LoadedScene& loaded, float angle
 
 }  // namespace
 
+bool cracks_counted(const NumericVariant& variant, const Scene& scene) {
+  return scene.camera.projection == Projection::orthographic || variant.kind == NumericKind::fixed;
+}
+
 WatertightCounts count_cracks(const LoadedScene& loaded, float angle_deg, const NumericVariant& variant) {
   const Scene& scene = loaded.scene;
   const FrameTransforms frame = frame_transforms(scene);

@@ -451,33 +451,43 @@ struct PerspectiveClip {
   bool finite;
 };
 
-RO_FN PerspectiveClip clip_perspective(vec4 h0, vec4 h1, vec4 h2, float near, float band, int bits) {
+// The near clip and the divide alone: the polygon in window coordinates (unsnapped), weights b / w,
+// empty when nothing is left or a coordinate is not finite (`finite` false).
+RO_FN ClipPolygon near_clip_divided(vec4 h0, vec4 h1, vec4 h2, float near, RO_INOUT(bool) near_clipped,
+                                    RO_INOUT(bool) finite) {
   HomVertex tri[3];
   tri[0] = hom_vertex(h0, vec3(1.0f, 0.0f, 0.0f));
   tri[1] = hom_vertex(h1, vec3(0.0f, 1.0f, 0.0f));
   tri[2] = hom_vertex(h2, vec3(0.0f, 0.0f, 1.0f));
-  PerspectiveClip r;
-  r.near_clipped = false;
-  r.band_clipped = false;
-  r.finite = true;
+  near_clipped = false;
+  finite = true;
   ClipPolygon poly;
   poly.n = 0;
   for (int i = 0; i < 3; ++i)  // NaN or infinite homogeneous x, y or w: nothing to clip
-    if (!finite_xy(vec3(tri[i].h.x, tri[i].h.y, 0.0f)) || !finite_xy(vec3(tri[i].h.w, 0.0f, 0.0f))) r.finite = false;
-  for (int i = 0; i < 3 && r.finite; ++i) {
+    if (!finite_xy(vec3(tri[i].h.x, tri[i].h.y, 0.0f)) || !finite_xy(vec3(tri[i].h.w, 0.0f, 0.0f))) finite = false;
+  for (int i = 0; i < 3 && finite; ++i) {
     const HomVertex cur = tri[i], next = tri[i == 2 ? 0 : i + 1];
     const bool cur_in = cur.h.w >= near, next_in = next.h.w >= near;
-    if (!cur_in) r.near_clipped = true;
+    if (!cur_in) near_clipped = true;
     if (cur_in) poly.v[poly.n++] = divide_vertex(cur);
     if (cur_in != next_in)
       poly.v[poly.n++] = divide_vertex(cur_in ? near_intersect(cur, next, near) : near_intersect(next, cur, near));
   }
-  for (int i = 0; i < poly.n; ++i) {
-    const vec3 w = vec3(poly.v[i].x, poly.v[i].y, 0.0f);
-    if (!finite_xy(w)) r.finite = false;
-    if (!(abs(w.x) <= band && abs(w.y) <= band)) r.band_clipped = true;
-  }
-  if (!r.finite || poly.n < 3) poly.n = 0;
+  for (int i = 0; i < poly.n; ++i)
+    if (!finite_xy(vec3(poly.v[i].x, poly.v[i].y, 0.0f))) finite = false;
+  if (!finite || poly.n < 3) poly.n = 0;
+  return poly;
+}
+
+RO_FN PerspectiveClip clip_perspective(vec4 h0, vec4 h1, vec4 h2, float near, float band, int bits) {
+  PerspectiveClip r;
+  bool near_clipped = false, finite = true;
+  const ClipPolygon poly = near_clip_divided(h0, h1, h2, near, near_clipped, finite);
+  r.near_clipped = near_clipped;
+  r.finite = finite;
+  r.band_clipped = false;
+  for (int i = 0; i < poly.n; ++i)
+    if (!(abs(poly.v[i].x) <= band && abs(poly.v[i].y) <= band)) r.band_clipped = true;
   r.c = clip_polygon_to_band(poly, band, bits);
   return r;
 }

@@ -87,7 +87,11 @@ add_test(NAME compare.vk_raster_ci_scene_set
 add_test(NAME compare.vk_raster_wire_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-wire-ci.json --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-wire)
-set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set PROPERTIES
+# Perspective frames (docs/perspective.md): the driver clips, divides and interpolates itself.
+add_test(NAME compare.vk_raster_persp_ci_scene_set
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-persp-ci.json ${ci_half} --backends cpu,vk-raster
+          --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-persp)
+set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set compare.vk_raster_persp_ci_scene_set PROPERTIES
   ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
 add_test(NAME compare.stiff_scene_set
@@ -121,6 +125,13 @@ add_test(NAME external.case_files_valid
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/validate_case_files.py ${PROJECT_SOURCE_DIR}/docs
           ${PROJECT_BINARY_DIR}/external-ok)
 set_tests_properties(external.case_files_valid PROPERTIES FIXTURES_REQUIRED external_cases LABELS external)
+# The study on perspective frames (docs/perspective.md): fixed variants watertight on cpu and gpu,
+# exact on the cpu, the orthographic-only variants not run with the reason.
+add_test(NAME study.perspective
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/check_perspective.py $<TARGET_FILE:raster>
+          ${CMAKE_CURRENT_SOURCE_DIR}/study/persp.json ${PROJECT_BINARY_DIR}/study-perspective
+          ${PROJECT_SOURCE_DIR}/docs/study.schema.json)
+set_tests_properties(study.perspective PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" TIMEOUT 300 LABELS gpu)
 add_test(NAME external.study
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_study.py $<TARGET_FILE:raster>
           ${CMAKE_CURRENT_SOURCE_DIR}/external/study.json ${PROJECT_BINARY_DIR}/external-study

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""`raster study` on perspective frames (docs/perspective.md): the fixed-point variants run on
+cpu and gpu with no hole and no double hit along any shared edge, exact runs on the cpu, and the
+generic variants that draw orthographic frames only are "not run" with that reason; the gpu's
+classes are the cpu's; study.json validates against docs/study.schema.json.
+
+    check_perspective.py RASTER SET OUT SCHEMA"""
+import json
+import os
+import subprocess
+import sys
+
+raster, scene_set, out, schema = sys.argv[1:]
+here = os.path.dirname(os.path.abspath(__file__))
+run = subprocess.run([raster, "study", "--set", scene_set, "--frames", "1", "--out", out], capture_output=True, text=True)
+print(run.stdout[-2000:], run.stderr[-2000:])
+if run.returncode != 0:
+    sys.exit(f"FAIL: raster study exited {run.returncode}")
+bad = []
+if subprocess.run([sys.executable, f"{here}/validate_schema.py", schema, f"{out}/study.json"]).returncode != 0:
+    bad.append("study.json does not validate")
+report = json.load(open(f"{out}/study.json"))
+fixed_runs = clipped_edges = 0
+for scene in report["scenes"]:
+    for c in scene["cases"]:
+        for v in c["variants"]:
+            where = f"{scene['name']}/{c['mode']} {v['numeric']}"
+            runs = {r["backend"]: r for r in v["runs"]}
+            if v["numeric"].startswith("fixed") and v["numeric"] != "fixed4-i32":
+                for backend in ("cpu", "gpu"):
+                    if not runs[backend]["ran"]:
+                        bad.append(f"{where} {backend}: not run ({runs[backend].get('skipped')})")
+                fixed_runs += 1
+                if runs["gpu"]["ran"] and runs["gpu"]["classes"] != runs["cpu"]["classes"]:
+                    bad.append(f"{where}: gpu classes {runs['gpu']['classes']} differ from the cpu's {runs['cpu']['classes']}")
+                w = v["watertight"]
+                if w is None or w["holes"] != 0 or w["double_hits"] != 0 or w["shared_edges"] < 100:
+                    bad.append(f"{where}: watertight {w}")
+                else:
+                    clipped_edges += w["shared_edges"]
+            elif v["numeric"] == "exact":
+                if not runs["cpu"]["ran"] or runs["cpu"]["wrong"] != 0:
+                    bad.append(f"{where}: exact did not run, or is wrong against itself: {runs['cpu']}")
+            else:
+                for backend, r in runs.items():
+                    if r["ran"] or "orthographic frames only" not in r.get("skipped", ""):
+                        bad.append(f"{where} {backend}: expected not run (orthographic only), got {r}")
+if fixed_runs != 3 * 4:
+    bad.append(f"{fixed_runs} fixed-point runs, expected 12")
+print(f"{fixed_runs} fixed-point runs, {clipped_edges} shared edges judged")
+for b in bad:
+    print("FAIL:", b)
+sys.exit(1 if bad else 0)
