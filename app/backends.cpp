@@ -41,6 +41,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
                       variant->kind == NumericKind::float32               ? 1u
                       : variant->kind == NumericKind::float32_incremental ? 2u
                       : variant->kind == NumericKind::float64             ? 3u
+                      : variant->kind == NumericKind::homogeneous         ? 4u
                                                                           : 0u);
     gpu_->render(scene, mode, angle_deg, out, request);
     if (request.full && !full_) out.stats.backend = "gpu-full";

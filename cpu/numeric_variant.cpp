@@ -27,8 +27,9 @@ void NumericVariant::check_size(int width, int height) const {
 
 std::string NumericVariant::frame_problem(const Scene& scene) const {
   if (const std::string problem = size_problem(scene.width, scene.height); !problem.empty()) return problem;
-  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed && kind != NumericKind::exact)
-    return name + " draws orthographic frames only (perspective: the fixed-point variants and exact; docs/perspective.md)";
+  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed && kind != NumericKind::exact &&
+      kind != NumericKind::homogeneous)
+    return name + " draws orthographic frames only (perspective: the fixed-point variants, homogeneous and exact; docs/perspective.md)";
   return "";
 }
 
@@ -43,7 +44,8 @@ const std::vector<NumericVariant>& numeric_variants() {
       {"fixed12", NumericKind::fixed, 12},     {"fixed16", NumericKind::fixed, 16},
       {"fixed4-i32", NumericKind::fixed_i32, 4}, {"float32", NumericKind::float32, 0},
       {"float32-incremental", NumericKind::float32_incremental, 0},
-      {"float64", NumericKind::float64, 0},    {"exact", NumericKind::exact, 0}};
+      {"float64", NumericKind::float64, 0},    {"homogeneous", NumericKind::homogeneous, 0},
+      {"exact", NumericKind::exact, 0}};
   return all;
 }
 

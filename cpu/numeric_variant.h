@@ -18,6 +18,7 @@ enum class NumericKind {
   float32,              // float32 edge functions evaluated directly on unsnapped coordinates
   float32_incremental,  // float32 edge functions stepped by additions (the seed's method)
   float64,              // float64 edge functions evaluated directly
+  homogeneous,          // float32 2D homogeneous edge functions from x w, y w, w (no clip, no divide)
   exact,                // exact signs on the unsnapped float32 coordinates (cpu only)
 };
 

@@ -106,6 +106,17 @@ bool exact_covers(const glm::vec3 w[3], int px, int py) {
   return true;
 }
 
+// The homogeneous variant on an orthographic frame (w = 1), as variant_renderer.cpp's draw_homogeneous.
+bool homogeneous_covers(const glm::vec3 w[3], int px, int py) {
+  const HomogeneousEdges E = homogeneous_edges(glm::vec3(w[0].x, w[0].y, 1.0f), glm::vec3(w[1].x, w[1].y, 1.0f),
+                                               glm::vec3(w[2].x, w[2].y, 1.0f));
+  if (!(E.det > 0.0f)) return false;
+  const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
+  for (int k = 0; k < 3; ++k)
+    if (!homogeneous_inside(homogeneous_edge_at(E.e[k], cx, cy), E.e[k])) return false;
+  return true;
+}
+
 }  // namespace
 
 bool variant_covers(const NumericVariant& v, const glm::vec3 w[3], int width, int height, int px, int py) {
@@ -117,6 +128,7 @@ bool variant_covers(const NumericVariant& v, const glm::vec3 w[3], int width, in
     case NumericKind::float32_incremental: return float_covers<float>(w, true, width, height, px, py);
     case NumericKind::float64: return float_covers<double>(w, false, width, height, px, py);
     case NumericKind::exact: return exact_covers(w, px, py);
+    case NumericKind::homogeneous: return homogeneous_covers(w, px, py);
   }
   return false;
 }

@@ -30,8 +30,9 @@ struct Triangle {
 };
 
 // As renderer.cpp's fill_triangle: per-fragment near/far clip, strictly-less depth test, shade.
-void fragment(const Frame& f, const Triangle& t, int x, int y, glm::vec3 w) {
-  const float z = interpolate(t.a.v[0]->window.z, t.a.v[1]->window.z, t.a.v[2]->window.z, w);
+// `z`: the depth, where the caller interpolates it otherwise (the homogeneous variant).
+void fragment(const Frame& f, const Triangle& t, int x, int y, glm::vec3 w, std::optional<float> z_given = {}) {
+  const float z = z_given ? *z_given : interpolate(t.a.v[0]->window.z, t.a.v[1]->window.z, t.a.v[2]->window.z, w);
   if (!(z >= 0.0f && z <= 1.0f)) return;
   const size_t i = f.fb.index(x, y);
   if (!(z < f.fb.depth[i])) return;
@@ -304,6 +305,47 @@ void draw_exact(const Frame& f, const Triangle& t) {
     }
 }
 
+// ---- homogeneous: 2D homogeneous rasterization (Olano and Greer 1997; raster_shared.h) ------
+// h: each vertex's (x w, y w, w); z: its z w. Float32 edge functions evaluated directly at each
+// centre, no clip and no divide per vertex; the pixel box from the divided vertices where all are
+// in front of the eye, else the whole target.
+void draw_homogeneous(const Frame& f, const Triangle& t, const glm::vec3 h[3], const float z[3], float near) {
+  const HomogeneousEdges E = homogeneous_edges(h[0], h[1], h[2]);
+  if (E.det == 0.0f) return void(++f.stats.culled_degenerate);
+  if (!(E.det > 0.0f)) return void(++f.stats.culled_back_facing);  // (or NaN)
+  if (f.mode == Mode::wireframe) {  // the outline as the exact variant draws it: clipped ends, floored
+    for (int e = 0; e < 3; ++e) {
+      const int a = (e + 1) % 3, b = (e + 2) % 3;
+      ClipVertex ca, cb;
+      if (!clip_segment_perspective(glm::vec4(h[a].x, h[a].y, z[a], h[a].z), glm::vec4(h[b].x, h[b].y, z[b], h[b].z),
+                                    near, GUARD_BAND_PIXELS, ca, cb))
+        continue;
+      plot_line(f, t, int(std::floor(ca.x)), int(std::floor(ca.y)), int(std::floor(cb.x)), int(std::floor(cb.y)));
+    }
+    return;
+  }
+  int x0 = 0, y0 = 0, x1 = f.fb.width - 1, y1 = f.fb.height - 1;
+  if (h[0].z > 0.0f && h[1].z > 0.0f && h[2].z > 0.0f) {
+    float lo_x = h[0].x / h[0].z, hi_x = lo_x, lo_y = h[0].y / h[0].z, hi_y = lo_y;
+    for (int k = 1; k < 3; ++k) {
+      const float x = h[k].x / h[k].z, y = h[k].y / h[k].z;
+      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+    }
+    x0 = float_box_first(lo_x), x1 = float_box_last(hi_x, f.fb.width);
+    y0 = float_box_first(lo_y), y1 = float_box_last(hi_y, f.fb.height);
+  }
+  for (int py = y0; py <= y1; ++py)
+    for (int px = x0; px <= x1; ++px) {
+      const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
+      const float e0 = homogeneous_edge_at(E.e[0], cx, cy), e1 = homogeneous_edge_at(E.e[1], cx, cy),
+                  e2 = homogeneous_edge_at(E.e[2], cx, cy);
+      if (!homogeneous_inside(e0, E.e[0]) || !homogeneous_inside(e1, E.e[1]) || !homogeneous_inside(e2, E.e[2])) continue;
+      const float sum = (e0 + e1) + e2;
+      const float depth = ((e0 * z[0] + e1 * z[1]) + e2 * z[2]) / E.det;
+      fragment(f, t, px, py, glm::vec3(e0 / sum, e1 / sum, e2 / sum), depth);
+    }
+}
+
 // Perspective (docs/perspective.md): the near clip and the divide in float32 as the contract
 // writes them (raster_shared.h's near_clip_divided), then coverage decided exactly on the divided
 // polygon's fan, weights in double: the fan's weights give b / w, renormalised for the attributes,
@@ -385,6 +427,25 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
       const WindowVertex &v0 = vertices[tri.x], &v1 = vertices[tri.y], &v2 = vertices[tri.z];
       Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, wire_colour,
                  {v0.window, v1.window, v2.window}};
+      if (variant.kind == NumericKind::homogeneous) {  // orthographic and perspective alike: w is 1 or the clip w
+        if (mode == Mode::faceted || mode == Mode::texture_faceted)
+          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
+                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+        const glm::uvec3 c = tri;
+        glm::vec3 h[3];
+        float z[3];
+        for (int k = 0; k < 3; ++k) {
+          const WindowVertex& v = vertices[c[k]];
+          const float w = frame.perspective ? clip_w(ot.model_to_window, mesh.positions[c[k]]) : 1.0f;
+          h[k] = glm::vec3(v.window.x, v.window.y, w), z[k] = v.window.z;
+        }
+        if (!finite_xy(h[0]) || !finite_xy(h[1]) || !finite_xy(h[2]) || !std::isfinite(h[0].z + h[1].z + h[2].z)) {
+          ++s.rejected_non_finite;
+          continue;
+        }
+        draw_homogeneous(f, t, h, z, frame.perspective ? frame.near : 0.0f);
+        continue;
+      }
       if (frame.perspective) {  // the exact kind only (NumericVariant::frame_problem)
         if (mode == Mode::faceted || mode == Mode::texture_faceted)
           t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
@@ -410,6 +471,7 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
         case NumericKind::float32_incremental: draw_float<float, true>(f, t); break;
         case NumericKind::float64: draw_float<double, false>(f, t); break;
         case NumericKind::exact: draw_exact(f, t); break;
+        case NumericKind::homogeneous: break;  // drawn above
       }
     }
   }

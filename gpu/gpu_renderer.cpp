@@ -585,7 +585,7 @@ void GpuRenderer::set_numeric(int subpixel_bits, float guard_band_pixels, bool e
   edge32_ = edge32;
   if (float_edges == 3 && !context_->has_float64())
     throw DeviceError("the float64 variant needs shaderFloat64, which " + device_name() + " does not have");
-  float_edges_ = float_edges > 3 ? 0 : float_edges;
+  float_edges_ = float_edges > 4 ? 0 : float_edges;
 }
 
 bool GpuRenderer::has_float64() const { return context_->has_float64(); }

@@ -46,7 +46,7 @@ class GpuRenderer {
   // The numeric variant of later frames (docs/study.md): N subpixel bits with its guard band in
   // pixels; edge32: 32-bit edge functions that wrap (fixed4-i32), exact int64 otherwise;
   // float_edges: 1 float32 edge functions evaluated directly, 2 stepped (float32-incremental),
-  // 3 float64 evaluated directly (DeviceError without shaderFloat64), 0 fixed point. The contract, and the default, is 8 bits, GUARD_BAND_PIXELS, int64. Throws
+  // 3 float64 evaluated directly (DeviceError without shaderFloat64), 4 2D homogeneous (homogeneous), 0 fixed point. The contract, and the default, is 8 bits, GUARD_BAND_PIXELS, int64. Throws
   // std::invalid_argument when band * 2^bits exceeds 2^29 or bits is outside 1..16.
   void set_numeric(int subpixel_bits, float guard_band_pixels, bool edge32 = false, std::uint32_t float_edges = 0);
 

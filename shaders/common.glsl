@@ -301,6 +301,29 @@ vec3 triangle_z(uint t) {
 // (not in lean records)
 uvec3 triangle_vertices(uint t) { return uvec3(triangle_flags_word(t).w, setup_word(triangle_word(t, 6u)).xy); }
 
+// The homogeneous variant's record (FLOAT_EDGES 4, triangle_setup.comp setup_homogeneous): vertex
+// k's x w and y w in x[k], y[k], its w in bias[k], det in area2; its edges and, at a pixel centre,
+// the weights E_i / sum E and the depth (sum E_i z_i w_i) / det, as variant_renderer.cpp's.
+HomogeneousEdges record_homogeneous_edges(uint t) {
+  i64vec2 v[3];
+  triangle_xy(t, v);
+  int64_t area2;
+  int bias[3];
+  triangle_area_bias(t, area2, bias);
+  vec3 h[3];
+  for (int k = 0; k < 3; ++k) h[k] = vec3(record_float(v[k].x), record_float(v[k].y), intBitsToFloat(bias[k]));
+  return homogeneous_edges(h[0], h[1], h[2]);
+}
+void homogeneous_weights(HomogeneousEdges E, vec3 z, int x, int y, out vec3 w, out float depth) {
+  const float cx = float(x) + 0.5, cy = float(y) + 0.5;
+  const float e0 = homogeneous_edge_at(E.e[0], cx, cy), e1 = homogeneous_edge_at(E.e[1], cx, cy),
+              e2 = homogeneous_edge_at(E.e[2], cx, cy);
+  precise float sum = (e0 + e1) + e2;
+  w = vec3(e0 / sum, e1 / sum, e2 / sum);
+  precise float num = (e0 * z.x + e1 * z.y) + e2 * z.z;
+  depth = num / E.det;
+}
+
 // A float variant's triangle record's vertex k (window x, y).
 EDGE_V2 record_vertex(uint t, int k) {
   i64vec2 v[3];

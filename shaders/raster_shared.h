@@ -515,6 +515,40 @@ RO_FN bool clip_segment_perspective(vec4 ha, vec4 hb, float near, float band, RO
   return clip_segment_to_band(a, b, band);
 }
 
+// ---- 2D homogeneous rasterization (Olano and Greer 1997): the study's `homogeneous` variant ----
+// Each vertex as (X, Y, W) = (x w, y w, w), its homogeneous window x, y and clip w (1 when
+// orthographic). Edge i's function at a pixel centre p = (px, py, 1) is E_i = (h_j x h_k) . p (i, j, k
+// cyclic): twice the signed area of the window triangle times w_j w_k / w(p)... up to the factor
+// W_j W_k, positive in front of the eye, so no clip and no divide per vertex is needed. The
+// triangle faces the camera when det = h_0 . (h_1 x h_2) > 0; a centre is inside when every E_i
+// is > 0 (or 0 on a top or left edge), which rejects the points behind the eye too (there every
+// E_i < 0); E_i / det is b_i / w there, so depth is (sum E_i z_i w_i) / det and the attributes'
+// weights E_i / sum E.
+struct HomogeneousEdges {
+  vec3 e[3];  // edge i's coefficients: E_i(p) = e.x px + e.y py + e.z
+  float det;
+};
+
+RO_FN HomogeneousEdges homogeneous_edges(vec3 h0, vec3 h1, vec3 h2) {
+  HomogeneousEdges r;
+  r.e[0] = cross3(h1, h2);
+  r.e[1] = cross3(h2, h0);
+  r.e[2] = cross3(h0, h1);
+  r.det = dot3(h0, r.e[0]);
+  return r;
+}
+
+RO_FN float homogeneous_edge_at(vec3 e, float px, float py) {
+  PRECISE float v = (e.x * px + e.y * py) + e.z;
+  return v;
+}
+
+// The top-left rule on an edge's gradient: a left edge grows to the right (e.x > 0), a top edge is
+// level and grows downwards (e.y < 0), as edge_function's coefficients are for the contract.
+RO_FN bool homogeneous_top_left(vec3 e) { return e.x > 0.0f || (e.x == 0.0f && e.y < 0.0f); }
+
+RO_FN bool homogeneous_inside(float v, vec3 e) { return v > 0.0f || (v == 0.0f && homogeneous_top_left(e)); }
+
 // Point-sampled texel index S = floor(size * s). s outside [0,1] is clamped to [0,1] (clamp to
 // edge; spot's UVs leave [0,1] slightly), and s == 1.0 maps to the last texel, not one past it.
 RO_FN int texel_index(float s, int size) {

@@ -60,6 +60,25 @@ bool mine_at(uint mine, ivec2 first_tile, int x, int y) {
 // A float variant's work item (FLOAT_EDGES): float32 edge values at the pixel centres, directly
 // or stepped from the box's first centre as the cpu's loop does, and the top-left rule on the
 // unsnapped coordinates.
+void raster_homogeneous(uint t, vec3 z, int x0, int x1, int y0, int y1) {
+  const HomogeneousEdges E = record_homogeneous_edges(t);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const float cx = float(x) + 0.5, cy = float(y) + 0.5;
+      if (!homogeneous_inside(homogeneous_edge_at(E.e[0], cx, cy), E.e[0]) ||
+          !homogeneous_inside(homogeneous_edge_at(E.e[1], cx, cy), E.e[1]) ||
+          !homogeneous_inside(homogeneous_edge_at(E.e[2], cx, cy), E.e[2]))
+        continue;
+      vec3 w;
+      float depth;
+      homogeneous_weights(E, z, x, y, w, depth);
+      if (depth >= 0.0 && depth < 1.0) {
+        const uint bits = depth == 0.0 ? 0u : floatBitsToUint(depth);
+        atomicMin(depth_keys[uint(y) * params.width + uint(x)], (uint64_t(bits) << 32) | uint64_t(t << KEY_PART_BITS));
+      }
+    }
+}
+
 void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int by0, vec3 z, int x0, int x1, int y0, int y1) {
   EDGE_V2 v[3];
   bool tl[3];
@@ -289,6 +308,10 @@ void main() {
   const int x1 = whole ? box[1] : min(box[1], (tx << TILE_SHIFT) + TILE_SIZE - 1);
   const int y0 = whole ? box[2] : max(box[2], ty << TILE_SHIFT);
   const int y1 = whole ? box[3] : min(box[3], (ty << TILE_SHIFT) + TILE_SIZE - 1);
+  if (FLOAT_EDGES == 4u) {
+    raster_homogeneous(t, z, x0, x1, y0, y1);
+    return;
+  }
   if (FLOAT_EDGES != 0u) {
     raster_float(t, v, area2, box[0], box[2], z, x0, x1, y0, y1);
     return;

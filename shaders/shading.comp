@@ -77,9 +77,13 @@ PixelOut resolve_pixel(int x, int y, uint64_t key) {
   float z = uintBitsToFloat(z_bits);
   vec3 w = vec3(0.0);
   if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (planned(PLAN_WRITE_DEPTH) && z_bits == 0u))) {
-    w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
     const vec3 zs = triangle_z(t);
-    z = interpolate(zs.x, zs.y, zs.z, w);
+    if (FLOAT_EDGES == 4u) {  // homogeneous: depth from the edges, not from the weights
+      homogeneous_weights(record_homogeneous_edges(t), zs, x, y, w, z);
+    } else {
+      w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
+      z = interpolate(zs.x, zs.y, zs.z, w);
+    }
   }
   // Each mode reads only what it shades with (MODE is a constant: the rest is compiled out).
   uint texel = ID_NONE;

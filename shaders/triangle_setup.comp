@@ -109,6 +109,42 @@ bool setup_float(vec3 w[3], inout Triangle tr) {
   return true;
 }
 
+// The homogeneous variant's triangle (FLOAT_EDGES 4; variant_renderer.cpp draw_homogeneous): h[i] =
+// (x w, y w, w), culled on det, no clip, no divide but for the box where every w > 0.
+bool setup_homogeneous(vec3 h[3], inout Triangle tr) {
+  if (!finite_xy(vec3(h[0].z, h[1].z, 0.0)) || !finite_xy(vec3(h[2].z, 0.0, 0.0))) {  // a w NaN or infinite
+    count(COUNTER_NON_FINITE);
+    return false;
+  }
+  const HomogeneousEdges E = homogeneous_edges(h[0], h[1], h[2]);
+  if (E.det == 0.0) {  // degenerate
+    count(COUNTER_DEGENERATE);
+    return false;
+  }
+  if (!(E.det > 0.0)) {  // back-facing (or NaN)
+    count(COUNTER_BACK_FACING);
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    tr.x[i] = float_record(h[i].x);
+    tr.y[i] = float_record(h[i].y);
+    tr.bias[i] = floatBitsToInt(h[i].z);
+  }
+  tr.area2 = float_record(E.det);
+  tr.min_x = 0, tr.min_y = 0, tr.max_x = int(params.width) - 1, tr.max_y = int(params.height) - 1;
+  if (h[0].z > 0.0 && h[1].z > 0.0 && h[2].z > 0.0) {
+    float lo_x = h[0].x / h[0].z, hi_x = lo_x, lo_y = h[0].y / h[0].z, hi_y = lo_y;
+    for (int k = 1; k < 3; ++k) {
+      const float x = h[k].x / h[k].z, y = h[k].y / h[k].z;
+      lo_x = min(lo_x, x), hi_x = max(hi_x, x), lo_y = min(lo_y, y), hi_y = max(hi_y, y);
+    }
+    tr.min_x = float_box_first(lo_x), tr.max_x = float_box_last(hi_x, int(params.width));
+    tr.min_y = float_box_first(lo_y), tr.max_y = float_box_last(hi_y, int(params.height));
+  }
+  tr.flags = TRIANGLE_KEPT;
+  return true;
+}
+
 // Triangle t inside the guard band; false when it is culled (counted).
 bool setup_unclipped(vec3 w[3], inout Triangle tr) {
   i64vec2 v[3];
@@ -162,7 +198,12 @@ void main() {
   }
   bool kept;
   const float band = params.guard_band;
-  if (FLOAT_EDGES != 0u) {
+  if (FLOAT_EDGES == 4u) {
+    vec3 h[3];
+    for (int i = 0; i < 3; ++i)
+      h[i] = vec3(w[i].xy, perspective_frame() ? clip_w(o.model_to_window, model_position(vi[i])) : 1.0);
+    kept = setup_homogeneous(h, tr);
+  } else if (FLOAT_EDGES != 0u) {
     kept = setup_float(w, tr);
   } else if (perspective_frame()) {  // the host runs perspective frames with clipping compiled in
     vec4 h[3];

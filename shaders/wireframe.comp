@@ -48,6 +48,14 @@ void main() {
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   if (!planned(PLAN_WIRE_RESOLVE)) direct_colour = objects[object_of_triangle(t)].wire_colour;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
+  if (FLOAT_EDGES == 4u && perspective_frame()) {  // homogeneous in perspective: clipped to near, divided, floored
+    const uvec3 vi = triangle_vertices(t);
+    const mat4 m = objects[object_of_triangle(t)].model_to_window;
+    ClipVertex a, b;
+    if (clip_segment_perspective(vertex_homogeneous(vi[s], m), vertex_homogeneous(vi[f], m), params.near_w, GUARD_BAND_PIXELS, a, b))
+      draw_pixels(int(floor(a.x)), int(floor(a.y)), int(floor(b.x)), int(floor(b.y)), t);
+    return;
+  }
   if (FLOAT_EDGES != 0u) {  // a float variant: the unsnapped ends, clipped to the band, floored
     const uvec3 vi = triangle_vertices(t);
     ClipVertex a = clip_vertex(vertex_window(vi[s]), vec3(0.0));

@@ -105,7 +105,7 @@ TEST(Study, EveryRunNamesItsPath) {
           (fixed ? production : generic) += 1;
         }
   EXPECT_EQ(production, 3u * 4u);
-  EXPECT_EQ(generic, 3u * 5u);
+  EXPECT_EQ(generic, 3u * 6u);  // fixed4-i32, three float variants, homogeneous, exact
 }
 
 TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
@@ -153,7 +153,7 @@ TEST(Study, GpuReportsTheCpusNumbers) {
           ++compared;
         }
       }
-  EXPECT_EQ(compared, 3u * 8u);  // every variant but exact, in each of the 3 cases
+  EXPECT_EQ(compared, 3u * 9u);  // every variant but exact, in each of the 3 cases
   EXPECT_EQ(skipped, 3u);        // exact
 }
 

@@ -196,7 +196,7 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   tris.push_back({{-9000.0f, 3.0f, 0.1f}, {9000.0f, 20.0f, 0.1f}, {32.0f, 30000.0f, 0.1f}});  // beyond fixed16's 2^13 band
   const LoadedScene s = hand_scene(tris);
   EXPECT_TRUE(renderer.has_float64()) << "lavapipe has shaderFloat64; without it the float64 variant is refused";
-  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64"}) {
+  for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64", "homogeneous"}) {
     if (std::string(name) == "float64" && !renderer.has_float64()) continue;
     const NumericVariant v = *parse_numeric(name);
     const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
@@ -205,6 +205,7 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
                          v.kind == NumericKind::float32               ? 1u
                          : v.kind == NumericKind::float32_incremental ? 2u
                          : v.kind == NumericKind::float64             ? 3u
+                         : v.kind == NumericKind::homogeneous         ? 4u
                                                                       : 0u);
     // The whole pipeline (gpu-full); the planned fixed-point frames are GpuLeaveOut's and the study's.
     for (int m = 0; m < MODE_COUNT; ++m) {
@@ -215,6 +216,35 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
     }
   }
   EXPECT_THROW(renderer.set_numeric(16, 2097152.0f), std::invalid_argument);  // 2^37 fixed units: overflow
+}
+
+// Perspective frames (docs/perspective.md) in the variants that draw them on the gpu: fixed8 and
+// fixed4 (clip, divide, band: the production pipelines) and homogeneous (no clip, no divide), on
+// the knot around the eye and the ground from behind it, every mode: the cpu's bits.
+TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
+  GpuOptions options;
+  options.validation = true;
+  GpuRenderer renderer(options);
+  for (const char* file : {"persp_straddle.json", "persp_ground_view.json"}) {
+    Scene scene = load_scene_file(test::asset("scenes/stiff/" + std::string(file)));
+    scene.width = 96, scene.height = 54;
+    const LoadedScene s = load_scene(scene);
+    for (const char* name : {"fixed8", "fixed4", "homogeneous"}) {
+      const NumericVariant v = *parse_numeric(name);
+      const bool fixed = v.kind == NumericKind::fixed;
+      renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS, false, fixed ? 0u : 4u);
+      for (int m = 0; m < MODE_COUNT; ++m) {
+        const RenderResult gpu = renderer.render(s, Mode(m), 20.0f, {FrameOutputs::all(), true});
+        const RenderResult cpu = render_cpu_numeric(s, Mode(m), 20.0f, v);
+        const Agreement a = compare(cpu, gpu);
+        EXPECT_TRUE(a.counts_equal) << file << " " << name << " mode " << m;
+        EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ + a.texel_differ, 0u) << file << " " << name << " mode " << m << ": " << a.where;
+        size_t covered = 0;
+        for (std::uint32_t id : cpu.framebuffer.id) covered += id != ID_NONE;
+        EXPECT_GT(covered, 500u) << file << " " << name << " mode " << m;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`raster study` on perspective frames (docs/perspective.md): the fixed-point variants run on
-cpu and gpu with no hole and no double hit along any shared edge, exact runs on the cpu, and the
-generic variants that draw orthographic frames only are "not run" with that reason; the gpu's
+cpu and gpu with no hole and no double hit along any shared edge, homogeneous on both with the
+same classes, exact runs on the cpu, and the generic variants that draw orthographic frames only are "not run" with that reason; the gpu's
 classes are the cpu's; study.json validates against docs/study.schema.json.
 
     check_perspective.py RASTER SET OUT SCHEMA"""
@@ -20,13 +20,17 @@ bad = []
 if subprocess.run([sys.executable, f"{here}/validate_schema.py", schema, f"{out}/study.json"]).returncode != 0:
     bad.append("study.json does not validate")
 report = json.load(open(f"{out}/study.json"))
-fixed_runs = clipped_edges = 0
+fixed_runs = clipped_edges = homogeneous_runs = 0
 for scene in report["scenes"]:
     for c in scene["cases"]:
         for v in c["variants"]:
             where = f"{scene['name']}/{c['mode']} {v['numeric']}"
             runs = {r["backend"]: r for r in v["runs"]}
-            if v["numeric"].startswith("fixed") and v["numeric"] != "fixed4-i32":
+            if v["numeric"] == "homogeneous":  # no clip, no divide: on both backends, the same classes
+                if not runs["cpu"]["ran"] or not runs["gpu"]["ran"] or runs["gpu"]["classes"] != runs["cpu"]["classes"]:
+                    bad.append(f"{where}: expected cpu and gpu runs with equal classes, got {runs}")
+                homogeneous_runs += 1
+            elif v["numeric"].startswith("fixed") and v["numeric"] != "fixed4-i32":
                 for backend in ("cpu", "gpu"):
                     if not runs[backend]["ran"]:
                         bad.append(f"{where} {backend}: not run ({runs[backend].get('skipped')})")
@@ -45,8 +49,8 @@ for scene in report["scenes"]:
                 for backend, r in runs.items():
                     if r["ran"] or "orthographic frames only" not in r.get("skipped", ""):
                         bad.append(f"{where} {backend}: expected not run (orthographic only), got {r}")
-if fixed_runs != 3 * 4:
-    bad.append(f"{fixed_runs} fixed-point runs, expected 12")
+if fixed_runs != 3 * 4 or homogeneous_runs != 3:
+    bad.append(f"{fixed_runs} fixed-point runs and {homogeneous_runs} homogeneous, expected 12 and 3")
 print(f"{fixed_runs} fixed-point runs, {clipped_edges} shared edges judged")
 for b in bad:
     print("FAIL:", b)
