@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "backends.h"
+#include "numeric_variant.h"
 #include "scene_choice.h"
 #include "../test_support.h"
 
@@ -47,7 +48,8 @@ int env_int(const char* name, int fallback) {
 }
 
 // The scenes a frame may draw: the default (torus knot, checker), the cube, the shared ogre with
-// its texture, the bundled two-object scene, and the cube without a texture.
+// its texture, the bundled two-object scene, the cube without a texture, and two perspective ones:
+// the default seen in perspective, and the knot around the eye (cut by the near plane).
 struct ScenePool {
   std::vector<Scene> scenes;
   std::vector<std::string> names;
@@ -59,6 +61,10 @@ struct ScenePool {
     Scene plain = test::one_object_scene(test::asset("meshes/cube.obj"));
     plain.objects[0].diffuse = {0.9f, 0.5f, 0.2f};
     add("cube-untextured", plain);
+    Scene perspective = default_scene();
+    perspective.camera = perspective_camera(perspective.camera);
+    add("default-perspective", perspective);
+    add("straddle-perspective", load_scene_file(test::asset("scenes/stiff/persp_straddle.json")));
   }
   void add(const std::string& name, const Scene& s) { scenes.push_back(s), names.push_back(name); }
 };
@@ -83,7 +89,7 @@ struct FrameSpec {
 std::vector<std::string> variants_of(const std::string& backend) {
   if (backend == "vk-raster") return {"fixed8"};
   std::vector<std::string> v = {"fixed8", "fixed8", "fixed4", "fixed12", "fixed16", "fixed4-i32", "float32",
-                                "float32-incremental"};
+                                "float32-incremental", "homogeneous"};
   if (backend == "cpu") v.push_back("float64");
   return v;
 }
@@ -104,7 +110,11 @@ FrameSpec random_frame(std::mt19937& rng, const ScenePool& pool, const std::stri
     default: f.outputs = {false, true, true}; break;
   }
   const std::vector<std::string> variants = variants_of(backend);
-  const std::string variant = variants[std::size_t(pick(int(variants.size())))];
+  std::string variant = variants[std::size_t(pick(int(variants.size())))];
+  // The variants that draw orthographic frames only give way to homogeneous on perspective ones.
+  if (pool.scenes[std::size_t(f.scene)].camera.projection == Projection::perspective &&
+      parse_numeric(variant)->frame_problem(pool.scenes[std::size_t(f.scene)]) != "")
+    variant = "homogeneous";
   f.backend = backend;
   if (backend != "vk-raster" && pick(3) == 0) f.backend += "-full";
   if (variant != "fixed8") f.backend += ":" + variant;
