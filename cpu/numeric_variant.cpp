@@ -27,9 +27,6 @@ void NumericVariant::check_size(int width, int height) const {
 
 std::string NumericVariant::frame_problem(const Scene& scene) const {
   if (const std::string problem = size_problem(scene.width, scene.height); !problem.empty()) return problem;
-  if (scene.camera.projection == Projection::perspective && kind != NumericKind::fixed && kind != NumericKind::exact &&
-      kind != NumericKind::homogeneous)
-    return name + " draws orthographic frames only (perspective: the fixed-point variants, homogeneous and exact; docs/perspective.md)";
   return "";
 }
 

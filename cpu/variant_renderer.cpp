@@ -153,13 +153,26 @@ void fill_fixed(const Frame& f, const Triangle& t, const i64vec2 v[3], int bits,
   }
 }
 
+// h: perspective (docs/perspective.md), each vertex's homogeneous window coordinates: the
+// triangle clipped to the near plane, divided and clipped to the band as the contract's setup
+// does (raster_shared.h's clip_perspective), drawn as fan parts whose weights are b / w.
 template <class A>
-void draw_fixed(const Frame& f, const Triangle& t, int bits, float band) {
+void draw_fixed(const Frame& f, const Triangle& t, int bits, float band, const glm::vec4* h = nullptr, float near = 0.0f) {
   const glm::vec3* w = t.w;
-  const bool inside = std::fabs(w[0].x) <= band && std::fabs(w[0].y) <= band && std::fabs(w[1].x) <= band &&
+  const bool inside = !h && std::fabs(w[0].x) <= band && std::fabs(w[0].y) <= band && std::fabs(w[1].x) <= band &&
                       std::fabs(w[1].y) <= band && std::fabs(w[2].x) <= band && std::fabs(w[2].y) <= band;
   ClippedTriangle c;
-  if (inside) {
+  if (h) {
+    const PerspectiveClip p = clip_perspective(h[0], h[1], h[2], near, band, bits);
+    if (!p.finite) return void(++f.stats.rejected_non_finite);
+    f.stats.clipped_near += p.near_clipped ? 1 : 0;
+    f.stats.clipped_guard_band += p.band_clipped ? 1 : 0;
+    c = p.c;
+    if (c.n == 0) return void(++f.stats.culled_outside);  // behind the near plane, or beyond the band
+    if constexpr (sizeof(typename A::E) == 4) c.area2 = 0;
+    if constexpr (sizeof(typename A::E) == 4)
+      for (int k = 0; k + 2 < c.n; ++k) c.area2 += A::edge(c.p[0], c.p[k + 1], c.p[k + 2]);
+  } else if (inside) {
     c.n = 3;
     for (int k = 0; k < 3; ++k) c.p[k] = i64vec2(snap_bits(w[k].x, bits), snap_bits(w[k].y, bits));
     c.area2 = A::edge(c.p[0], c.p[1], c.p[2]);
@@ -177,7 +190,8 @@ void draw_fixed(const Frame& f, const Triangle& t, int bits, float band) {
   if (f.mode == Mode::wireframe) {
     for (int e = 0; e < 3; ++e) {
       ClipVertex a = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), b = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
-      if (!clip_segment_to_band(a, b, band)) continue;
+      if (h ? !clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, band, a, b) : !clip_segment_to_band(a, b, band))
+        continue;
       plot_line(f, t, int(snap_bits(a.x, bits) >> bits), int(snap_bits(a.y, bits) >> bits),
                 int(snap_bits(b.x, bits) >> bits), int(snap_bits(b.y, bits) >> bits));
     }
@@ -216,17 +230,23 @@ namespace {
 template <class T>
 bool top_left(T ax, T ay, T bx, T by) { return by < ay || (by == ay && bx < ax); }
 
+// The float variants' edge function k (from vertex k+1 to k+2) at (px, py).
+template <class T>
+T float_edge(const T x[3], const T y[3], int k, T px, T py) {
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const T l = (x[b] - x[a]) * (py - y[a]);
+  const T r = (y[b] - y[a]) * (px - x[a]);
+  return T(l - r);
+}
+
+template <class T, bool Incremental>
+void fill_float(const Frame& f, const Triangle& t, const T x[3], const T y[3], T area2, const glm::vec3* source);
+
 template <class T, bool Incremental>
 void draw_float(const Frame& f, const Triangle& t) {
   T x[3], y[3];
   for (int k = 0; k < 3; ++k) x[k] = T(t.w[k].x), y[k] = T(t.w[k].y);
-  auto edge = [&](int k, T px, T py) {
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
-    const T l = (x[b] - x[a]) * (py - y[a]);
-    const T r = (y[b] - y[a]) * (px - x[a]);
-    return T(l - r);
-  };
-  const T area2 = edge(2, x[2], y[2]);  // edge 2 runs v0 -> v1; at v2 it is twice the area
+  const T area2 = float_edge(x, y, 2, x[2], y[2]);  // edge 2 runs v0 -> v1; at v2 it is twice the area
   if (area2 == T(0)) return void(++f.stats.culled_degenerate);
   if (!(area2 > T(0))) return void(++f.stats.culled_back_facing);
   if (f.mode == Mode::wireframe) {
@@ -237,6 +257,47 @@ void draw_float(const Frame& f, const Triangle& t) {
     }
     return;
   }
+  fill_float<T, Incremental>(f, t, x, y, area2, nullptr);
+}
+
+// Perspective: the near clip and the divide as the contract's (near_clip_divided), then the
+// variant's float edges on each fan triangle of the divided, unsnapped polygon; facing from the
+// polygon's area (the sum of its fan's), a fan triangle of no positive area skipped; its weights
+// map to b / w of the source triangle.
+template <class T, bool Incremental>
+void draw_float_perspective(const Frame& f, const Triangle& t, const glm::vec4 h[3], float near) {
+  bool near_clipped = false, finite = true;
+  const ClipPolygon poly = near_clip_divided(h[0], h[1], h[2], near, near_clipped, finite);
+  if (!finite) return void(++f.stats.rejected_non_finite);
+  f.stats.clipped_near += near_clipped ? 1 : 0;
+  if (poly.n == 0) return void(++f.stats.culled_outside);
+  T area = T(0);
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const T x[3] = {T(poly.v[0].x), T(poly.v[k].x), T(poly.v[k + 1].x)}, y[3] = {T(poly.v[0].y), T(poly.v[k].y), T(poly.v[k + 1].y)};
+    area += float_edge(x, y, 2, x[2], y[2]);
+  }
+  if (area == T(0)) return void(++f.stats.culled_degenerate);
+  if (!(area > T(0))) return void(++f.stats.culled_back_facing);
+  if (f.mode == Mode::wireframe) {
+    for (int e = 0; e < 3; ++e) {
+      ClipVertex a, b;
+      if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, a, b)) continue;
+      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
+    }
+    return;
+  }
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const T x[3] = {T(poly.v[0].x), T(poly.v[k].x), T(poly.v[k + 1].x)}, y[3] = {T(poly.v[0].y), T(poly.v[k].y), T(poly.v[k + 1].y)};
+    const T area2 = float_edge(x, y, 2, x[2], y[2]);
+    if (!(area2 > T(0))) continue;
+    const glm::vec3 source[3] = {poly.v[0].b, poly.v[k].b, poly.v[k + 1].b};
+    fill_float<T, Incremental>(f, t, x, y, area2, source);
+  }
+}
+
+template <class T, bool Incremental>
+void fill_float(const Frame& f, const Triangle& t, const T x[3], const T y[3], T area2, const glm::vec3* source) {
+  auto edge = [&](int k, T px, T py) { return float_edge(x, y, k, px, py); };
   int x0, x1, y0, y1;
   float_variant_box(x, y, f.fb.width, f.fb.height, x0, x1, y0, y1);
   if (x0 > x1 || y0 > y1) return;
@@ -259,8 +320,11 @@ void draw_float(const Frame& f, const Triangle& t) {
         const T cx = T(px) + T(0.5);
         e0 = edge(0, cx, cy), e1 = edge(1, cx, cy), e2 = edge(2, cx, cy);
       }
-      if (in(e0, 0) && in(e1, 1) && in(e2, 2))
-        fragment(f, t, px, py, glm::vec3(float(e0 / area2), float(e1 / area2), float(e2 / area2)));
+      if (in(e0, 0) && in(e1, 1) && in(e2, 2)) {
+        glm::vec3 w(float(e0 / area2), float(e1 / area2), float(e2 / area2));
+        if (source) w = source_barycentric(source[0], source[1], source[2], w);
+        fragment(f, t, px, py, w);
+      }
       if constexpr (Incremental) e0 += step_x[0], e1 += step_x[1], e2 += step_x[2];
     }
     if constexpr (Incremental) row[0] += step_y[0], row[1] += step_y[1], row[2] += step_y[2];
@@ -446,7 +510,26 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
         draw_homogeneous(f, t, h, z, frame.perspective ? frame.near : 0.0f);
         continue;
       }
-      if (frame.perspective) {  // the exact kind only (NumericVariant::frame_problem)
+      if (frame.perspective && variant.kind != NumericKind::exact) {  // the other generic kinds
+        if (mode == Mode::faceted || mode == Mode::texture_faceted)
+          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
+                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+        t.a.perspective = true;  // the weights are b / w: shade renormalises them
+        const glm::vec4 h[3] = {glm::vec4(v0.window, clip_w(ot.model_to_window, mesh.positions[tri.x])),
+                                glm::vec4(v1.window, clip_w(ot.model_to_window, mesh.positions[tri.y])),
+                                glm::vec4(v2.window, clip_w(ot.model_to_window, mesh.positions[tri.z]))};
+        switch (variant.kind) {
+          case NumericKind::fixed: draw_fixed<Fixed64>(f, t, variant.subpixel_bits, variant.guard_band_pixels(), h, frame.near); break;
+          case NumericKind::fixed_i32: draw_fixed<Fixed32>(f, t, variant.subpixel_bits, variant.guard_band_pixels(), h, frame.near); break;
+          case NumericKind::float32: draw_float_perspective<float, false>(f, t, h, frame.near); break;
+          case NumericKind::float32_incremental: draw_float_perspective<float, true>(f, t, h, frame.near); break;
+          case NumericKind::float64: draw_float_perspective<double, false>(f, t, h, frame.near); break;
+          case NumericKind::homogeneous:
+          case NumericKind::exact: break;
+        }
+        continue;
+      }
+      if (frame.perspective) {  // the exact kind
         if (mode == Mode::faceted || mode == Mode::texture_faceted)
           t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
                                         mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);

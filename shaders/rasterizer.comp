@@ -79,7 +79,8 @@ void raster_homogeneous(uint t, vec3 z, int x0, int x1, int y0, int y1) {
     }
 }
 
-void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int by0, vec3 z, int x0, int x1, int y0, int y1) {
+void raster_float(uint key_low, bool is_part, vec3 b[3], i64vec2 record[3], int64_t area_record, int bx0, int by0, vec3 z,
+                  int x0, int x1, int y0, int y1) {
   EDGE_V2 v[3];
   bool tl[3];
   for (int k = 0; k < 3; ++k) v[k] = EDGE_V2(record_float(record[k].x), record_float(record[k].y));
@@ -104,11 +105,12 @@ void raster_float(uint t, i64vec2 record[3], int64_t area_record, int bx0, int b
       bool inside = true;
       for (int k = 0; k < 3; ++k) inside = inside && (e[k] > 0.0 || (e[k] == 0.0 && tl[k]));
       if (!inside) continue;
-      const vec3 w = vec3(float(e[0] / area2), float(e[1] / area2), float(e[2] / area2));
+      vec3 w = vec3(float(e[0] / area2), float(e[1] / area2), float(e[2] / area2));
+      if (is_part) w = source_barycentric(b[0], b[1], b[2], w);  // a perspective fan part: b / w
       const float z = interpolate(z0, z1, z2, w);
       if (z >= 0.0 && z < 1.0) {
         const uint bits = z == 0.0 ? 0u : floatBitsToUint(z);
-        atomicMin(depth_keys[uint(y) * params.width + uint(x)], (uint64_t(bits) << 32) | uint64_t(t << KEY_PART_BITS));
+        atomicMin(depth_keys[uint(y) * params.width + uint(x)], (uint64_t(bits) << 32) | uint64_t(key_low));
       }
     }
   }
@@ -313,7 +315,7 @@ void main() {
     return;
   }
   if (FLOAT_EDGES != 0u) {
-    raster_float(t, v, area2, box[0], box[2], z, x0, x1, y0, y1);
+    raster_float(key_low, is_part, b, v, area2, box[0], box[2], z, x0, x1, y0, y1);
     return;
   }
   if (!planned(PLAN_EDGES64)) {

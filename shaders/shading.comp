@@ -12,6 +12,19 @@
 // the edge functions recomputed directly at the pixel centre (equal to the rasterizer's stepped
 // values, being exact integers).
 vec3 weights_at(uint t, uint fan_index, int x, int y) {
+  if (FLOAT_EDGES != 0u && CLIPPING && (triangle_flags_word(t).x & TRIANGLE_CLIPPED) != 0u) {  // a perspective part
+    const uvec4 word = triangle_flags_word(t);
+    const uint first = word.y, parts = word.x >> TRIANGLE_PARTS_SHIFT;
+    uint p = first;
+    while (p + 1u < first + parts && clip_parts[p].fan_index != fan_index) ++p;
+    EDGE_V2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = EDGE_V2(record_float(clip_parts[p].x[k]), record_float(clip_parts[p].y[k]));
+    const EDGE_T area2 = record_float(clip_parts[p].area2);
+    const int bx0 = clip_parts[p].min_x, by0 = clip_parts[p].min_y;
+    const vec3 w = vec3(float(float_edge_at(v, 0, bx0, by0, x, y) / area2), float(float_edge_at(v, 1, bx0, by0, x, y) / area2),
+                        float(float_edge_at(v, 2, bx0, by0, x, y) / area2));
+    return source_barycentric(part_weights(p, 0), part_weights(p, 1), part_weights(p, 2), w);
+  }
   if (FLOAT_EDGES != 0u) {  // a float variant: the rasterizer's float32 edge values again
     EDGE_V2 v[3];
     for (int k = 0; k < 3; ++k) v[k] = record_vertex(t, k);

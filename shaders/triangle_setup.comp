@@ -78,7 +78,76 @@ bool setup_perspective(uint t, vec4 h[3], inout Triangle tr) {
   }
   if (p.near_clipped) count(COUNTER_NEAR);
   if (p.band_clipped) count(COUNTER_CLIPPED);
-  return write_parts(t, p.c, tr);
+  ClippedTriangle c = p.c;
+  if (EDGE32) {  // the polygon's area in wrapping 32-bit arithmetic, as setup_clipped
+    c.area2 = int64_t(0);
+    for (int k = 0; k + 2 < c.n; ++k) c.area2 += edge_value(c.p[0], c.p[k + 1], c.p[k + 2]);
+    c.area2 = wrap_edge(c.area2);
+  }
+  return write_parts(t, c, tr);
+}
+
+// A float variant's perspective triangle (variant_renderer.cpp draw_float_perspective): the near
+// clip and the divide, then each fan triangle of positive float area as a part whose records hold
+// the divided coordinates' bits, facing from the polygon's area.
+bool setup_float_perspective(uint t, vec4 h[3], inout Triangle tr) {
+  bool near_clipped = false, finite = true;
+  const ClipPolygon poly = near_clip_divided(h[0], h[1], h[2], params.near_w, near_clipped, finite);
+  if (!finite) {
+    count(COUNTER_NON_FINITE);
+    return false;
+  }
+  if (near_clipped) count(COUNTER_NEAR);
+  if (poly.n == 0) {  // outside: behind the near plane
+    count(COUNTER_OUTSIDE);
+    return false;
+  }
+  EDGE_T area = EDGE_T(0);
+  uint parts = 0u;
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const EDGE_T a2 = edge_f(EDGE_V2(poly.v[0].x, poly.v[0].y), EDGE_V2(poly.v[k].x, poly.v[k].y),
+                             EDGE_V2(poly.v[k + 1].x, poly.v[k + 1].y));
+    area += a2;
+    parts += a2 > EDGE_T(0) ? 1u : 0u;
+  }
+  if (area == EDGE_T(0)) {  // degenerate
+    count(COUNTER_DEGENERATE);
+    return false;
+  }
+  if (!(area > EDGE_T(0))) {  // back-facing (or NaN)
+    count(COUNTER_BACK_FACING);
+    return false;
+  }
+  const uint64_t first = atomicAdd(counters[COUNTER_CLIP_PARTS], uint64_t(parts));
+  tr.clip_first = uint(min(first, uint64_t(0xffffffffu)));
+  tr.flags = TRIANGLE_KEPT | TRIANGLE_CLIPPED | (parts << TRIANGLE_PARTS_SHIFT);
+  if (first + uint64_t(parts) > uint64_t(params.clip_capacity)) return true;  // the host grows the buffer
+  uint r = uint(first);
+  for (int k = 1; k + 1 < poly.n; ++k) {
+    const int c[3] = int[3](0, k, k + 1);
+    EDGE_V2 p[3];
+    for (int i = 0; i < 3; ++i) p[i] = EDGE_V2(poly.v[c[i]].x, poly.v[c[i]].y);
+    const EDGE_T a2 = edge_f(p[0], p[1], p[2]);
+    if (!(a2 > EDGE_T(0))) continue;
+    for (int i = 0; i < 3; ++i) {
+      clip_parts[r].x[i] = float_record(p[i].x);
+      clip_parts[r].y[i] = float_record(p[i].y);
+      clip_parts[r].bias[i] = 0;
+      const vec3 b = poly.v[c[i]].b;
+      clip_parts[r].weights[3 * i] = b.x;
+      clip_parts[r].weights[3 * i + 1] = b.y;
+      clip_parts[r].weights[3 * i + 2] = b.z;
+    }
+    clip_parts[r].area2 = float_record(a2);
+    clip_parts[r].min_x = edge_box_first(min(min(p[0].x, p[1].x), p[2].x));
+    clip_parts[r].min_y = edge_box_first(min(min(p[0].y, p[1].y), p[2].y));
+    clip_parts[r].max_x = edge_box_last(max(max(p[0].x, p[1].x), p[2].x), int(params.width));
+    clip_parts[r].max_y = edge_box_last(max(max(p[0].y, p[1].y), p[2].y), int(params.height));
+    clip_parts[r].triangle = t;
+    clip_parts[r].fan_index = uint(k - 1);
+    ++r;
+  }
+  return true;
 }
 
 // A float variant's triangle t (FLOAT_EDGES): culled on its float32 area, no snapping, no
@@ -203,6 +272,10 @@ void main() {
     for (int i = 0; i < 3; ++i)
       h[i] = vec3(w[i].xy, perspective_frame() ? clip_w(o.model_to_window, model_position(vi[i])) : 1.0);
     kept = setup_homogeneous(h, tr);
+  } else if (FLOAT_EDGES != 0u && perspective_frame()) {
+    vec4 h[3];
+    for (int i = 0; i < 3; ++i) h[i] = vec4(w[i], clip_w(o.model_to_window, model_position(vi[i])));
+    kept = CLIPPING && setup_float_perspective(t, h, tr);
   } else if (FLOAT_EDGES != 0u) {
     kept = setup_float(w, tr);
   } else if (perspective_frame()) {  // the host runs perspective frames with clipping compiled in

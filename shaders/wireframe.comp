@@ -48,7 +48,7 @@ void main() {
   if ((flags & TRIANGLE_KEPT) == 0u) return;
   if (!planned(PLAN_WIRE_RESOLVE)) direct_colour = objects[object_of_triangle(t)].wire_colour;
   const int s = (e + 1) % 3, f = (e + 2) % 3;  // edge e runs from vertex e+1 to vertex e+2
-  if (FLOAT_EDGES == 4u && perspective_frame()) {  // homogeneous in perspective: clipped to near, divided, floored
+  if (FLOAT_EDGES != 0u && perspective_frame()) {  // float and homogeneous variants in perspective: clipped to near, divided, floored
     const uvec3 vi = triangle_vertices(t);
     const mat4 m = objects[object_of_triangle(t)].model_to_window;
     ClipVertex a, b;

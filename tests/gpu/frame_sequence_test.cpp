@@ -27,7 +27,6 @@
 #include <sstream>
 
 #include "backends.h"
-#include "numeric_variant.h"
 #include "scene_choice.h"
 #include "../test_support.h"
 
@@ -110,11 +109,7 @@ FrameSpec random_frame(std::mt19937& rng, const ScenePool& pool, const std::stri
     default: f.outputs = {false, true, true}; break;
   }
   const std::vector<std::string> variants = variants_of(backend);
-  std::string variant = variants[std::size_t(pick(int(variants.size())))];
-  // The variants that draw orthographic frames only give way to homogeneous on perspective ones.
-  if (pool.scenes[std::size_t(f.scene)].camera.projection == Projection::perspective &&
-      parse_numeric(variant)->frame_problem(pool.scenes[std::size_t(f.scene)]) != "")
-    variant = "homogeneous";
+  const std::string variant = variants[std::size_t(pick(int(variants.size())))];
   f.backend = backend;
   if (backend != "vk-raster" && pick(3) == 0) f.backend += "-full";
   if (variant != "fixed8") f.backend += ":" + variant;

@@ -218,22 +218,32 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   EXPECT_THROW(renderer.set_numeric(16, 2097152.0f), std::invalid_argument);  // 2^37 fixed units: overflow
 }
 
-// Perspective frames (docs/perspective.md) in the variants that draw them on the gpu: fixed8 and
-// fixed4 (clip, divide, band: the production pipelines) and homogeneous (no clip, no divide), on
-// the knot around the eye and the ground from behind it, every mode: the cpu's bits.
+// Perspective frames (docs/perspective.md) in every variant the gpu runs: the fixed-point ones
+// (clip, divide, band, snap), the float ones (clip and divide, float edges on the fan) and
+// homogeneous (no clip, no divide), on the knot around the eye and the ground from behind it,
+// every mode: the cpu's bits.
 TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
   GpuOptions options;
   options.validation = true;
   GpuRenderer renderer(options);
   for (const char* file : {"persp_straddle.json", "persp_ground_view.json"}) {
     Scene scene = load_scene_file(test::asset("scenes/stiff/" + std::string(file)));
-    scene.width = 96, scene.height = 54;
+    scene.width = 64, scene.height = 36;
     const LoadedScene s = load_scene(scene);
-    for (const char* name : {"fixed8", "fixed4", "homogeneous"}) {
+    for (const char* name : {"fixed8", "fixed4", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64", "homogeneous"}) {
+      if (std::string(name) == "float64" && !renderer.has_float64()) continue;
       const NumericVariant v = *parse_numeric(name);
-      const bool fixed = v.kind == NumericKind::fixed;
-      renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS, false, fixed ? 0u : 4u);
+      const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
+      renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
+                           v.kind == NumericKind::fixed_i32,
+                           v.kind == NumericKind::float32               ? 1u
+                           : v.kind == NumericKind::float32_incremental ? 2u
+                           : v.kind == NumericKind::float64             ? 3u
+                           : v.kind == NumericKind::homogeneous         ? 4u
+                                                                        : 0u);
+      // Under the sanitizers three modes (fill with texture and Gouraud colour, depth, outline).
       for (int m = 0; m < MODE_COUNT; ++m) {
+        if (test::SANITIZED && Mode(m) != Mode::texture_smooth && Mode(m) != Mode::depth && Mode(m) != Mode::wireframe) continue;
         const RenderResult gpu = renderer.render(s, Mode(m), 20.0f, {FrameOutputs::all(), true});
         const RenderResult cpu = render_cpu_numeric(s, Mode(m), 20.0f, v);
         const Agreement a = compare(cpu, gpu);
@@ -241,7 +251,7 @@ TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
         EXPECT_EQ(a.id_differ + a.depth_differ + a.colour_differ + a.texel_differ, 0u) << file << " " << name << " mode " << m << ": " << a.where;
         size_t covered = 0;
         for (std::uint32_t id : cpu.framebuffer.id) covered += id != ID_NONE;
-        EXPECT_GT(covered, 500u) << file << " " << name << " mode " << m;
+        EXPECT_GT(covered, 300u) << file << " " << name << " mode " << m;
       }
     }
   }

@@ -20,37 +20,31 @@ bad = []
 if subprocess.run([sys.executable, f"{here}/validate_schema.py", schema, f"{out}/study.json"]).returncode != 0:
     bad.append("study.json does not validate")
 report = json.load(open(f"{out}/study.json"))
-fixed_runs = clipped_edges = homogeneous_runs = 0
+fixed_runs = clipped_edges = other_runs = 0
 for scene in report["scenes"]:
     for c in scene["cases"]:
         for v in c["variants"]:
             where = f"{scene['name']}/{c['mode']} {v['numeric']}"
             runs = {r["backend"]: r for r in v["runs"]}
-            if v["numeric"] == "homogeneous":  # no clip, no divide: on both backends, the same classes
-                if not runs["cpu"]["ran"] or not runs["gpu"]["ran"] or runs["gpu"]["classes"] != runs["cpu"]["classes"]:
-                    bad.append(f"{where}: expected cpu and gpu runs with equal classes, got {runs}")
-                homogeneous_runs += 1
-            elif v["numeric"].startswith("fixed") and v["numeric"] != "fixed4-i32":
-                for backend in ("cpu", "gpu"):
-                    if not runs[backend]["ran"]:
-                        bad.append(f"{where} {backend}: not run ({runs[backend].get('skipped')})")
+            if v["numeric"] == "exact":
+                if not runs["cpu"]["ran"] or runs["cpu"]["wrong"] != 0:
+                    bad.append(f"{where}: exact did not run, or is wrong against itself: {runs['cpu']}")
+                continue
+            if not runs["cpu"]["ran"] or not runs["gpu"]["ran"]:
+                bad.append(f"{where}: not run: {runs}")
+                continue
+            other_runs += 1
+            if runs["gpu"]["classes"] != runs["cpu"]["classes"]:
+                bad.append(f"{where}: gpu classes {runs['gpu']['classes']} differ from the cpu's {runs['cpu']['classes']}")
+            if v["numeric"].startswith("fixed") and v["numeric"] != "fixed4-i32":
                 fixed_runs += 1
-                if runs["gpu"]["ran"] and runs["gpu"]["classes"] != runs["cpu"]["classes"]:
-                    bad.append(f"{where}: gpu classes {runs['gpu']['classes']} differ from the cpu's {runs['cpu']['classes']}")
                 w = v["watertight"]
                 if w is None or w["holes"] != 0 or w["double_hits"] != 0 or w["shared_edges"] < 100:
                     bad.append(f"{where}: watertight {w}")
                 else:
                     clipped_edges += w["shared_edges"]
-            elif v["numeric"] == "exact":
-                if not runs["cpu"]["ran"] or runs["cpu"]["wrong"] != 0:
-                    bad.append(f"{where}: exact did not run, or is wrong against itself: {runs['cpu']}")
-            else:
-                for backend, r in runs.items():
-                    if r["ran"] or "orthographic frames only" not in r.get("skipped", ""):
-                        bad.append(f"{where} {backend}: expected not run (orthographic only), got {r}")
-if fixed_runs != 3 * 4 or homogeneous_runs != 3:
-    bad.append(f"{fixed_runs} fixed-point runs and {homogeneous_runs} homogeneous, expected 12 and 3")
+if fixed_runs != 3 * 4 or other_runs != 3 * 9:
+    bad.append(f"{fixed_runs} fixed-point and {other_runs} runs on both backends, expected 12 and 27")
 print(f"{fixed_runs} fixed-point runs, {clipped_edges} shared edges judged")
 for b in bad:
     print("FAIL:", b)
