@@ -48,7 +48,7 @@ int env_int(const char* name, int fallback) {
 
 // The scenes a frame may draw: the default (torus knot, checker), the cube, the shared ogre with
 // its texture, the bundled two-object scene, the cube without a texture, and two perspective ones:
-// the default seen in perspective, and the knot around the eye (cut by the near plane).
+// the default seen in perspective, and a ground reaching behind the eye (cut by the near plane).
 struct ScenePool {
   std::vector<Scene> scenes;
   std::vector<std::string> names;
@@ -63,7 +63,7 @@ struct ScenePool {
     Scene perspective = default_scene();
     perspective.camera = perspective_camera(perspective.camera);
     add("default-perspective", perspective);
-    add("straddle-perspective", load_scene_file(test::asset("scenes/stiff/persp_straddle.json")));
+    add("ground-perspective", load_scene_file(test::asset("scenes/stiff/persp_ground_view.json")));
   }
   void add(const std::string& name, const Scene& s) { scenes.push_back(s), names.push_back(name); }
 };

@@ -232,6 +232,9 @@ TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
     const LoadedScene s = load_scene(scene);
     for (const char* name : {"fixed8", "fixed4", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64", "homogeneous"}) {
       if (std::string(name) == "float64" && !renderer.has_float64()) continue;
+      // Under the sanitizers one variant of each arithmetic: int64, wrapping int32, float32, homogeneous.
+      const std::string n = name;
+      if (test::SANITIZED && n != "fixed8" && n != "fixed4-i32" && n != "float32" && n != "homogeneous") continue;
       const NumericVariant v = *parse_numeric(name);
       const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
       renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,

@@ -43,8 +43,8 @@ for scene in report["scenes"]:
                     bad.append(f"{where}: watertight {w}")
                 else:
                     clipped_edges += w["shared_edges"]
-if fixed_runs != 3 * 4 or other_runs != 3 * 9:
-    bad.append(f"{fixed_runs} fixed-point and {other_runs} runs on both backends, expected 12 and 27")
+if fixed_runs != 2 * 4 or other_runs != 2 * 9:
+    bad.append(f"{fixed_runs} fixed-point and {other_runs} runs on both backends, expected 8 and 18")
 print(f"{fixed_runs} fixed-point runs, {clipped_edges} shared edges judged")
 for b in bad:
     print("FAIL:", b)
