@@ -228,8 +228,10 @@ void setup_chunk(const std::vector<ObjectFrame>& objects, Mode mode, const Frame
   RenderStats& s = c.counts;
   c.bins.assign(size_t(bands.count), {});
   auto keep = [&](Item&& it) {
+    // A fill whose box holds no pixel centre covers none (most of a sub-pixel mesh's triangles).
+    if (mode != Mode::wireframe && (it.setup.offscreen() || !narrow_to_centres(it.setup))) return;
     const Rows r = item_rows(it, mode, fb.height);
-    if (r.y0 > r.y1 || (mode != Mode::wireframe && it.setup.offscreen())) return;
+    if (r.y0 > r.y1) return;
     const auto index = std::uint32_t(c.items.size());
     c.items.push_back(it);
     for (int b = r.y0 / bands.rows; b <= r.y1 / bands.rows; ++b) c.bins[size_t(b)].push_back(index);

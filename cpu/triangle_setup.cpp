@@ -1,5 +1,7 @@
 #include "triangle_setup.h"
 
+#include <algorithm>
+
 namespace ro {
 namespace {
 
@@ -64,6 +66,21 @@ Cull setup_perspective(glm::vec4 h0, glm::vec4 h1, glm::vec4 h2, float near, int
   if (!p.finite) return Cull::non_finite;  // NaN or infinite coordinates, or a divide that overflows
   near_clipped = p.near_clipped, band_clipped = p.band_clipped;
   return fan_parts(p.c, width, height, out, grid);
+}
+
+bool narrow_to_centres(TriangleSetup& t) {
+  const int64_t one = int64_t(1) << t.bits, half = one >> 1;
+  // Pixel i's centre i one + half is >= lo from i = ceil((lo - half) / one), <= hi up to floor((hi - half) / one)
+  // (arithmetic shifts: floor for negative values too).
+  auto first = [&](int64_t lo) { return (lo - half + one - 1) >> t.bits; };
+  auto last = [&](int64_t hi) { return (hi - half) >> t.bits; };
+  const int64_t x0 = std::max<int64_t>(t.min_x, first(std::min({t.v[0].x, t.v[1].x, t.v[2].x})));
+  const int64_t x1 = std::min<int64_t>(t.max_x, last(std::max({t.v[0].x, t.v[1].x, t.v[2].x})));
+  const int64_t y0 = std::max<int64_t>(t.min_y, first(std::min({t.v[0].y, t.v[1].y, t.v[2].y})));
+  const int64_t y1 = std::min<int64_t>(t.max_y, last(std::max({t.v[0].y, t.v[1].y, t.v[2].y})));
+  if (x0 > x1 || y0 > y1) return false;
+  t.min_x = int(x0), t.max_x = int(x1), t.min_y = int(y0), t.max_y = int(y1);
+  return true;
 }
 
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y) {

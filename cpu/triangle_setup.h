@@ -54,6 +54,11 @@ Cull setup_clipped(glm::vec3 w0, glm::vec3 w1, glm::vec3 w2, int width, int heig
 Cull setup_perspective(glm::vec4 h0, glm::vec4 h1, glm::vec4 h2, float near, int width, int height, ClippedSetup& out,
                        bool& near_clipped, bool& band_clipped, const FixedGrid& grid = {});
 
+// Narrows a kept triangle's pixel box to the pixels whose centres lie within its snapped
+// vertices' bounding box; false when none does (then it covers no centre: a sub-pixel triangle
+// between centres). The pixels left out could never be covered, so the frame is the same bits.
+bool narrow_to_centres(TriangleSetup& t);
+
 // Direct evaluation of edge i at pixel (x, y)'s centre (the tests compare it with stepping).
 int64_t edge_at(const TriangleSetup& t, int i, int x, int y);
 
