@@ -3,7 +3,7 @@
 // a2 * w2, modulate's products, texel_index's clamp, product and truncation, texel_channel's
 // division, and quantize_channel's clamp, * 255, + 0.5 and truncation. So each packed colour
 // and texel index is pack_rgb(shade())'s bit for bit (test_shading: QuadShadingEqualsScalar).
-// Only the texel fetch itself is per lane.
+// The texel fetch itself is per lane, its channels from shading.h's TEXEL_CHANNELS.
 #pragma once
 #include <cstdint>
 
@@ -71,20 +71,19 @@ RO_LANES_INLINE Lanes3 texels(const TriangleAttributes& a, const __m128 w[3], in
   if (!a.texture) return {_mm_set1_ps(1.0f), _mm_set1_ps(1.0f), _mm_set1_ps(1.0f)};
   const Texture& tex = *a.texture;
   const WindowVertex &v0 = *a.v[0], &v1 = *a.v[1], &v2 = *a.v[2];
-  alignas(16) std::int32_t column[4], row[4], rgb[4] = {0, 0, 0, 0};
+  alignas(16) std::int32_t column[4], row[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(column), texel_index4(interpolate4(v0.uv.x, v1.uv.x, v2.uv.x, w), tex.width));
   _mm_store_si128(reinterpret_cast<__m128i*>(row), texel_index4(interpolate4(v0.uv.y, v1.uv.y, v2.uv.y, w), tex.height));
+  // Channels c / 255 from TEXEL_CHANNELS (texel_channel's division, done once at compile time),
+  // lanes built from registers: three divisions a quad cost more than twelve table loads.
+  float r[4] = {0.0f, 0.0f, 0.0f, 0.0f}, g[4] = {0.0f, 0.0f, 0.0f, 0.0f}, b[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (int k = 0; k < 4; ++k) {
     if (!(mask >> k & 1)) continue;
     texel[k] = std::uint32_t(row[k]) * std::uint32_t(tex.width) + std::uint32_t(column[k]);
     const std::uint8_t* p = &tex.rgb[size_t(texel[k]) * 3];
-    rgb[k] = std::int32_t(p[0] | p[1] << 8 | p[2] << 16);
+    r[k] = TEXEL_CHANNELS[p[0]], g[k] = TEXEL_CHANNELS[p[1]], b[k] = TEXEL_CHANNELS[p[2]];
   }
-  const __m128i packed = _mm_load_si128(reinterpret_cast<const __m128i*>(rgb)), byte = _mm_set1_epi32(0xff);
-  const __m128 scale = _mm_set1_ps(255.0f);
-  return {_mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(packed, byte)), scale),
-          _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(packed, 8), byte)), scale),
-          _mm_div_ps(_mm_cvtepi32_ps(_mm_srli_epi32(packed, 16)), scale)};
+  return {_mm_setr_ps(r[0], r[1], r[2], r[3]), _mm_setr_ps(g[0], g[1], g[2], g[3]), _mm_setr_ps(b[0], b[1], b[2], b[3])};
 }
 
 }  // namespace quad_detail
