@@ -5,6 +5,17 @@
 
 namespace ro {
 
+void set_gpu_numeric(GpuRenderer& gpu, const NumericVariant& v) {
+  const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
+  gpu.set_numeric(fixed ? v.subpixel_bits : SUBPIXEL_BITS, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
+                  v.kind == NumericKind::fixed_i32,
+                  v.kind == NumericKind::float32               ? 1u
+                  : v.kind == NumericKind::float32_incremental ? 2u
+                  : v.kind == NumericKind::float64             ? 3u
+                  : v.kind == NumericKind::homogeneous         ? 4u
+                                                               : 0u);
+}
+
 RenderResult Backends::render(const std::string& backend, const LoadedScene& scene, Mode mode, float angle_deg,
                               const FrameOutputs& outputs) {
   RenderResult r;
@@ -35,14 +46,7 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
       gpu_ = std::make_unique<GpuRenderer>(options);
     }
     variant->check_frame(scene.scene);
-    const bool fixed = variant->kind == NumericKind::fixed || variant->kind == NumericKind::fixed_i32;
-    gpu_->set_numeric(fixed ? variant->subpixel_bits : SUBPIXEL_BITS, fixed ? variant->guard_band_pixels() : GUARD_BAND_PIXELS,
-                      variant->kind == NumericKind::fixed_i32,
-                      variant->kind == NumericKind::float32               ? 1u
-                      : variant->kind == NumericKind::float32_incremental ? 2u
-                      : variant->kind == NumericKind::float64             ? 3u
-                      : variant->kind == NumericKind::homogeneous         ? 4u
-                                                                          : 0u);
+    set_gpu_numeric(*gpu_, *variant);
     gpu_->render(scene, mode, angle_deg, out, request);
     if (request.full && !full_) out.stats.backend = "gpu-full";
     if (!variant->is_contract()) out.stats.backend += ":" + variant->name;

@@ -6,9 +6,13 @@
 
 #include "gpu_renderer.h"
 #include "vk_raster.h"
+#include "numeric_variant.h"
 #include "renderer.h"
 
 namespace ro {
+
+// The gpu's set_numeric for a variant (gpu_renderer.h's float_edges codes); not for exact.
+void set_gpu_numeric(GpuRenderer& gpu, const NumericVariant& variant);
 
 class Backends {
  public:

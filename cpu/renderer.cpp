@@ -35,6 +35,7 @@ struct ObjectFrame {
   const LoadedObject* object;
   ObjectTransforms transforms;
   std::vector<WindowVertex> vertices;
+  std::vector<float> clip_ws;  // perspective: each vertex's clip w (phase 1); empty when orthographic
   const Texture* texture;
   std::uint32_t wire_colour;
   std::uint32_t first;  // global index of its triangle 0
@@ -137,9 +138,7 @@ void draw_perspective_outline(const glm::vec4 h[3], float near, std::uint32_t gl
 
 // A vertex's homogeneous window coordinates (perspective frames): the vertex stage's x w, y w, z w
 // (transform_point's rows) and its clip w.
-glm::vec4 homogeneous(const ObjectFrame& o, std::uint32_t vertex) {
-  return glm::vec4(o.vertices[vertex].window, clip_w(o.transforms.model_to_window, o.object->mesh->positions[vertex]));
-}
+glm::vec4 homogeneous(const ObjectFrame& o, std::uint32_t vertex) { return glm::vec4(o.vertices[vertex].window, o.clip_ws[vertex]); }
 
 // Where a band tests depth: pixel i's depth is data[i - offset]. The framebuffer's depth where
 // depth is returned, else a band-sized buffer of the thread's, which stays in cache from the
@@ -364,7 +363,7 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
     add_object(object, global, r);
     const Mesh& mesh = *object.mesh;
     objects.push_back({&object, object_transforms(object.desc, angle_deg, frame, scene.light),
-                       std::vector<WindowVertex>(mesh.positions.size()),
+                       std::vector<WindowVertex>(mesh.positions.size()), std::vector<float>(near > 0.0f ? mesh.positions.size() : 0),
                        mesh.has_uvs && plan.texture ? object.texture.get() : nullptr, pack_rgb(object.desc.diffuse), global});
     global += std::uint32_t(mesh.triangles.size());
   }
@@ -376,8 +375,11 @@ void render_cpu(const LoadedScene& loaded, Mode mode, float angle_deg, RenderRes
   parallel_for(threads, int(vertex_jobs.size()), [&](int job) {
     ObjectFrame& o = objects[size_t(vertex_jobs[size_t(job)].first)];
     const size_t first = vertex_jobs[size_t(job)].second;
+    const size_t last = std::min(first + VERTEX_CHUNK, o.vertices.size());
     run_vertex_stage(*o.object->mesh, o.transforms, o.object->desc.diffuse, scene.light, plan.vertex_lighting,
-                     plan.texture, first, std::min(first + VERTEX_CHUNK, o.vertices.size()), o.vertices.data());
+                     plan.texture, first, last, o.vertices.data());
+    for (size_t i = first; i < last && !o.clip_ws.empty(); ++i)
+      o.clip_ws[i] = clip_w(o.transforms.model_to_window, o.object->mesh->positions[i]);
   });
 
   // Phase 2: triangle setup, chunks in draw order.

@@ -260,6 +260,16 @@ void draw_float(const Frame& f, const Triangle& t) {
   fill_float<T, Incremental>(f, t, x, y, area2, nullptr);
 }
 
+// A perspective outline as the unsnapped kinds draw it: each edge clipped to the near plane,
+// divided, clipped to the band (raster_shared.h's clip_segment_perspective), its ends floored.
+void plot_clipped_outline(const Frame& f, const Triangle& t, const glm::vec4 h[3], float near) {
+  for (int e = 0; e < 3; ++e) {
+    ClipVertex a, b;
+    if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, a, b)) continue;
+    plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
+  }
+}
+
 // Perspective: the near clip and the divide as the contract's (near_clip_divided), then the
 // variant's float edges on each fan triangle of the divided, unsnapped polygon; facing from the
 // polygon's area (the sum of its fan's), a fan triangle of no positive area skipped; its weights
@@ -271,24 +281,19 @@ void draw_float_perspective(const Frame& f, const Triangle& t, const glm::vec4 h
   if (!finite) return void(++f.stats.rejected_non_finite);
   f.stats.clipped_near += near_clipped ? 1 : 0;
   if (poly.n == 0) return void(++f.stats.culled_outside);
-  T area = T(0);
-  for (int k = 1; k + 1 < poly.n; ++k) {
-    const T x[3] = {T(poly.v[0].x), T(poly.v[k].x), T(poly.v[k + 1].x)}, y[3] = {T(poly.v[0].y), T(poly.v[k].y), T(poly.v[k + 1].y)};
-    area += float_edge(x, y, 2, x[2], y[2]);
-  }
+  // Fan triangle k's coordinates and twice-area in the variant's type.
+  auto fan = [&](int k, T x[3], T y[3]) {
+    const int c[3] = {0, k, k + 1};
+    for (int i = 0; i < 3; ++i) x[i] = T(poly.v[c[i]].x), y[i] = T(poly.v[c[i]].y);
+    return float_edge(x, y, 2, x[2], y[2]);
+  };
+  T area = T(0), x[3], y[3];
+  for (int k = 1; k + 1 < poly.n; ++k) area += fan(k, x, y);
   if (area == T(0)) return void(++f.stats.culled_degenerate);
   if (!(area > T(0))) return void(++f.stats.culled_back_facing);
-  if (f.mode == Mode::wireframe) {
-    for (int e = 0; e < 3; ++e) {
-      ClipVertex a, b;
-      if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, a, b)) continue;
-      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
-    }
-    return;
-  }
+  if (f.mode == Mode::wireframe) return plot_clipped_outline(f, t, h, near);
   for (int k = 1; k + 1 < poly.n; ++k) {
-    const T x[3] = {T(poly.v[0].x), T(poly.v[k].x), T(poly.v[k + 1].x)}, y[3] = {T(poly.v[0].y), T(poly.v[k].y), T(poly.v[k + 1].y)};
-    const T area2 = float_edge(x, y, 2, x[2], y[2]);
+    const T area2 = fan(k, x, y);
     if (!(area2 > T(0))) continue;
     const glm::vec3 source[3] = {poly.v[0].b, poly.v[k].b, poly.v[k + 1].b};
     fill_float<T, Incremental>(f, t, x, y, area2, source);
@@ -373,40 +378,24 @@ void draw_exact(const Frame& f, const Triangle& t) {
 // h: each vertex's (x w, y w, w); z: its z w. Float32 edge functions evaluated directly at each
 // centre, no clip and no divide per vertex; the pixel box from the divided vertices where all are
 // in front of the eye, else the whole target.
-void draw_homogeneous(const Frame& f, const Triangle& t, const glm::vec3 h[3], const float z[3], float near) {
+void draw_homogeneous(const Frame& f, const Triangle& t, const glm::vec4 h4[3], float near) {
+  const glm::vec3 h[3] = {glm::vec3(h4[0].x, h4[0].y, h4[0].w), glm::vec3(h4[1].x, h4[1].y, h4[1].w),
+                          glm::vec3(h4[2].x, h4[2].y, h4[2].w)};
+  const glm::vec3 zw(h4[0].z, h4[1].z, h4[2].z);
+  if (!finite_xy(h[0]) || !finite_xy(h[1]) || !finite_xy(h[2]) || !std::isfinite(h[0].z + h[1].z + h[2].z))
+    return void(++f.stats.rejected_non_finite);
   const HomogeneousEdges E = homogeneous_edges(h[0], h[1], h[2]);
   if (E.det == 0.0f) return void(++f.stats.culled_degenerate);
   if (!(E.det > 0.0f)) return void(++f.stats.culled_back_facing);  // (or NaN)
-  if (f.mode == Mode::wireframe) {  // the outline as the exact variant draws it: clipped ends, floored
-    for (int e = 0; e < 3; ++e) {
-      const int a = (e + 1) % 3, b = (e + 2) % 3;
-      ClipVertex ca, cb;
-      if (!clip_segment_perspective(glm::vec4(h[a].x, h[a].y, z[a], h[a].z), glm::vec4(h[b].x, h[b].y, z[b], h[b].z),
-                                    near, GUARD_BAND_PIXELS, ca, cb))
-        continue;
-      plot_line(f, t, int(std::floor(ca.x)), int(std::floor(ca.y)), int(std::floor(cb.x)), int(std::floor(cb.y)));
-    }
-    return;
-  }
-  int x0 = 0, y0 = 0, x1 = f.fb.width - 1, y1 = f.fb.height - 1;
-  if (h[0].z > 0.0f && h[1].z > 0.0f && h[2].z > 0.0f) {
-    float lo_x = h[0].x / h[0].z, hi_x = lo_x, lo_y = h[0].y / h[0].z, hi_y = lo_y;
-    for (int k = 1; k < 3; ++k) {
-      const float x = h[k].x / h[k].z, y = h[k].y / h[k].z;
-      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
-    }
-    x0 = float_box_first(lo_x), x1 = float_box_last(hi_x, f.fb.width);
-    y0 = float_box_first(lo_y), y1 = float_box_last(hi_y, f.fb.height);
-  }
-  for (int py = y0; py <= y1; ++py)
-    for (int px = x0; px <= x1; ++px) {
+  if (f.mode == Mode::wireframe) return plot_clipped_outline(f, t, h4, near);
+  const glm::ivec4 box = homogeneous_box(h[0], h[1], h[2], f.fb.width, f.fb.height);
+  for (int py = box.y; py <= box.w; ++py)
+    for (int px = box.x; px <= box.z; ++px) {
       const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
-      const float e0 = homogeneous_edge_at(E.e[0], cx, cy), e1 = homogeneous_edge_at(E.e[1], cx, cy),
-                  e2 = homogeneous_edge_at(E.e[2], cx, cy);
-      if (!homogeneous_inside(e0, E.e[0]) || !homogeneous_inside(e1, E.e[1]) || !homogeneous_inside(e2, E.e[2])) continue;
-      const float sum = (e0 + e1) + e2;
-      const float depth = ((e0 * z[0] + e1 * z[1]) + e2 * z[2]) / E.det;
-      fragment(f, t, px, py, glm::vec3(e0 / sum, e1 / sum, e2 / sum), depth);
+      const glm::vec3 e(homogeneous_edge_at(E.e[0], cx, cy), homogeneous_edge_at(E.e[1], cx, cy),
+                        homogeneous_edge_at(E.e[2], cx, cy));
+      if (!homogeneous_inside(e.x, E.e[0]) || !homogeneous_inside(e.y, E.e[1]) || !homogeneous_inside(e.z, E.e[2])) continue;
+      fragment(f, t, px, py, homogeneous_weights(e), homogeneous_depth(e, zw, E.det));
     }
 }
 
@@ -431,14 +420,7 @@ void draw_exact_perspective(const Frame& f, const Triangle& t, const glm::vec4 h
   }
   if (!any) return void(++f.stats.culled_degenerate);
   if (!(area > 0.0)) return void(++f.stats.culled_back_facing);
-  if (f.mode == Mode::wireframe) {
-    for (int e = 0; e < 3; ++e) {
-      ClipVertex a, b;
-      if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, a, b)) continue;
-      plot_line(f, t, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)), int(std::floor(b.y)));
-    }
-    return;
-  }
+  if (f.mode == Mode::wireframe) return plot_clipped_outline(f, t, h, near);
   for (int k = 1; k + 1 < poly.n; ++k) {
     const int c[3] = {0, k, k + 1};
     double x[3], y[3];
@@ -466,6 +448,22 @@ void draw_exact_perspective(const Frame& f, const Triangle& t, const glm::vec4 h
   }
 }
 
+// A triangle given as homogeneous window coordinates (x w, y w, z w, w): every kind on a
+// perspective frame, and homogeneous on both (w = 1 on an orthographic one, `near` 0 there).
+void draw_projected(const Frame& f, Triangle& t, const NumericVariant& v, const glm::vec4 h[3], float near) {
+  // The clipping kinds interpolate b / w, which shade() renormalises; exact and homogeneous weigh themselves.
+  t.a.perspective = v.kind != NumericKind::exact && v.kind != NumericKind::homogeneous;
+  switch (v.kind) {
+    case NumericKind::fixed: return draw_fixed<Fixed64>(f, t, v.subpixel_bits, v.guard_band_pixels(), h, near);
+    case NumericKind::fixed_i32: return draw_fixed<Fixed32>(f, t, v.subpixel_bits, v.guard_band_pixels(), h, near);
+    case NumericKind::float32: return draw_float_perspective<float, false>(f, t, h, near);
+    case NumericKind::float32_incremental: return draw_float_perspective<float, true>(f, t, h, near);
+    case NumericKind::float64: return draw_float_perspective<double, false>(f, t, h, near);
+    case NumericKind::homogeneous: return draw_homogeneous(f, t, h, near);
+    case NumericKind::exact: return draw_exact_perspective(f, t, h, near);
+  }
+}
+
 void render(const LoadedScene& loaded, Mode mode, float angle_deg, const NumericVariant& variant, RenderResult& r) {
   const Scene& scene = loaded.scene;
   const auto start = std::chrono::steady_clock::now();
@@ -487,56 +485,19 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
     const ObjectTransforms ot = object_transforms(object.desc, angle_deg, frame, scene.light);
     const std::vector<WindowVertex> vertices = run_vertex_stage(mesh, ot, object.desc.diffuse, scene.light);
     const Texture* texture = mesh.has_uvs ? object.texture.get() : nullptr;
+    std::vector<float> ws(mesh.positions.size(), 1.0f);  // each vertex's clip w: 1 when orthographic
+    if (frame.perspective)
+      for (size_t i = 0; i < ws.size(); ++i) ws[i] = clip_w(ot.model_to_window, mesh.positions[i]);
     for (const glm::uvec3& tri : mesh.triangles) {
       const WindowVertex &v0 = vertices[tri.x], &v1 = vertices[tri.y], &v2 = vertices[tri.z];
       Triangle t{{{&v0, &v1, &v2}, glm::vec3(0.0f), texture}, global++, wire_colour,
                  {v0.window, v1.window, v2.window}};
-      if (variant.kind == NumericKind::homogeneous) {  // orthographic and perspective alike: w is 1 or the clip w
-        if (mode == Mode::faceted || mode == Mode::texture_faceted)
-          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
-                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
-        const glm::uvec3 c = tri;
-        glm::vec3 h[3];
-        float z[3];
-        for (int k = 0; k < 3; ++k) {
-          const WindowVertex& v = vertices[c[k]];
-          const float w = frame.perspective ? clip_w(ot.model_to_window, mesh.positions[c[k]]) : 1.0f;
-          h[k] = glm::vec3(v.window.x, v.window.y, w), z[k] = v.window.z;
-        }
-        if (!finite_xy(h[0]) || !finite_xy(h[1]) || !finite_xy(h[2]) || !std::isfinite(h[0].z + h[1].z + h[2].z)) {
-          ++s.rejected_non_finite;
-          continue;
-        }
-        draw_homogeneous(f, t, h, z, frame.perspective ? frame.near : 0.0f);
-        continue;
-      }
-      if (frame.perspective && variant.kind != NumericKind::exact) {  // the other generic kinds
-        if (mode == Mode::faceted || mode == Mode::texture_faceted)
-          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
-                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
-        t.a.perspective = true;  // the weights are b / w: shade renormalises them
-        const glm::vec4 h[3] = {glm::vec4(v0.window, clip_w(ot.model_to_window, mesh.positions[tri.x])),
-                                glm::vec4(v1.window, clip_w(ot.model_to_window, mesh.positions[tri.y])),
-                                glm::vec4(v2.window, clip_w(ot.model_to_window, mesh.positions[tri.z]))};
-        switch (variant.kind) {
-          case NumericKind::fixed: draw_fixed<Fixed64>(f, t, variant.subpixel_bits, variant.guard_band_pixels(), h, frame.near); break;
-          case NumericKind::fixed_i32: draw_fixed<Fixed32>(f, t, variant.subpixel_bits, variant.guard_band_pixels(), h, frame.near); break;
-          case NumericKind::float32: draw_float_perspective<float, false>(f, t, h, frame.near); break;
-          case NumericKind::float32_incremental: draw_float_perspective<float, true>(f, t, h, frame.near); break;
-          case NumericKind::float64: draw_float_perspective<double, false>(f, t, h, frame.near); break;
-          case NumericKind::homogeneous:
-          case NumericKind::exact: break;
-        }
-        continue;
-      }
-      if (frame.perspective) {  // the exact kind
-        if (mode == Mode::faceted || mode == Mode::texture_faceted)
-          t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
-                                        mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
-        const glm::vec4 h[3] = {glm::vec4(v0.window, clip_w(ot.model_to_window, mesh.positions[tri.x])),
-                                glm::vec4(v1.window, clip_w(ot.model_to_window, mesh.positions[tri.y])),
-                                glm::vec4(v2.window, clip_w(ot.model_to_window, mesh.positions[tri.z]))};
-        draw_exact_perspective(f, t, h, frame.near);
+      if (mode == Mode::faceted || mode == Mode::texture_faceted)
+        t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
+                                      mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+      if (frame.perspective || variant.kind == NumericKind::homogeneous) {
+        const glm::vec4 h[3] = {glm::vec4(v0.window, ws[tri.x]), glm::vec4(v1.window, ws[tri.y]), glm::vec4(v2.window, ws[tri.z])};
+        draw_projected(f, t, variant, h, frame.perspective ? frame.near : 0.0f);
         continue;
       }
       // non-finite: a window coordinate is NaN or infinite; nothing to draw
@@ -544,9 +505,6 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
         ++s.rejected_non_finite;
         continue;
       }
-      if (mode == Mode::faceted || mode == Mode::texture_faceted)
-        t.a.faceted = faceted_lambert(ot.to_light_frame, ot.light_position, object.desc.diffuse, scene.light.intensity,
-                                      mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
       switch (variant.kind) {
         case NumericKind::fixed: draw_fixed<Fixed64>(f, t, variant.subpixel_bits, variant.guard_band_pixels()); break;
         case NumericKind::fixed_i32: draw_fixed<Fixed32>(f, t, variant.subpixel_bits, variant.guard_band_pixels()); break;
@@ -554,7 +512,7 @@ void render(const LoadedScene& loaded, Mode mode, float angle_deg, const Numeric
         case NumericKind::float32_incremental: draw_float<float, true>(f, t); break;
         case NumericKind::float64: draw_float<double, false>(f, t); break;
         case NumericKind::exact: draw_exact(f, t); break;
-        case NumericKind::homogeneous: break;  // drawn above
+        case NumericKind::homogeneous: break;  // drawn by draw_projected
       }
     }
   }

@@ -314,14 +314,9 @@ HomogeneousEdges record_homogeneous_edges(uint t) {
   for (int k = 0; k < 3; ++k) h[k] = vec3(record_float(v[k].x), record_float(v[k].y), intBitsToFloat(bias[k]));
   return homogeneous_edges(h[0], h[1], h[2]);
 }
-void homogeneous_weights(HomogeneousEdges E, vec3 z, int x, int y, out vec3 w, out float depth) {
+vec3 homogeneous_edges_at(HomogeneousEdges E, int x, int y) {
   const float cx = float(x) + 0.5, cy = float(y) + 0.5;
-  const float e0 = homogeneous_edge_at(E.e[0], cx, cy), e1 = homogeneous_edge_at(E.e[1], cx, cy),
-              e2 = homogeneous_edge_at(E.e[2], cx, cy);
-  precise float sum = (e0 + e1) + e2;
-  w = vec3(e0 / sum, e1 / sum, e2 / sum);
-  precise float num = (e0 * z.x + e1 * z.y) + e2 * z.z;
-  depth = num / E.det;
+  return vec3(homogeneous_edge_at(E.e[0], cx, cy), homogeneous_edge_at(E.e[1], cx, cy), homogeneous_edge_at(E.e[2], cx, cy));
 }
 
 // A float variant's triangle record's vertex k (window x, y).

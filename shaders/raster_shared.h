@@ -19,6 +19,7 @@
 #define RO_INOUT(T) T&
 namespace ro {
 using glm::ivec2;
+using glm::ivec4;
 using glm::mat4;
 using glm::vec2;
 using glm::vec3;
@@ -548,6 +549,27 @@ RO_FN float homogeneous_edge_at(vec3 e, float px, float py) {
 RO_FN bool homogeneous_top_left(vec3 e) { return e.x > 0.0f || (e.x == 0.0f && e.y < 0.0f); }
 
 RO_FN bool homogeneous_inside(float v, vec3 e) { return v > 0.0f || (v == 0.0f && homogeneous_top_left(e)); }
+
+// The pixel box: the divided vertices' centres where every w > 0, else the whole target (without
+// the divide a triangle reaching behind the eye has no bounds). (min_x, min_y, max_x, max_y).
+RO_FN ivec4 homogeneous_box(vec3 h0, vec3 h1, vec3 h2, int width, int height) {
+  if (!(h0.z > 0.0f && h1.z > 0.0f && h2.z > 0.0f)) return ivec4(0, 0, width - 1, height - 1);
+  const float x0 = h0.x / h0.z, x1 = h1.x / h1.z, x2 = h2.x / h2.z;
+  const float y0 = h0.y / h0.z, y1 = h1.y / h1.z, y2 = h2.y / h2.z;
+  return ivec4(float_box_first(min(min(x0, x1), x2)), float_box_first(min(min(y0, y1), y2)),
+               float_box_last(max(max(x0, x1), x2), width), float_box_last(max(max(y0, y1), y2), height));
+}
+
+// At a covered centre with edge values e: the attributes' weights e / sum e, and the depth
+// (sum e_i z_i) / det from the vertices' z w.
+RO_FN vec3 homogeneous_weights(vec3 e) {
+  PRECISE float sum = (e.x + e.y) + e.z;
+  return vec3(e.x / sum, e.y / sum, e.z / sum);
+}
+RO_FN float homogeneous_depth(vec3 e, vec3 zw, float det) {
+  PRECISE float num = (e.x * zw.x + e.y * zw.y) + e.z * zw.z;
+  return num / det;
+}
 
 // Point-sampled texel index S = floor(size * s). s outside [0,1] is clamped to [0,1] (clamp to
 // edge; spot's UVs leave [0,1] slightly), and s == 1.0 maps to the last texel, not one past it.

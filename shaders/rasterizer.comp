@@ -64,14 +64,9 @@ void raster_homogeneous(uint t, vec3 z, int x0, int x1, int y0, int y1) {
   const HomogeneousEdges E = record_homogeneous_edges(t);
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const float cx = float(x) + 0.5, cy = float(y) + 0.5;
-      if (!homogeneous_inside(homogeneous_edge_at(E.e[0], cx, cy), E.e[0]) ||
-          !homogeneous_inside(homogeneous_edge_at(E.e[1], cx, cy), E.e[1]) ||
-          !homogeneous_inside(homogeneous_edge_at(E.e[2], cx, cy), E.e[2]))
-        continue;
-      vec3 w;
-      float depth;
-      homogeneous_weights(E, z, x, y, w, depth);
+      const vec3 e = homogeneous_edges_at(E, x, y);
+      if (!homogeneous_inside(e.x, E.e[0]) || !homogeneous_inside(e.y, E.e[1]) || !homogeneous_inside(e.z, E.e[2])) continue;
+      const float depth = homogeneous_depth(e, z, E.det);
       if (depth >= 0.0 && depth < 1.0) {
         const uint bits = depth == 0.0 ? 0u : floatBitsToUint(depth);
         atomicMin(depth_keys[uint(y) * params.width + uint(x)], (uint64_t(bits) << 32) | uint64_t(t << KEY_PART_BITS));

@@ -92,7 +92,10 @@ PixelOut resolve_pixel(int x, int y, uint64_t key) {
   if (planned(PLAN_BARYCENTRICS) && (MODE >= 3u || (planned(PLAN_WRITE_DEPTH) && z_bits == 0u))) {
     const vec3 zs = triangle_z(t);
     if (FLOAT_EDGES == 4u) {  // homogeneous: depth from the edges, not from the weights
-      homogeneous_weights(record_homogeneous_edges(t), zs, x, y, w, z);
+      const HomogeneousEdges E = record_homogeneous_edges(t);
+      const vec3 e = homogeneous_edges_at(E, x, y);
+      w = homogeneous_weights(e);
+      z = homogeneous_depth(e, zs, E.det);
     } else {
       w = weights_at(t, key_low & ((1u << KEY_PART_BITS) - 1u), x, y);
       z = interpolate(zs.x, zs.y, zs.z, w);

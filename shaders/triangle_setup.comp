@@ -200,16 +200,8 @@ bool setup_homogeneous(vec3 h[3], inout Triangle tr) {
     tr.bias[i] = floatBitsToInt(h[i].z);
   }
   tr.area2 = float_record(E.det);
-  tr.min_x = 0, tr.min_y = 0, tr.max_x = int(params.width) - 1, tr.max_y = int(params.height) - 1;
-  if (h[0].z > 0.0 && h[1].z > 0.0 && h[2].z > 0.0) {
-    float lo_x = h[0].x / h[0].z, hi_x = lo_x, lo_y = h[0].y / h[0].z, hi_y = lo_y;
-    for (int k = 1; k < 3; ++k) {
-      const float x = h[k].x / h[k].z, y = h[k].y / h[k].z;
-      lo_x = min(lo_x, x), hi_x = max(hi_x, x), lo_y = min(lo_y, y), hi_y = max(hi_y, y);
-    }
-    tr.min_x = float_box_first(lo_x), tr.max_x = float_box_last(hi_x, int(params.width));
-    tr.min_y = float_box_first(lo_y), tr.max_y = float_box_last(hi_y, int(params.height));
-  }
+  const ivec4 box = homogeneous_box(h[0], h[1], h[2], int(params.width), int(params.height));
+  tr.min_x = box.x, tr.min_y = box.y, tr.max_x = box.z, tr.max_y = box.w;
   tr.flags = TRIANGLE_KEPT;
   return true;
 }

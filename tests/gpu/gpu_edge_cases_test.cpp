@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "backends.h"
 #include "gpu_test_util.h"
 #include "../test_support.h"
 #include "variant_renderer.h"
@@ -199,14 +200,7 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64", "homogeneous"}) {
     if (std::string(name) == "float64" && !renderer.has_float64()) continue;
     const NumericVariant v = *parse_numeric(name);
-    const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
-    renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
-                         v.kind == NumericKind::fixed_i32,
-                         v.kind == NumericKind::float32               ? 1u
-                         : v.kind == NumericKind::float32_incremental ? 2u
-                         : v.kind == NumericKind::float64             ? 3u
-                         : v.kind == NumericKind::homogeneous         ? 4u
-                                                                      : 0u);
+    set_gpu_numeric(renderer, v);
     // The whole pipeline (gpu-full); the planned fixed-point frames are GpuLeaveOut's and the study's.
     for (int m = 0; m < MODE_COUNT; ++m) {
       const RenderResult gpu = renderer.render(s, Mode(m), 0.0f, {FrameOutputs::all(), true});
@@ -236,14 +230,7 @@ TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
       const std::string n = name;
       if (test::SANITIZED && n != "fixed8" && n != "fixed4-i32" && n != "float32" && n != "homogeneous") continue;
       const NumericVariant v = *parse_numeric(name);
-      const bool fixed = v.kind == NumericKind::fixed || v.kind == NumericKind::fixed_i32;
-      renderer.set_numeric(fixed ? v.subpixel_bits : 8, fixed ? v.guard_band_pixels() : GUARD_BAND_PIXELS,
-                           v.kind == NumericKind::fixed_i32,
-                           v.kind == NumericKind::float32               ? 1u
-                           : v.kind == NumericKind::float32_incremental ? 2u
-                           : v.kind == NumericKind::float64             ? 3u
-                           : v.kind == NumericKind::homogeneous         ? 4u
-                                                                        : 0u);
+      set_gpu_numeric(renderer, v);
       // Under the sanitizers three modes (fill with texture and Gouraud colour, depth, outline).
       for (int m = 0; m < MODE_COUNT; ++m) {
         if (test::SANITIZED && Mode(m) != Mode::texture_smooth && Mode(m) != Mode::depth && Mode(m) != Mode::wireframe) continue;
