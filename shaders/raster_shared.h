@@ -519,8 +519,8 @@ RO_FN bool clip_segment_perspective(vec4 ha, vec4 hb, float near, float band, RO
 // ---- 2D homogeneous rasterization (Olano and Greer 1997): the study's `homogeneous` variant ----
 // Each vertex as (X, Y, W) = (x w, y w, w), its homogeneous window x, y and clip w (1 when
 // orthographic). Edge i's function at a pixel centre p = (px, py, 1) is E_i = (h_j x h_k) . p (i, j, k
-// cyclic): twice the signed area of the window triangle times w_j w_k / w(p)... up to the factor
-// W_j W_k, positive in front of the eye, so no clip and no divide per vertex is needed. The
+// cyclic): for vertices in front of the eye, the window edge function times W_j W_k (> 0), so
+// no clip and no divide per vertex is needed. The
 // triangle faces the camera when det = h_0 . (h_1 x h_2) > 0; a centre is inside when every E_i
 // is > 0 (or 0 on a top or left edge), which rejects the points behind the eye too (there every
 // E_i < 0); E_i / det is b_i / w there, so depth is (sum E_i z_i w_i) / det and the attributes'

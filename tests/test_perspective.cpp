@@ -204,3 +204,37 @@ TEST(PerspectiveTexture, TexelsAreThoseOfTheRayHits) {
 
 }  // namespace
 }  // namespace ro
+
+namespace ro {
+namespace {
+
+// The command line's perspective options: bad values exit 2 naming the option and write nothing;
+// a good one writes the frame.
+TEST(PerspectiveCommand, BadOptionsExitTwoAndWriteNothing) {
+  const auto dir = test::temp_dir("perspective_command");
+  const std::string out = (dir / "frame.png").string();
+  struct Case {
+    std::string arguments, names;
+  };
+  const Case bad[] = {
+      {"--projection perspective --fovy 180", "--fovy"},
+      {"--projection perspective --fovy 0", "--fovy"},
+      {"--fovy 30", "--fovy"},
+      {"--projection orthographic --fovy 30", "--fovy"},
+      {"--projection fisheye", "--projection"},
+      {"--projection perspective --triangles-out " + (dir / "t.json").string(), "--triangles-out"},
+  };
+  for (const Case& c : bad) {
+    const test::CommandResult r = test::run_raster("render --mode depth --size 32x18 --out " + out + " " + c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << ": " << r.output;
+    EXPECT_NE(r.output.find(c.names), std::string::npos) << c.arguments << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.arguments;
+    EXPECT_FALSE(std::filesystem::exists(dir / "t.json")) << c.arguments;
+  }
+  const test::CommandResult ok = test::run_raster("render --mode depth --size 32x18 --projection perspective --fovy 50 --out " + out);
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace ro
