@@ -32,6 +32,21 @@ bool is_faceted(Mode m) { return m == Mode::faceted || m == Mode::texture_facete
 
 }  // namespace
 
+bool* plan_field(FramePlan& p, Omission what) {
+  switch (what) {
+    case Omission::vertex_lighting: return &p.vertex_lighting;
+    case Omission::face_lighting: return &p.face_lighting;
+    case Omission::texture: return &p.texture;
+    case Omission::depth_output: return &p.write_depth;
+    case Omission::id_output: return &p.write_ids;
+    case Omission::texel_output: return &p.write_texels;
+    case Omission::near_far_test: return &p.near_far_test;
+    case Omission::depth_test: return &p.depth_test;
+    case Omission::barycentrics: return &p.barycentrics;
+    default: return nullptr;
+  }
+}
+
 bool has_gouraud_pass(Mode m) { return m == Mode::smooth || m == Mode::texture_smooth || m == Mode::multi_object; }
 
 bool has_texture_pass(Mode m) {
@@ -42,22 +57,23 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
                      const FixedGrid& grid) {
   FramePlan p;
   if (full) return p;
-  auto leave_out = [&](bool& flag, std::string item, std::string reason) {
-    flag = false;
-    p.left_out.push_back({std::move(item), std::move(reason)});
+  // The only way an item gets listed: clearing its field (left_out.h).
+  auto leave_out = [&](Omission what, std::string reason) {
+    *plan_field(p, what) = false;
+    p.left_out.push_back(left_out(what, std::move(reason)));
   };
   const std::string mode_text = "mode " + std::string(mode_name(mode));
-  if (!has_gouraud_pass(mode)) leave_out(p.vertex_lighting, "vertex lighting", mode_text + " has no Gouraud colour");
-  if (!is_faceted(mode)) leave_out(p.face_lighting, "face lighting", mode_text + " has no faceted colour");
-  if (!has_texture_pass(mode)) leave_out(p.texture, "texture", mode_text + " samples no texels");
-  if (!outputs.depth) leave_out(p.write_depth, "depth output", "no depth buffer was asked for");
-  if (!outputs.ids) leave_out(p.write_ids, "id output", "no triangle-id buffer was asked for");
-  if (!outputs.texels) leave_out(p.write_texels, "texel output", "no texel-index buffer was asked for");
+  if (!has_gouraud_pass(mode)) leave_out(Omission::vertex_lighting, mode_text + " has no Gouraud colour");
+  if (!is_faceted(mode)) leave_out(Omission::face_lighting, mode_text + " has no faceted colour");
+  if (!has_texture_pass(mode)) leave_out(Omission::texture, mode_text + " samples no texels");
+  if (!outputs.depth) leave_out(Omission::depth_output, "no depth buffer was asked for");
+  if (!outputs.ids) leave_out(Omission::id_output, "no triangle-id buffer was asked for");
+  if (!outputs.texels) leave_out(Omission::texel_output, "no texel-index buffer was asked for");
 
   if (mode == Mode::wireframe) {
-    leave_out(p.depth_test, "depth test", "wireframe draws every front-facing outline");
-    leave_out(p.near_far_test, "near/far test", "wireframe has no fragments to clip in depth");
-    leave_out(p.barycentrics, "barycentrics", "wireframe interpolates nothing");
+    leave_out(Omission::depth_test, "wireframe draws every front-facing outline");
+    leave_out(Omission::near_far_test, "wireframe has no fragments to clip in depth");
+    leave_out(Omission::barycentrics, "wireframe interpolates nothing");
     return p;
   }
 
@@ -82,7 +98,7 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     depths_inside = depths_inside && z.lo >= 0.0 && z.hi <= 1.0 - 0x1p-20;
   }
   if (depths_inside && within_band)
-    leave_out(p.near_far_test, "near/far test", "every vertex depth is inside [0, 1 - 2^-20] and no triangle reaches the guard band");
+    leave_out(Omission::near_far_test, "every vertex depth is inside [0, 1 - 2^-20] and no triangle reaches the guard band");
 
   // Depth test: one mesh whose front-facing triangles cover every pixel at most once.
   p.covers_once.assign(loaded.objects.size(), false);
@@ -93,11 +109,11 @@ FramePlan plan_frame(const LoadedScene& loaded, Mode mode, float angle_deg, cons
     p.covers_once[i] = fronts_cover_once(*o.mesh, t.model_to_window, grid).empty();
   }
   if (loaded.objects.size() == 1 && p.covers_once[0])
-    leave_out(p.depth_test, "depth test",
+    leave_out(Omission::depth_test,
               "one closed convex mesh, and its front faces' snapped outline is one convex loop: no pixel is covered twice");
 
   const bool interpolates = mode != Mode::faceted || p.depth_test || p.near_far_test || p.write_depth;
-  if (!interpolates) leave_out(p.barycentrics, "barycentrics", "faceted colour is constant per triangle and no depth is needed");
+  if (!interpolates) leave_out(Omission::barycentrics, "faceted colour is constant per triangle and no depth is needed");
   return p;
 }
 

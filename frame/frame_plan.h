@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fixed_grid.h"
+#include "left_out.h"
 #include "mode.h"
 #include "scene.h"
 
@@ -20,11 +21,6 @@ struct FrameOutputs {
   bool texels = true;
   static FrameOutputs all() { return {}; }
   static FrameOutputs colour_only() { return {false, false, false}; }
-};
-
-struct LeftOut {
-  std::string item;    // a short name, e.g. "depth test"
-  std::string reason;  // why this frame does not need it
 };
 
 struct FramePlan {
@@ -41,8 +37,12 @@ struct FramePlan {
   // closed convex mesh whose front faces' snapped outline is one convex loop). A pixel only such
   // an object can reach needs no depth test (the gpu's split tiles). All false in a full plan.
   std::vector<bool> covers_once;
-  std::vector<LeftOut> left_out;
+  std::vector<LeftOut> left_out;  // one entry for each field above that is cleared (left_out.h)
 };
+
+// The field of `plan` that says whether `what` (one of the plan's omissions) runs; null for the
+// gpu's own omissions.
+bool* plan_field(FramePlan& plan, Omission what);
 
 // Modes that sample texels; modes that interpolate the vertex (Gouraud) colours.
 bool has_texture_pass(Mode mode);

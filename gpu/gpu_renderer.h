@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "frame_choices.h"
 #include "mode.h"
 #include "frame_result.h"
 #include "scene.h"
@@ -23,12 +24,15 @@ struct GpuOptions {
 
 namespace gpu {
 class GpuContext;
-class Pipelines;
-struct Buffers;
+class ComputePipelines;
+class CommandRecorder;
+struct DeviceBuffers;
 struct SceneGeometry;
+struct GpuFrame;
 }  // namespace gpu
 
-// A device, its pipelines and buffers, reused frame after frame (buffers grow as needed).
+// A device, its pipelines and buffers, reused frame after frame (buffers grow as needed). A
+// frame runs the stages of gpu/stages/ in the pipeline's order (render() reads as that list).
 // Throws gpu::DeviceError (a std::runtime_error) for device problems and validation messages.
 class GpuRenderer {
  public:
@@ -62,19 +66,28 @@ class GpuRenderer {
   // Whether the last frame had triangles clipped to the guard band (and so used the pipelines
   // with clipping; the others have none of its code).
   bool last_frame_clipped() const { return clipping_; }
+  // What the last frame ran and left out (gpu/frame_choices.h): its stats' left_out lists each set field.
+  const gpu::GpuFrameChoices& last_frame_choices() const { return choices_; }
 
  private:
   std::uint64_t max_work_items() const;  // what the device's storage buffer range holds (or the options' cap)
   std::uint64_t max_clip_parts() const;
+  void upload_geometry(const LoadedScene& loaded);
+  // The two submissions: vertex, setup and binning (again with larger buffers or with clipping
+  // where they were too small or clipping was needed); then raster or wireframe, and resolve.
+  void run_geometry(gpu::GpuFrame& f, bool full);
+  void run_fragments(gpu::GpuFrame& f);
 
   std::unique_ptr<gpu::GpuContext> context_;
   std::uint64_t work_items_cap_;  // GpuOptions::max_work_items
-  std::unique_ptr<gpu::Pipelines> pipelines_;
-  std::unique_ptr<gpu::Buffers> buffers_;
+  std::unique_ptr<gpu::ComputePipelines> pipelines_;
+  std::unique_ptr<gpu::DeviceBuffers> buffers_;
+  std::unique_ptr<gpu::CommandRecorder> recorder_;
   std::unique_ptr<gpu::SceneGeometry> geometry_;  // the last scene's meshes and textures, uploaded
   std::uint32_t work_capacity_;
   std::uint32_t clip_capacity_;
   bool clipping_ = false;
+  gpu::GpuFrameChoices choices_;
   int subpixel_bits_ = SUBPIXEL_BITS;
   float guard_band_ = GUARD_BAND_PIXELS;
   bool edge32_ = false;

@@ -1,5 +1,6 @@
 #include "mapped_buffer.h"
 
+#include <algorithm>
 #include <string>
 
 #include "vk_check.h"
@@ -42,6 +43,15 @@ std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& memory, std::u
   for (std::uint32_t t = 0; t < memory.memoryTypeCount; ++t)
     if ((allowed & (1u << t)) && (memory.memoryTypes[t].propertyFlags & flags) == flags) return t;
   return UINT32_MAX;
+}
+
+bool ensure_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryProperties& memory, MappedBuffer& b,
+                          VkDeviceSize bytes, VkBufferUsageFlags usage, const char* what, bool headroom) {
+  bytes = std::max<VkDeviceSize>(bytes, 256);
+  if (b.size >= bytes) return false;
+  destroy_mapped_buffer(device, b);
+  b = create_mapped_buffer(device, memory, headroom ? bytes + bytes / 2 : bytes, usage, true, what);
+  return true;
 }
 
 void destroy_mapped_buffer(VkDevice device, MappedBuffer& b) {

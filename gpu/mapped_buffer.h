@@ -25,6 +25,11 @@ MappedBuffer create_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryP
 // UINT32_MAX when there is none.
 std::uint32_t memory_type(const VkPhysicalDeviceMemoryProperties& memory, std::uint32_t allowed, VkMemoryPropertyFlags flags);
 
+// Makes `b` hold at least `bytes` (256 at the least; with `headroom`, half as much again when it
+// grows), recreating it, without its contents, when it is smaller. Returns whether it did.
+bool ensure_mapped_buffer(VkDevice device, const VkPhysicalDeviceMemoryProperties& memory, MappedBuffer& b,
+                          VkDeviceSize bytes, VkBufferUsageFlags usage, const char* what, bool headroom = false);
+
 // Unmaps and frees `b` (if it holds anything) and empties it.
 void destroy_mapped_buffer(VkDevice device, MappedBuffer& b);
 

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "command_recorder.h"
 #include "letterbox.h"
 
 namespace ro::gpu {
@@ -29,25 +30,13 @@ Presenter::Presenter(const std::vector<std::string>& instance_extensions, const 
     : device_(std::make_unique<PresentDevice>(instance_extensions, create_surface, device_index, validation)) {
   try {
     VkDevice d = device_->device();
-    VkCommandPoolCreateInfo pool{};
-    pool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-    pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pool.queueFamilyIndex = device_->queue_family();
-    VK_CHECK(vkCreateCommandPool(d, &pool, nullptr, &pool_));
+    pool_ = create_command_pool(d, device_->queue_family());
     for (Frame& f : frames_) {
-      VkCommandBufferAllocateInfo a{};
-      a.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-      a.commandPool = pool_;
-      a.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-      a.commandBufferCount = 1;
-      VK_CHECK(vkAllocateCommandBuffers(d, &a, &f.commands));
+      f.commands = allocate_command_buffer(d, pool_);
       VkSemaphoreCreateInfo s{};
       s.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
       VK_CHECK(vkCreateSemaphore(d, &s, nullptr, &f.acquired));
-      VkFenceCreateInfo fence{};
-      fence.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-      fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first wait returns at once
-      VK_CHECK(vkCreateFence(d, &fence, nullptr, &f.done));
+      f.done = create_fence(d, true);  // signalled: the first wait returns at once
     }
   } catch (...) {
     release();

@@ -25,7 +25,8 @@ set(RASTER_TESTS
   test_frame_plan
   test_row_bounds
   test_threads
-  test_perspective)
+  test_perspective
+  test_left_out)
 list(TRANSFORM RASTER_TESTS APPEND .cpp)
 add_executable(raster_tests ${RASTER_TESTS})
 target_link_libraries(raster_tests PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
@@ -34,7 +35,8 @@ target_compile_definitions(raster_tests PRIVATE
   RASTER_BINARY="$<TARGET_FILE:raster>"
   RASTER_MAKE_ASSETS="$<TARGET_FILE:raster_make_assets>"
   RASTER_MAKE_STIFF_ASSETS="$<TARGET_FILE:raster_make_stiff_assets>"
-  RASTER_ASSET_DIR="${RASTER_ASSET_DIR}")
+  RASTER_ASSET_DIR="${RASTER_ASSET_DIR}"
+  RASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(raster_tests raster raster_make_assets raster_make_stiff_assets)
 gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 

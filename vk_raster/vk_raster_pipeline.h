@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "descriptor_layout.h"
 #include "headless_device.h"
 #include "mapped_buffer.h"
 #include "vk_raster_shared.h"
@@ -56,9 +57,8 @@ class VkRasterPipelines {
   // it), so comparing handles would keep a set that points at freed memory.
   void bind_storage(const MappedBuffer& texels, const MappedBuffer& faceted);
 
+  const DescriptorLayout& descriptors() const { return *descriptors_; }
   VkRenderPass render_pass = VK_NULL_HANDLE;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkDescriptorSet set = VK_NULL_HANDLE;
   VkFramebuffer framebuffer = VK_NULL_HANDLE;
   std::array<VkRasterImage, ATT_COUNT> images{};
   int width = 0, height = 0;
@@ -66,15 +66,16 @@ class VkRasterPipelines {
  private:
   void create_attachments(int w, int h);
   void destroy_attachments();
-  void release();
   VkShaderModule module(const char* name);
   const VkRasterDevice& d_;
   bool no_flip_;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::unique_ptr<DescriptorLayout> descriptors_;
   std::map<std::string, VkShaderModule> modules_;
   std::map<std::pair<int, std::uint32_t>, VkPipeline> pipelines_;
 };
+
+// The render pass of the four attachments (vk_raster_attachments.cpp).
+VkRenderPass create_render_pass(VkDevice device);
 
 inline constexpr VkFormat VKR_ID_FORMAT = VK_FORMAT_R32_UINT;  // colour, id and texel attachments
 inline constexpr VkFormat VKR_DEPTH_FORMAT = VK_FORMAT_D32_SFLOAT;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
 
 #include "../frame_plan_scenes.h"
 #include "gpu_test_util.h"
@@ -17,6 +18,26 @@ bool has(const RenderStats& s, const std::string& item) {
   for (const LeftOut& l : s.left_out)
     if (l.item == item) return true;
   return false;
+}
+
+// The frame's stats list each of the gpu's items exactly where the choice the stages read is set
+// (frame/left_out.h), after the plan's.
+void expect_choices_listed(const GpuRenderer& gpu, const RenderStats& s, const std::string& what) {
+  gpu::GpuFrameChoices c = gpu.last_frame_choices();
+  std::set<Omission> listed;
+  bool plan_part = true;
+  for (const LeftOut& l : s.left_out) {
+    const bool gpu_item = gpu::choice_field(c, l.what) != nullptr;
+    EXPECT_TRUE(gpu_item || plan_part) << what << ": " << l.item << " after the gpu's items";
+    plan_part = plan_part && !gpu_item;
+    EXPECT_EQ(l.item, omission(l.what).item) << what;
+    listed.insert(l.what);
+  }
+  for (std::size_t k = 0; k < OMISSION_COUNT; ++k) {
+    if (bool* field = gpu::choice_field(c, Omission(k))) {
+      EXPECT_EQ(*field, listed.count(Omission(k)) == 1) << what << ": " << omissions()[k].item;
+    }
+  }
 }
 
 // Every buffer and count of a planned gpu frame equal to the cpu's whole frame, and the colour
@@ -47,7 +68,9 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
         const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
         const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
+        expect_choices_listed(gpu, planned.stats, what);
         const RenderResult colour_only = gpu.render(loaded, mode, angle, {FrameOutputs::colour_only(), false});
+        expect_choices_listed(gpu, colour_only.stats, what + " (colour only)");
         expect_same_frames(cpu, planned, colour_only, what);
         EXPECT_FALSE(colour_only.framebuffer.has_depth()) << what;
         // No ids asked for: the outlines are drawn object by object, storing colour, no resolve;
