@@ -199,6 +199,9 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   EXPECT_TRUE(renderer.has_float64()) << "lavapipe has shaderFloat64; without it the float64 variant is refused";
   for (const char* name : {"fixed4", "fixed12", "fixed16", "fixed4-i32", "float32", "float32-incremental", "float64", "homogeneous"}) {
     if (std::string(name) == "float64" && !renderer.has_float64()) continue;
+    // Under the sanitizers one variant of each arithmetic (int64, wrapping int32, float32, homogeneous).
+    const std::string n = name;
+    if (test::SANITIZED && n != "fixed4" && n != "fixed4-i32" && n != "float32" && n != "homogeneous") continue;
     const NumericVariant v = *parse_numeric(name);
     set_gpu_numeric(renderer, v);
     // The whole pipeline (gpu-full); the planned fixed-point frames are GpuLeaveOut's and the study's.

@@ -60,8 +60,11 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
          split_frames = 0, white_split_frames = 0, quad_frames = 0, small_quad_frames = 0,
          light_frame_frames = 0;
   for (const test::PlanCase& c : test::sweep_cases()) {
-    const LoadedScene loaded = load_scene(c.scene);
+    // Under the sanitizers the bundled scenes only, which reach every choice (the counts below):
+    // compare.leave_out_gpu_stiff checks the gpu's plan on the stiff cases there too.
+    if (test::SANITIZED && c.name.rfind("stiff/", 0) == 0) continue;
     if (c.scene.width > 8192 || c.scene.height > 8192) continue;  // fb-16384x16: the stiff compare covers it
+    const LoadedScene loaded = load_scene(c.scene);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = Mode(m);
       for (float angle : test::sweep_angles({0.0f, 37.0f})) {
@@ -127,7 +130,7 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
     }
   }
   // Each plan item ran and was checked: counts over every case and both angles in the release
-  // build; under the sanitizers, on their part of the cases (sweep_cases), at least once each.
+  // build; under the sanitizers, on the bundled scenes, at least once each.
   auto at_least = [](std::size_t n) { return test::SANITIZED ? std::size_t(1) : n; };
   EXPECT_GT(small_edge_frames, at_least(100));     // the 32-bit path ran, and was checked
   EXPECT_GE(depth_tests_left_out, at_least(14));   // the cube, every filled mode, both angles
