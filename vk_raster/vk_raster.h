@@ -34,8 +34,7 @@ class VkRasterRenderer {
  public:
   explicit VkRasterRenderer(const VkRasterOptions& options = {});
   ~VkRasterRenderer();
-  VkRasterRenderer(const VkRasterRenderer&) = delete;
-  VkRasterRenderer& operator=(const VkRasterRenderer&) = delete;
+  VkRasterRenderer(VkRasterRenderer&&) = delete;  // holds the device: neither moved nor copied
 
   RenderResult render(const LoadedScene& scene, Mode mode, float angle_deg);
   void render(const LoadedScene& scene, Mode mode, float angle_deg, RenderResult& out);
