@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cctype>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -34,6 +34,24 @@ std::pair<std::string, std::string> split_field(const std::string& field) {
   return {field.substr(0, colons), field.substr(colons + 2)};
 }
 
+// Whether `line` reads member `name` of one of `objects` ("plan." ...): the name ends there, and
+// what follows is not an assignment.
+bool reads_member(const std::string& line, const std::vector<std::string>& objects, const std::string& name) {
+  auto ident = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  for (const std::string& object : objects) {
+    const std::string access = object + name;
+    for (std::size_t at = line.find(access); at != std::string::npos; at = line.find(access, at + 1)) {
+      if (at > 0 && (ident(line[at - 1]) || line[at - 1] == '.')) continue;  // "xplan." or "f.plan." for "plan."
+      std::size_t after = at + access.size();
+      if (after < line.size() && ident(line[after])) continue;
+      while (after < line.size() && line[after] == ' ') ++after;
+      const bool assigned = after < line.size() && line[after] == '=' && (after + 1 >= line.size() || line[after + 1] != '=');
+      if (!assigned) return true;
+    }
+  }
+  return false;
+}
+
 TEST(LeftOut, EveryItemNamesOneFieldAndItsProofInNumerics) {
   const std::string numerics = read_text(std::filesystem::path(RASTER_SOURCE_DIR) / "docs/numerics.md");
   ASSERT_FALSE(numerics.empty());
@@ -48,14 +66,16 @@ TEST(LeftOut, EveryItemNamesOneFieldAndItsProofInNumerics) {
     EXPECT_EQ(plan_field(plan, o.id) != nullptr, is_plan_omission(o.id)) << o.item;
     // The proof: `row "X"` is a row of numerics.md's "Leaving out" table, `"Y"` a bold paragraph.
     const std::string proof = o.proof;
-    const std::regex quoted("(row )?\"([^\"]+)\"");
     int rows = 0;
-    for (auto it = std::sregex_iterator(proof.begin(), proof.end(), quoted); it != std::sregex_iterator(); ++it) {
-      const std::string text = (*it)[2];
-      const bool row = (*it)[1].matched;
+    for (std::size_t open = proof.find('"'); open != std::string::npos; open = proof.find('"', open + 1)) {
+      const std::size_t close = proof.find('"', open + 1);
+      ASSERT_NE(close, std::string::npos) << o.item << ": " << proof;
+      const std::string text = proof.substr(open + 1, close - open - 1);
+      const bool row = open >= 4 && proof.compare(open - 4, 4, "row ") == 0;
       rows += row;
       const std::string want = row ? "\n| " + text + " |" : "**" + text + "**";
       EXPECT_NE(numerics.find(want), std::string::npos) << o.item << ": docs/numerics.md has no " << want;
+      open = close;
     }
     EXPECT_EQ(rows, 1) << o.item << ": one table row proves it";
   }
@@ -72,13 +92,13 @@ TEST(LeftOut, EveryFieldIsReadByABackend) {
   ASSERT_GT(sources.size(), 20u);
   for (const OmissionInfo& o : omissions()) {
     const auto [owner, name] = split_field(o.field);
-    const std::string objects = owner == "FramePlan" ? "(plan|p|f\\.plan)" : "(c|choices|f\\.choices)";
-    const std::regex read("\\b" + objects + "\\." + name + "\\b(?!\\s*=[^=])");
+    const std::vector<std::string> objects =
+        owner == "FramePlan" ? std::vector<std::string>{"plan.", "p.", "f.plan."} : std::vector<std::string>{"c.", "choices.", "f.choices."};
     std::string where;
     for (const auto& [path, text] : sources) {
       std::istringstream lines(text);
       for (std::string line; std::getline(lines, line);)
-        if (line.find("return &") == std::string::npos && std::regex_search(line, read)) where = path;
+        if (line.find("return &") == std::string::npos && reads_member(line, objects, name)) where = path;
     }
     EXPECT_FALSE(where.empty()) << o.item << ": no backend reads " << o.field;
   }
@@ -126,10 +146,13 @@ TEST(LeftOut, ExplainPrintsOnlyCataloguedItems) {
       const auto r = test::run_raster(std::string("render --backend ") + backend + " --size 160x96 --explain " + args +
                                       " --out " + (test::temp_dir("left_out_explain") / "f.png").string());
       ASSERT_EQ(r.status, 0) << r.output;
-      const std::regex line(": left out: ([^:]+): ");
-      for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), line); it != std::sregex_iterator(); ++it) {
-        EXPECT_EQ(items.count((*it)[1]), 1u) << backend << " " << args << " printed an item not in left_out.h: " << (*it)[1];
-        printed.insert((*it)[1]);
+      const std::string marker = ": left out: ";
+      for (std::size_t at = r.output.find(marker); at != std::string::npos; at = r.output.find(marker, at + 1)) {
+        const std::size_t start = at + marker.size(), end = r.output.find(": ", start);
+        const std::string item = r.output.substr(start, end - start);
+        if (item.rfind("nothing", 0) == 0) continue;
+        EXPECT_EQ(items.count(item), 1u) << backend << " " << args << " printed an item not in left_out.h: " << item;
+        printed.insert(item);
       }
     }
   EXPECT_GE(printed.size(), 15u);  // the plan's and the gpu's, both printed
