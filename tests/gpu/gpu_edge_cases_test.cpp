@@ -187,6 +187,15 @@ TEST(EdgeCases, ClippingPipelinesOnlyWhenAFrameNeedsThem) {
 // variant renderer, ids, depth, colour and counts, in every mode, on hand-made triangles and on
 // the huge ones, which the fixed variants clip at their own bands (2^21, 2^17 and 2^13 pixels),
 // where fixed4-i32's 32-bit products wrap, and the float ones step across millions of pixels.
+// The modes the numeric variants are drawn in: each reads another part of a variant's arithmetic
+// (depth: the interpolated z; smooth: the weights; texture-smooth: the weights on texture
+// coordinates and texels; wireframe: the outlines' snapped ends). The other four shade the same
+// values otherwise, and each distinct mode is a pipeline lavapipe compiles for every variant
+// (most of a cold run's time); under the sanitizers smooth is left out too.
+bool variant_mode(Mode m) {
+  return m == Mode::depth || m == Mode::texture_smooth || m == Mode::wireframe || (m == Mode::smooth && !test::SANITIZED);
+}
+
 TEST(EdgeCases, NumericVariantsMatchTheCpu) {
   GpuOptions options;
   options.validation = true;
@@ -206,6 +215,7 @@ TEST(EdgeCases, NumericVariantsMatchTheCpu) {
     set_gpu_numeric(renderer, v);
     // The whole pipeline (gpu-full); the planned fixed-point frames are GpuLeaveOut's and the study's.
     for (int m = 0; m < MODE_COUNT; ++m) {
+      if (!variant_mode(Mode(m))) continue;
       const RenderResult gpu = renderer.render(s, Mode(m), 0.0f, {FrameOutputs::all(), true});
       const Agreement a = compare(render_cpu_numeric(s, Mode(m), 0.0f, v), gpu);
       EXPECT_TRUE(a.counts_equal) << name << " mode " << m;
@@ -235,9 +245,8 @@ TEST(EdgeCases, PerspectiveVariantsMatchTheCpu) {
       if (test::SANITIZED && n != "fixed8" && n != "fixed4-i32" && n != "float32" && n != "homogeneous") continue;
       const NumericVariant v = *parse_numeric(name);
       set_gpu_numeric(renderer, v);
-      // Under the sanitizers three modes (fill with texture and Gouraud colour, depth, outline).
       for (int m = 0; m < MODE_COUNT; ++m) {
-        if (test::SANITIZED && Mode(m) != Mode::texture_smooth && Mode(m) != Mode::depth && Mode(m) != Mode::wireframe) continue;
+        if (!variant_mode(Mode(m))) continue;
         const RenderResult gpu = renderer.render(s, Mode(m), 20.0f, {FrameOutputs::all(), true});
         const RenderResult cpu = render_cpu_numeric(s, Mode(m), 20.0f, v);
         const Agreement a = compare(cpu, gpu);

@@ -67,7 +67,9 @@ TEST(GpuLeaveOut, EveryCaseEveryModeEqualsTheCpusWholePipeline) {
     const LoadedScene loaded = load_scene(c.scene);
     for (int m = 0; m < MODE_COUNT; ++m) {
       const Mode mode = Mode(m);
-      for (float angle : test::sweep_angles({0.0f, 37.0f})) {
+      // The stiff cases at one angle (the stiff compares draw them at 0 in depth).
+      const bool stiff = c.name.rfind("stiff/", 0) == 0;
+      for (float angle : stiff ? std::vector<float>{37.0f} : test::sweep_angles({0.0f, 37.0f})) {
         const std::string what = c.name + " " + std::string(mode_name(mode)) + " " + std::to_string(angle);
         const RenderResult cpu = render_cpu(loaded, mode, angle, {FrameOutputs::all(), true});
         const RenderResult planned = gpu.render(loaded, mode, angle, {FrameOutputs::all(), false});
