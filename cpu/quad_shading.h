@@ -74,16 +74,23 @@ RO_LANES_INLINE Lanes3 texels(const TriangleAttributes& a, const __m128 w[3], in
   alignas(16) std::int32_t column[4], row[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(column), texel_index4(interpolate4(v0.uv.x, v1.uv.x, v2.uv.x, w), tex.width));
   _mm_store_si128(reinterpret_cast<__m128i*>(row), texel_index4(interpolate4(v0.uv.y, v1.uv.y, v2.uv.y, w), tex.height));
-  // Channels c / 255 from TEXEL_CHANNELS (texel_channel's division, done once at compile time),
-  // lanes built from registers: three divisions a quad cost more than twelve table loads.
-  float r[4] = {0.0f, 0.0f, 0.0f, 0.0f}, g[4] = {0.0f, 0.0f, 0.0f, 0.0f}, b[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  for (int k = 0; k < 4; ++k) {
-    if (!(mask >> k & 1)) continue;
-    texel[k] = std::uint32_t(row[k]) * std::uint32_t(tex.width) + std::uint32_t(column[k]);
-    const std::uint8_t* p = &tex.rgb[size_t(texel[k]) * 3];
-    r[k] = TEXEL_CHANNELS[p[0]], g[k] = TEXEL_CHANNELS[p[1]], b[k] = TEXEL_CHANNELS[p[2]];
-  }
-  return {_mm_setr_ps(r[0], r[1], r[2], r[3]), _mm_setr_ps(g[0], g[1], g[2], g[3]), _mm_setr_ps(b[0], b[1], b[2], b[3])};
+  // Every lane fetched, covered or not (texel_index4 keeps any index inside the texture, a NaN
+  // too), so the lanes are built from registers: filled lane by lane under the mask, the compiler
+  // put them in memory and the vector load after four narrow stores stalled (store forwarding).
+  // Channels c / 255 from TEXEL_CHANNELS (texel_channel's division, done once at compile time).
+  const std::uint32_t width = std::uint32_t(tex.width);
+  const std::uint32_t t0 = std::uint32_t(row[0]) * width + std::uint32_t(column[0]);
+  const std::uint32_t t1 = std::uint32_t(row[1]) * width + std::uint32_t(column[1]);
+  const std::uint32_t t2 = std::uint32_t(row[2]) * width + std::uint32_t(column[2]);
+  const std::uint32_t t3 = std::uint32_t(row[3]) * width + std::uint32_t(column[3]);
+  const std::uint8_t *p0 = &tex.rgb[size_t(t0) * 3], *p1 = &tex.rgb[size_t(t1) * 3];
+  const std::uint8_t *p2 = &tex.rgb[size_t(t2) * 3], *p3 = &tex.rgb[size_t(t3) * 3];
+  texel[0] = mask & 1 ? t0 : ID_NONE, texel[1] = mask & 2 ? t1 : ID_NONE;
+  texel[2] = mask & 4 ? t2 : ID_NONE, texel[3] = mask & 8 ? t3 : ID_NONE;
+  auto channel = [&](int c) {
+    return _mm_setr_ps(TEXEL_CHANNELS[p0[c]], TEXEL_CHANNELS[p1[c]], TEXEL_CHANNELS[p2[c]], TEXEL_CHANNELS[p3[c]]);
+  };
+  return {channel(0), channel(1), channel(2)};
 }
 
 }  // namespace quad_detail

@@ -302,7 +302,7 @@ void draw_band(const std::vector<ObjectFrame>& objects, const std::vector<Chunk>
     thread_local std::vector<float> band_depth;
     const size_t n = size_t(rows.y1 - rows.y0 + 1) * size_t(fb.width);
     if (band_depth.size() < n) band_depth.resize(n);
-    std::fill_n(band_depth.begin(), n, 1.0f);
+    fill_by_doubling(band_depth.data(), n, 1.0f, size_t(fb.width));
     depth = {band_depth.data(), fb.index(0, rows.y0)};
   }
   for (const Chunk& c : chunks) {

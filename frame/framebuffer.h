@@ -11,6 +11,16 @@
 
 namespace ro {
 
+// p[0, n) = value: the first `first` stored one by one, then copied onto the rest, doubling
+// (memcpy is a vector loop; at -O2 the plain fill is one store a value).
+template <class T>
+void fill_by_doubling(T* p, size_t n, T value, size_t first) {
+  if (n == 0) return;
+  first = std::max<size_t>(1, std::min(first, n));
+  std::fill(p, p + first, value);
+  for (size_t done = first; done < n; done *= 2) std::memcpy(p + done, p, std::min(done, n - done) * sizeof(T));
+}
+
 struct Framebuffer {
   int width = 0, height = 0;
   std::vector<std::uint32_t> colour;  // RGBA8, R in the low byte
@@ -51,10 +61,7 @@ struct Framebuffer {
   void clear_rows(std::uint32_t background, int y0, int y1) {
     const size_t a = index(0, y0), n = index(0, y1 + 1) - a, row = size_t(width);
     auto fill = [&](auto& v, auto value) {
-      if (v.empty() || n == 0) return;
-      auto* p = v.data() + a;
-      std::fill(p, p + row, value);
-      for (size_t done = row; done < n; done *= 2) std::memcpy(p + done, p, std::min(done, n - done) * sizeof(*p));
+      if (!v.empty()) fill_by_doubling(v.data() + a, n, value, row);
     };
     fill(colour, background), fill(depth, 1.0f), fill(id, ID_NONE), fill(texel, ID_NONE);
   }
