@@ -111,7 +111,8 @@ if(RASTER_SANITIZE)
 endif()
 add_test(NAME study.ci_run
   COMMAND raster study --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/study-ci.json --frames ${study_frames} --keep-images --out ${RASTER_STUDY_DIR})
-set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu)
+set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" FIXTURES_SETUP study_ci TIMEOUT 600 LABELS gpu
+  COST 500)  # long: started early (cmake/gtest_suites.cmake, HEAVY)
 find_package(Python3 COMPONENTS Interpreter)
 # The external backend (docs/external.md): the self adapter (raster render itself) gives 0
 # differing pixels with --strict; broken on purpose, each way fails as it should, case by case.

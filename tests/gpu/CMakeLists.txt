@@ -17,7 +17,9 @@ add_executable(raster_gpu_tests gpu_agreement_test.cpp gpu_edge_cases_test.cpp g
 target_link_libraries(raster_gpu_tests PRIVATE raster_backends raster_view_logic raster_compare GTest::gtest_main)
 # For ../test_support.h (its window-units scene, and the cpu tests' scene list for the leave-out sweep).
 target_compile_definitions(raster_gpu_tests PRIVATE RASTER_ASSET_DIR="${RASTER_ASSET_DIR}" RASTER_BINARY="$<TARGET_FILE:raster>")
-raster_gtest_suites(raster_gpu_tests gpu PROPERTIES ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
+# The four longest suites (a minute or more each from a cold shader cache) start first.
+raster_gtest_suites(raster_gpu_tests gpu HEAVY GpuLeaveOut EdgeCases FrameSequence AllScenesAllModes/Agreement
+                    PROPERTIES ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
 # Under the asan preset: a leak of the project's own in the GPU host code (RASTER_TEST_LEAK=1
 # makes GpuRenderer's constructor drop one allocation, compiled in only with RASTER_SANITIZE)
