@@ -30,6 +30,7 @@ class CommandRecorder {
 
   // Earlier shader and transfer writes visible to `access` at `stage`.
   void barrier(VkPipelineStageFlags stage, VkAccessFlags access);
+  // Timestamp 0 is a frame's first: writing it resets them all.
   void timestamp(std::uint32_t i, VkPipelineStageFlagBits stage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
   // Milliseconds from timestamp a to b of the last frame (modulo the queue's valid bits); the
   // timestamps are read once a frame, by the first call after wait().

@@ -125,7 +125,7 @@ std::uint32_t shading_plan_bits(const FramePlan& p, const GpuFrameChoices& c, Mo
          ~(interpolates ? 0u : PLAN_BARYCENTRICS);
 }
 
-bool* choice_field(GpuFrameChoices& c, Omission what) {
+const bool* choice_field(const GpuFrameChoices& c, Omission what) {
   switch (what) {
     case Omission::untouched_tiles_resolve: return &c.tiled;
     case Omission::binning_pass:
@@ -146,8 +146,7 @@ bool* choice_field(GpuFrameChoices& c, Omission what) {
   }
 }
 
-std::vector<LeftOut> gpu_left_out(const GpuFrameChoices& choices, int subpixel_bits, std::uint32_t small_edge_extent) {
-  GpuFrameChoices c = choices;  // choice_field hands out pointers; read only here
+std::vector<LeftOut> gpu_left_out(const GpuFrameChoices& c, int subpixel_bits, std::uint32_t small_edge_extent) {
   std::vector<LeftOut> items;
   for (std::size_t k = 0; k < OMISSION_COUNT; ++k) {
     const Omission what = Omission(k);

@@ -52,7 +52,7 @@ std::uint32_t keyed_plan_bits(const FramePlan& plan, const GpuFrameChoices& c);
 std::uint32_t shading_plan_bits(const FramePlan& plan, const GpuFrameChoices& c, Mode mode);
 
 // The field of `c` that says `what` (one of the gpu's omissions) is left out; null for the plan's.
-bool* choice_field(GpuFrameChoices& c, Omission what);
+const bool* choice_field(const GpuFrameChoices& c, Omission what);
 // The gpu's left-out items of the frame, in left_out.h's order, after the plan's.
 std::vector<LeftOut> gpu_left_out(const GpuFrameChoices& c, int subpixel_bits, std::uint32_t small_edge_extent);
 

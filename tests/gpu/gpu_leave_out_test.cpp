@@ -23,7 +23,7 @@ bool has(const RenderStats& s, const std::string& item) {
 // The frame's stats list each of the gpu's items exactly where the choice the stages read is set
 // (frame/left_out.h), after the plan's.
 void expect_choices_listed(const GpuRenderer& gpu, const RenderStats& s, const std::string& what) {
-  gpu::GpuFrameChoices c = gpu.last_frame_choices();
+  const gpu::GpuFrameChoices& c = gpu.last_frame_choices();
   std::set<Omission> listed;
   bool plan_part = true;
   for (const LeftOut& l : s.left_out) {
@@ -34,7 +34,7 @@ void expect_choices_listed(const GpuRenderer& gpu, const RenderStats& s, const s
     listed.insert(l.what);
   }
   for (std::size_t k = 0; k < OMISSION_COUNT; ++k) {
-    if (bool* field = gpu::choice_field(c, Omission(k))) {
+    if (const bool* field = gpu::choice_field(c, Omission(k))) {
       EXPECT_EQ(*field, listed.count(Omission(k)) == 1) << what << ": " << omissions()[k].item;
     }
   }
