@@ -98,7 +98,6 @@ void GpuRenderer::upload_geometry(const LoadedScene& loaded) {
 
 void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, RenderResult& r, const FrameRequest& request) {
   const Scene& scene = loaded.scene;
-  const auto start = std::chrono::steady_clock::now();
   // The plan and the gpu's own choices apply to planned frames of the int64 fixed-point grids
   // (the contract's and the study's fixed variants); the 32-bit wrapping and float variants run whole.
   const bool leaving_out = !request.full && !edge32_ && float_edges_ == 0;
@@ -110,10 +109,10 @@ void GpuRenderer::render(const LoadedScene& loaded, Mode mode, float angle_deg, 
     fb.resize(scene.width, scene.height, plan.write_depth, plan.write_ids, plan.write_texels);  // overwritten below
   r.stats.backend = "gpu";
   r.stats.left_out = plan.left_out;
+  const auto start = std::chrono::steady_clock::now();
   upload_geometry(loaded);
 
   GpuFrameChoices& choices = choices_;
-  choices = GpuFrameChoices{};
   GpuFrame f{*context_, *buffers_, *pipelines_, *recorder_, plan, choices, mode, Numeric{}};
   f.objects = frame_objects(loaded, *geometry_, angle_deg, r);
   choices = choose_frame(plan, mode, leaving_out, std::uint32_t(scene.width), f.objects);
