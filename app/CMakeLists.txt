@@ -25,4 +25,4 @@ target_link_libraries(raster_view_logic PUBLIC raster_cpu raster_compare)
 # also linked by the frame-after-frame test (tests/gpu/frame_sequence_test.cpp).
 add_library(raster_backends STATIC backends.cpp)
 target_include_directories(raster_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_backends PUBLIC raster_cpu raster_gpu raster_vk_raster)
+target_link_libraries(raster_backends PUBLIC raster_cpu raster_gpu raster_vk_raster raster_compare)

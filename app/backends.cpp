@@ -66,4 +66,23 @@ void Backends::render(const std::string& spec, const LoadedScene& scene, Mode mo
   input_error("--backend", "unknown backend '" + backend + "' (cpu, gpu, vk-raster, cpu-full or gpu-full)");
 }
 
+RuleParameters Backends::rule_parameters(const std::string& spec) {
+  RuleParameters p;
+  const size_t colon = spec.find(':');
+  const std::string backend = spec.substr(0, colon);
+  if (backend == "vk-raster") {
+    if (!vk_raster_) {
+      VkRasterOptions options;
+      options.device = device_;
+      vk_raster_ = std::make_unique<VkRasterRenderer>(options);
+    }
+    p.subpixel_bits = int(vk_raster_->sub_pixel_precision_bits());
+    p.subtexel_bits = int(vk_raster_->sub_texel_precision_bits());
+    return p;
+  }
+  const std::optional<NumericVariant> variant = parse_numeric(colon == std::string::npos ? numeric_ : spec.substr(colon + 1));
+  if (variant && (variant->kind == NumericKind::fixed || variant->kind == NumericKind::fixed_i32)) p.subpixel_bits = variant->subpixel_bits;
+  return p;
+}
+
 }  // namespace ro

@@ -8,6 +8,7 @@
 #include "vk_raster.h"
 #include "numeric_variant.h"
 #include "renderer.h"
+#include "verdict_rules.h"
 
 namespace ro {
 
@@ -36,6 +37,10 @@ class Backends {
   std::string gpu_device_name() const { return gpu_ ? gpu_->device_name() : ""; }
   // The vk-raster device, its subPixelPrecisionBits and line mode; "" until it has rendered.
   std::string vk_raster_description() const { return vk_raster_ ? vk_raster_->describe() : ""; }
+  // The parameters the `vulkan` rules read for `backend` as the test (docs/verdicts.md): the
+  // driver's subpixel and sub-texel bits for vk-raster (opening its device), N for a fixedN
+  // variant, the contract's 8 otherwise; exec: backends declare theirs (exec_backend.h).
+  RuleParameters rule_parameters(const std::string& backend);
   // Short, for a plot: "llvmpipe (...), 8 subpixel bits"; "" until it has rendered.
   std::string vk_raster_label() const {
     return vk_raster_ ? vk_raster_->device_name() + ", " + std::to_string(vk_raster_->sub_pixel_precision_bits()) + " subpixel bits" : "";

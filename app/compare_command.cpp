@@ -24,6 +24,8 @@
 #include "report_junit.h"
 #include "scene_choice.h"
 #include "scene_set.h"
+#include "verdict_input.h"
+#include "verdicts.h"
 
 namespace ro {
 namespace {
@@ -46,6 +48,7 @@ struct CompareOptions {
   std::string shard;                // K/N, "" for the whole set
   std::vector<std::string> merge;   // report folders to join instead of running
   double exec_timeout = 60.0;       // seconds a case may take an exec: backend
+  std::string rules;                // --rules: "contract", "vulkan", "" for the backends' default
 };
 
 std::string format(const char* f, double a, double b = 0.0) {
@@ -99,6 +102,7 @@ void print_case_line(size_t index, size_t count, const CaseReport& c) {
               k[int(DiffClass::coverage)].pixels, k[int(DiffClass::visibility)].pixels,
               k[int(DiffClass::shading_1lsb)].pixels, k[int(DiffClass::shading_more)].pixels,
               k[int(DiffClass::texel)].pixels);
+  std::printf("          %s\n", c.verdicts.summary(c.diff.differing()).c_str());
   for (const std::string& f : c.failures) std::printf("          %s\n", f.c_str());
   std::fflush(stdout);
 }
@@ -122,8 +126,13 @@ void finish_case(const fs::path& out, const std::string& folder, const FrameData
                  const Thresholds& t, CaseReport& c, RunReport& run, size_t count,
                  const std::vector<std::string>& other_failures = {}) {
   c.failures = threshold_failures(c.diff, t);
+  if (c.verdicts.errors)
+    c.failures.insert(c.failures.begin(), "errors under the " + std::string(RULE_SET_NAMES[int(c.verdicts.rules)]) + " rules: " +
+                                              std::to_string(c.verdicts.errors) + " of " + std::to_string(c.diff.differing()) +
+                                              " differing pixels");
   c.failures.insert(c.failures.end(), other_failures.begin(), other_failures.end());
   write_case_images(out, folder, a, b, c);
+  c.verdicts.rule_at.clear(), c.verdicts.rule_at.shrink_to_fit();
   c.diff.classes.clear(), c.diff.classes.shrink_to_fit();
   c.diff.magnitude.clear(), c.diff.magnitude.shrink_to_fit();
   print_case_line(run.cases.size(), count, c);
@@ -156,6 +165,7 @@ void compare_pair(const CompareOptions& o, const fs::path& out, RunReport& run) 
   CaseReport c;
   c.name = c.scene = "pair";
   c.diff = compare_frames(a, b);
+  c.verdicts = unjudged_case("image pairs carry no geometry to judge by");
   c.backends = {BackendFigures{o.files[0], 0, 0, 0.0, false}, BackendFigures{o.files[1], 0, 0, 0.0, false}};
   finish_case(out, "pair", a, b, run.thresholds, c, run, 1);
 }
@@ -183,6 +193,7 @@ struct Side {
   BackendFigures figures;
   std::optional<RenderStats> stats;  // this process's backends only
   std::string failure;                // an exec: command's, "" when it gave a frame
+  std::optional<int> subpixel_bits, subtexel_bits;  // an exec: command's declared precision
 };
 
 Side render_side(Backends& backends, const std::optional<ExecBackend>& exec, const std::string& spec,
@@ -196,8 +207,32 @@ Side render_side(Backends& backends, const std::optional<ExecBackend>& exec, con
   }
   ExecOutcome e = exec->run(scene, mode, angle, o.numeric, name, dir);
   side.frame = std::move(e.frame), side.failure = std::move(e.failure);
+  side.subpixel_bits = e.subpixel_bits, side.subtexel_bits = e.subtexel_bits;
   side.figures = BackendFigures{spec, 0, 0, e.ms, false};
   return side;
+}
+
+// The rules' default for a pair of backends: the contract where both sides implement it in the
+// same numeric variant (cpu, gpu, their -full forms), the Vulkan rules for anything else.
+std::string default_rules(const std::string& reference, const std::string& test, const std::string& numeric) {
+  auto contract_side = [&](const std::string& spec, std::string& variant) {
+    const size_t colon = spec.find(':');
+    std::string backend = spec.substr(0, colon);
+    if (backend.ends_with("-full")) backend.resize(backend.size() - 5);
+    variant = colon == std::string::npos ? numeric : spec.substr(colon + 1);
+    return backend == "cpu" || backend == "gpu";
+  };
+  std::string va, vb;
+  return contract_side(reference, va) && contract_side(test, vb) && va == vb ? "contract" : "vulkan";
+}
+
+// The case's verdicts: every differing pixel judged from the frame after the vertex stage.
+CaseVerdicts judge(const PairDiff& diff, const FrameData& a, const FrameData& b, const LoadedScene& scene, Mode mode, float angle,
+                   RuleSet rules, RuleParameters parameters, const Side& test) {
+  if (test.subpixel_bits) parameters.subpixel_bits = *test.subpixel_bits;
+  if (test.subtexel_bits) parameters.subtexel_bits = *test.subtexel_bits;
+  const FrameGeometry geometry = diff.differing() && rules == RuleSet::vulkan ? build_frame_geometry(scene, mode, angle) : FrameGeometry{};
+  return judge_case(diff, a, b, geometry, rules, parameters);
 }
 
 void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& out, RunReport& run) {
@@ -210,6 +245,8 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
   size_t total = 0, count = 0;
   for (const SceneSetEntry& e : set.scenes)
     for (size_t k = 0; k < e.modes.size() * e.angles.size(); ++k) count += run.shard.covers(total++);
+  const RuleSet rules = parse_rule_set("--rules", run.rules);
+  const RuleParameters parameters = exec_test ? RuleParameters{} : backends.rule_parameters(run.test_backend);
   SceneCache scenes;
   size_t index = 0;
   for (const SceneSetEntry& e : set.scenes) {
@@ -243,8 +280,11 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
           continue;
         }
         c.diff = compare_frames(*a.frame, *b.frame);
+        c.verdicts = judge(c.diff, *a.frame, *b.frame, frame_scene, mode, angle, rules, parameters, b);
+        // Under the contract the counts must agree too, as coverage does (count_check.h).
+        const Thresholds& counted = rules == RuleSet::contract ? strict_thresholds() : run.thresholds;
         finish_case(out, folder, *a.frame, *b.frame, run.thresholds, c, run, count,
-                    a.stats && b.stats ? count_failures(*a.stats, *b.stats, run.thresholds) : std::vector<std::string>{});
+                    a.stats && b.stats ? count_failures(*a.stats, *b.stats, counted) : std::vector<std::string>{});
       }
     }
   }
@@ -301,7 +341,15 @@ int run_compare(const CompareOptions& o) {
     if (pair) input_error("--shard", "shards a scene set; not with two images");
     run.shard = parse_shard(o.shard);
   }
-  run.thresholds = thresholds_for(o, pair ? default_thresholds() : set.thresholds);
+  if (!pair) {
+    const auto [reference, test] = split_backends(o.backends);
+    run.rules = o.rules.empty() ? default_rules(reference, test, o.numeric) : RULE_SET_NAMES[int(parse_rule_set("--rules", o.rules))];
+  } else if (!o.rules.empty()) {
+    input_error("--rules", "image pairs carry no geometry to judge by: no verdicts (give --set and --backends)");
+  }
+  // With verdicts, only the limits the user gives apply on top of them (the set's, --threshold,
+  // --strict); image pairs keep the default thresholds.
+  run.thresholds = thresholds_for(o, pair ? default_thresholds() : set.limits);
   const fs::path out = o.out;
   clear_reports(o, out);
   if (pair) compare_pair(o, out, run);
@@ -337,6 +385,9 @@ void add_compare_command(CLI::App& app, int& exit_status) {
   c->add_option("--junit", o->junit, "also write JUnit XML here (one test case per scene/mode/angle)");
   c->add_option("--exec-timeout", o->exec_timeout, "seconds an exec: backend may take a case before it is killed "
                                                    "and the case fails (docs/external.md)")->capture_default_str();
+  c->add_option("--rules", o->rules, "judge every differing pixel under these rules: contract (any difference is an "
+                                     "error; the default for cpu and gpu in one variant) or vulkan (what a conformant "
+                                     "implementation may do; the default otherwise); docs/verdicts.md");
   c->add_option("--shard", o->shard, "K/N: run every N-th case of the set from the K-th (K from 1 to N)");
   c->add_option("--merge", o->merge, "join these report folders (the shards of a run) into --out instead of running")
       ->expected(1, -1);

@@ -186,6 +186,28 @@ ExecOutcome ExecBackend::run(const LoadedScene& loaded, Mode mode, float angle_d
   } catch (const InputError& e) {
     return fail(e.what());
   }
+  // The adapter's own precision for the verdicts (docs/external.md): OUT_DIR/info.json, optional.
+  const fs::path info = out / "info.json";
+  if (fs::is_regular_file(info)) {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(std::ifstream(info));
+      auto bits = [&](const char* key, std::optional<int>& into) {
+        if (!j.contains(key)) return;
+        if (!j[key].is_number_integer() || j[key].get<int>() < 1 || j[key].get<int>() > 16)
+          throw InputError(info.string() + ": " + key + " must be an integer from 1 to 16");
+        into = j[key].get<int>();
+      };
+      if (!j.is_object()) throw InputError(info.string() + ": expected a JSON object");
+      bits("subpixel_bits", r.subpixel_bits);
+      bits("subtexel_bits", r.subtexel_bits);
+    } catch (const nlohmann::json::exception& e) {
+      r.frame.reset();
+      return fail(info.string() + ": not valid JSON (" + e.what() + ")");
+    } catch (const InputError& e) {
+      r.frame.reset();
+      return fail(e.what());
+    }
+  }
   if (r.frame->width != scene.width || r.frame->height != scene.height) {
     const std::string size = std::to_string(r.frame->width) + "x" + std::to_string(r.frame->height);
     r.frame.reset();

@@ -22,6 +22,9 @@ struct ExecOutcome {
   std::optional<FrameData> frame;  // absent when the case failed
   std::string failure;             // why, with the command's last stderr lines
   double ms = 0.0;                 // the command's wall time
+  // What the adapter declared in OUT_DIR/info.json for the verdicts (docs/external.md); absent:
+  // the contract's 8 subpixel and 8 sub-texel bits.
+  std::optional<int> subpixel_bits, subtexel_bits;
 };
 
 class ExecBackend {

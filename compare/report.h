@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "diff.h"
+#include "verdicts.h"
 
 namespace ro {
 
@@ -38,7 +39,8 @@ struct CaseReport {
   float angle_deg = 0.0f;
   PairDiff diff;      // per-pixel vectors may be dropped after the images are written
   std::array<BackendFigures, 2> backends;  // reference, test
-  std::vector<std::string> failures;       // one line per class over its threshold
+  CaseVerdicts verdicts;                   // every differing pixel judged (or why not)
+  std::vector<std::string> failures;       // verdict errors, and one line per class over its limit
   bool passed() const { return failures.empty(); }
   // Files, relative to the report folder.
   std::string reference_png, test_png, heatmap_png, mask_png;
@@ -56,7 +58,8 @@ struct RunReport {
   std::string reference_backend, test_backend;
   std::string scene_set;  // file, or "" for the built-in default set
   Shard shard;
-  Thresholds thresholds;
+  Thresholds thresholds;  // with verdicts: only the limits the user gave (an empty one allows all)
+  std::string rules;      // "contract", "vulkan", or "" (image pairs: no verdicts)
   std::vector<CaseReport> cases;
 
   size_t failed() const {

@@ -41,6 +41,30 @@ json example_json(const DiffExample& e) {
   return {{"x", e.x}, {"y", e.y}, {"class", DIFF_CLASS_NAMES[int(e.cls)]}, {"reference", side(0)}, {"test", side(1)}};
 }
 
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json verdicts_json(const CaseVerdicts& v) {
+  if (!v.judged) return {{"rules", nullptr}, {"judged", false}, {"reason", v.not_judged}};
+  json by_rule = json::object();
+  for (const Rule& r : all_rules())
+    if (v.by_rule[size_t(r.id)]) by_rule[r.name] = v.by_rule[size_t(r.id)];
+  json pixels = json::array();
+  for (const PixelVerdict& p : v.pixels)
+    pixels.push_back({{"x", p.x}, {"y", p.y}, {"class", DIFF_CLASS_NAMES[int(p.cls)]},
+                      {"verdict", rule(p.rule).allows ? "allowed" : "error"}, {"rule", rule(p.rule).name},
+                      {"figure", number_or_null(p.figure)}});
+  const RuleParameters& q = v.parameters;
+  return {{"rules", RULE_SET_NAMES[int(v.rules)]},
+          {"judged", true},
+          {"parameters", {{"subpixel_bits", q.subpixel_bits}, {"subtexel_bits", q.subtexel_bits},
+                          {"depth_mantissa_bits", q.depth_mantissa_bits}, {"viewport_ulps", q.viewport_ulps},
+                          {"depth_r_units", q.depth_r_units}, {"cut_relative", q.cut_relative}}},
+          {"errors", v.errors},
+          {"allowed", v.allowed},
+          {"by_rule", by_rule},
+          {"pixels", pixels}};
+}
+
 json case_json(const CaseReport& c) {
   json classes = json::object();
   for (int k = 1; k < DIFF_CLASS_COUNT; ++k) classes[DIFF_CLASS_NAMES[k]] = stats_json(c.diff.per_class[k]);
@@ -59,6 +83,7 @@ json case_json(const CaseReport& c) {
           {"height", c.diff.height},
           {"passed", c.passed()},
           {"failures", c.failures},
+          {"verdicts", verdicts_json(c.verdicts)},
           {"has_winners", c.diff.has_winners},
           {"differing", stats_json(c.diff.all)},
           {"classes", classes},
@@ -84,6 +109,7 @@ std::string report_json(const RunReport& r) {
                   {"scene_set", r.scene_set},
                   {"shard", {{"index", r.shard.index}, {"count", r.shard.count}}},
                   {"thresholds", thresholds},
+                  {"rules", r.rules.empty() ? json(nullptr) : json(r.rules)},
                   {"summary", {{"cases", r.cases.size()}, {"failed", failed}, {"passed", r.cases.size() - failed}}},
                   {"cases", cases}};
   return j.dump(2) + "\n";

@@ -68,6 +68,38 @@ BackendFigures read_backend(const json& j) {
   return b;
 }
 
+RuleId rule_named(const std::string& name) {
+  for (const Rule& r : all_rules())
+    if (name == r.name) return r.id;
+  throw std::out_of_range("unknown rule " + name);
+}
+
+// A case's verdicts (absent in reports written before them: not judged).
+CaseVerdicts read_verdicts(const json& j) {
+  if (!j.contains("verdicts")) return unjudged_case("an older report without verdicts");
+  const json& v = j["verdicts"];
+  if (!v.at("judged").get<bool>()) return unjudged_case(v.at("reason").get<std::string>());
+  CaseVerdicts c;
+  c.judged = true;
+  c.rules = parse_rule_set("verdicts.rules", v.at("rules").get<std::string>());
+  const json& q = v.at("parameters");
+  c.parameters.subpixel_bits = q.at("subpixel_bits").get<int>(), c.parameters.subtexel_bits = q.at("subtexel_bits").get<int>();
+  c.parameters.depth_mantissa_bits = q.at("depth_mantissa_bits").get<int>();
+  c.parameters.viewport_ulps = q.at("viewport_ulps").get<double>(), c.parameters.depth_r_units = q.at("depth_r_units").get<double>();
+  c.parameters.cut_relative = q.at("cut_relative").get<double>();
+  c.errors = v.at("errors").get<std::size_t>(), c.allowed = v.at("allowed").get<std::size_t>();
+  for (const auto& [name, n] : v.at("by_rule").items()) c.by_rule[size_t(rule_named(name))] = n.get<std::size_t>();
+  for (const json& p : v.at("pixels")) {
+    PixelVerdict pv;
+    pv.x = p.at("x").get<int>(), pv.y = p.at("y").get<int>();
+    pv.cls = class_named(p.at("class").get<std::string>());
+    pv.rule = rule_named(p.at("rule").get<std::string>());
+    pv.figure = p.at("figure").is_null() ? std::numeric_limits<double>::infinity() : p.at("figure").get<double>();
+    c.pixels.push_back(pv);
+  }
+  return c;
+}
+
 CaseReport read_case(const json& j) {
   CaseReport c;
   c.index = j.at("index").get<std::size_t>();
@@ -76,6 +108,7 @@ CaseReport read_case(const json& j) {
   c.angle_deg = j.at("angle_deg").get<float>();
   c.diff.width = j.at("width").get<int>(), c.diff.height = j.at("height").get<int>();
   c.failures = j.at("failures").get<std::vector<std::string>>();
+  c.verdicts = read_verdicts(j);
   c.diff.has_winners = j.at("has_winners").get<bool>();
   c.diff.all = read_stats(j.at("differing"));
   for (int k = 1; k < DIFF_CLASS_COUNT; ++k) c.diff.per_class[size_t(k)] = read_stats(j.at("classes").at(DIFF_CLASS_NAMES[size_t(k)]));
@@ -109,6 +142,7 @@ RunReport read_report_json(const std::string& path) {
       const json& t = j.at("thresholds").at(DIFF_CLASS_NAMES[size_t(k)]);
       r.thresholds.per_class[size_t(k)] = {optional_number(t, "pixels"), optional_number(t, "percent")};
     }
+    r.rules = j.contains("rules") && !j["rules"].is_null() ? j["rules"].get<std::string>() : "";
     for (const json& c : j.at("cases")) r.cases.push_back(read_case(c));
     return r;
   } catch (const json::exception& e) {

@@ -118,7 +118,7 @@ SceneSet load_scene_set(const std::string& path) {
       const std::string key = "thresholds." + name;
       const DiffClass c = parse_class(path + ": " + key, name);
       if (!value.is_string() && !value.is_number()) r.fail(key, "expected a number or \"N%\"");
-      set.thresholds.per_class[int(c)] =
+      set.thresholds.per_class[int(c)] = set.limits.per_class[int(c)] =
           parse_threshold(path + ": " + key, value.is_string() ? value.get<std::string>() : value.dump());
     }
   }

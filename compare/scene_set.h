@@ -21,7 +21,8 @@ struct SceneSetEntry {
 struct SceneSet {
   std::string path;  // "" for the built-in default
   std::vector<SceneSetEntry> scenes;
-  Thresholds thresholds;
+  Thresholds thresholds;  // the defaults, with the file's own limits in place
+  Thresholds limits;      // the file's own limits alone (verdicts apply these on top)
 };
 
 // The defaults: coverage and visibility 0 pixels, shading by 1 LSB on at most 1 % of the

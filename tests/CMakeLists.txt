@@ -26,7 +26,9 @@ set(RASTER_TESTS
   test_row_bounds
   test_threads
   test_perspective
-  test_left_out)
+  test_left_out
+  test_verdicts
+  test_verdict_edges)
 list(TRANSFORM RASTER_TESTS APPEND .cpp)
 add_executable(raster_tests ${RASTER_TESTS})
 target_link_libraries(raster_tests PRIVATE raster_cpu raster_compare GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)

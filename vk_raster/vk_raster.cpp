@@ -170,6 +170,7 @@ VkRasterRenderer::~VkRasterRenderer() {
 
 std::string VkRasterRenderer::device_name() const { return device_->properties().deviceName; }
 std::uint32_t VkRasterRenderer::sub_pixel_precision_bits() const { return device_->properties().limits.subPixelPrecisionBits; }
+std::uint32_t VkRasterRenderer::sub_texel_precision_bits() const { return device_->properties().limits.subTexelPrecisionBits; }
 bool VkRasterRenderer::bresenham_lines() const { return device_->bresenham_lines(); }
 
 std::string VkRasterRenderer::describe() const {

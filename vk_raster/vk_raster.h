@@ -41,6 +41,7 @@ class VkRasterRenderer {
 
   std::string device_name() const;
   std::uint32_t sub_pixel_precision_bits() const;  // the device's subPixelPrecisionBits
+  std::uint32_t sub_texel_precision_bits() const;  // the device's subTexelPrecisionBits
   bool bresenham_lines() const;                     // wireframe uses VK_EXT_line_rasterization's
   // "llvmpipe (...): subPixelPrecisionBits 8, wireframe: Bresenham lines (VK_EXT_line_rasterization)"
   std::string describe() const;
