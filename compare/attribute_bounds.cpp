@@ -71,7 +71,8 @@ double depth_r(const GeometryTriangle& t, const RuleParameters& p) {
 Interval depth_interval(const GeometryTriangle& t, double sx, double sy, const RuleParameters& p) {
   const double d = snap_reach_px(t, p);
   auto z = [&](double x, double y) { return sample_at(t, x, y).z; };
-  return widen(z(sx, sy), spread(z, sx, sy, d) + p.depth_r_units * depth_r(t, p));
+  const double units = p.depth_r_units + (t.perspective ? p.divide_r_units : 0.0);
+  return widen(z(sx, sy), spread(z, sx, sy, d) + units * depth_r(t, p));
 }
 
 double TexelRange::beyond(std::int64_t texel, int width) const {

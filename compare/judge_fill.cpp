@@ -74,7 +74,11 @@ PixelVerdict FillJudge::judge(DiffClass cls, const FrameData& ref, const FrameDa
     if (sx < std::min({t.p[0].x, t.p[1].x, t.p[2].x}) - r || sx > std::max({t.p[0].x, t.p[1].x, t.p[2].x}) + r ||
         sy < std::min({t.p[0].y, t.p[1].y, t.p[2].y}) - r || sy > std::max({t.p[0].y, t.p[1].y, t.p[2].y}) + r)
       continue;
-    const CoverReach reach = cover_reach(t, sx, sy, p_);
+    CoverReach reach = cover_reach(t, sx, sy, p_);
+    if (t.beyond_near) {  // the contract never draws it: at most allowed, never required
+      reach.can_cover = reach.can_cover && t.near_margin <= p_.near_relative;
+      reach.must_cover = false;
+    }
     Candidate* c = nullptr;
     for (Candidate& k2 : cands)
       if (k2.winner == t.winner) c = &k2;
@@ -98,6 +102,8 @@ PixelVerdict FillJudge::judge(DiffClass cls, const FrameData& ref, const FrameDa
     v = make_verdict(RuleId::visibility_unknown, double(wt));
   } else if (winners && wt >= 0 && (!t || !t->can)) {  // the test's winner cannot be there
     v = make_verdict(RuleId::coverage_outside, t ? t->figure : INFINITY);
+  } else if (winners && t && t->part->beyond_near && (cls == DiffClass::coverage || cls == DiffClass::visibility)) {
+    v = make_verdict(RuleId::perspective_near_plane, t->part->near_margin);
   } else if (cls == DiffClass::coverage && wt < 0) {
     v = make_verdict(RuleId::coverage_snapping, 0.0);
     const Candidate* r = find(cands, wr);

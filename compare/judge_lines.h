@@ -12,7 +12,7 @@ namespace ro {
 
 class LineJudge {
  public:
-  explicit LineJudge(const FrameGeometry& g);
+  LineJudge(const FrameGeometry& g, const RuleParameters& p);
   PixelVerdict judge(DiffClass cls, const FrameData& ref, const FrameData& test, std::size_t i, int x, int y) const;
 
  private:
@@ -20,6 +20,7 @@ class LineJudge {
   template <class Accept>
   double distance(int x, int y, Accept accept) const;
   const FrameGeometry& g_;
+  RuleParameters p_;
   GeometryBins bins_;
 };
 

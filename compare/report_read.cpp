@@ -87,6 +87,7 @@ CaseVerdicts read_verdicts(const json& j) {
   c.parameters.depth_mantissa_bits = q.at("depth_mantissa_bits").get<int>();
   c.parameters.viewport_ulps = q.at("viewport_ulps").get<double>(), c.parameters.depth_r_units = q.at("depth_r_units").get<double>();
   c.parameters.cut_relative = q.at("cut_relative").get<double>();
+  c.parameters.near_relative = q.at("near_relative").get<double>(), c.parameters.divide_r_units = q.at("divide_r_units").get<double>();
   c.errors = v.at("errors").get<std::size_t>(), c.allowed = v.at("allowed").get<std::size_t>();
   for (const auto& [name, n] : v.at("by_rule").items()) c.by_rule[size_t(rule_named(name))] = n.get<std::size_t>();
   for (const json& p : v.at("pixels")) {

@@ -55,6 +55,10 @@ const std::vector<Rule>& all_rules() {
       {RuleId::line_missing, "line.missing", "line", false,
        "an outline pixel of the reference with no test line pixel within one unit", "1 (pixels)",
        "VK_EXT_line_rasterization, Bresenham Line Segment Rasterization"},
+      {RuleId::perspective_near_plane, "perspective.near-plane", "coverage", true,
+       "the test's winner lies wholly behind the near plane, but within near_relative of it: float32 clip "
+       "coordinates put it on either side",
+       "how far behind, relative to near", "Vulkan 1.3, Vertex Post-Processing > Primitive Clipping (0 <= z_c <= w_c)"},
   };
   return rules;
 }

@@ -25,8 +25,9 @@ enum class RuleId : int {
   line_deviation,         // allowed: within the Bresenham relaxation of a diamond-exit line
   line_stray,             // error: a line pixel no outline can produce
   line_missing,           // error: an outline pixel with no test pixel within one unit
+  perspective_near_plane, // allowed: a triangle within float32 rounding behind the near plane, drawn
 };
-inline constexpr int RULE_COUNT = 15;
+inline constexpr int RULE_COUNT = 16;
 
 struct Rule {
   RuleId id;
@@ -49,6 +50,8 @@ struct RuleParameters {
   double viewport_ulps = 2.0;   // float32 rounding of the fixed-function viewport transform, per coordinate
   double depth_r_units = 2.0;   // depth interpolation and storage: this many of the format's r
   double cut_relative = 0x1p-18;  // a near-plane cut point's float32 clip: relative to its magnitude
+  double near_relative = 0x1p-20; // the near-plane test's float32 rounding: relative distance behind it
+  double divide_r_units = 1.0;    // perspective: the divide z_c / w_c rounds once more (units of r)
 };
 
 enum class RuleSet { contract, vulkan };

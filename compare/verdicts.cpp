@@ -47,7 +47,7 @@ CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const 
       if (rules == RuleSet::contract) {
         p.x = x, p.y = y, p.cls = cls, p.rule = RuleId::contract_exact, p.figure = diff.magnitude[i];
       } else if (geometry.mode == Mode::wireframe) {
-        if (!lines) lines = std::make_unique<LineJudge>(geometry);
+        if (!lines) lines = std::make_unique<LineJudge>(geometry, parameters);
         p = lines->judge(cls, reference, test, i, x, y);
       } else {
         if (!fill) fill = std::make_unique<FillJudge>(geometry, parameters);

@@ -1,5 +1,8 @@
 #include "verdict_input.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "raster_shared.h"
 #include "triangle_setup.h"
 #include "vertex_stage.h"
@@ -7,26 +10,25 @@
 namespace ro {
 namespace {
 
-glm::dvec2 end_centre(i64vec2 p) {
-  return {double(p.x >> SUBPIXEL_BITS) + 0.5, double(p.y >> SUBPIXEL_BITS) + 0.5};
-}
-
 // A kept triangle's outline as the cpu draws it (vk_raster_frame.cpp's add_outline, the same
-// clipping): each edge between the centres of its snapped end pixels.
-void add_outline(const TriangleSetup& setup, const glm::vec3 w[3], const glm::vec4* h, bool clipped, float near,
-                 std::int64_t winner, std::uint32_t colour, FrameGeometry& g) {
+// clipping): each edge's ends before snapping.
+void add_outline(const glm::vec3 w[3], const glm::vec4* h, bool clipped, float near, std::int64_t winner,
+                 std::uint32_t colour, bool culled, FrameGeometry& g) {
+  double area2 = 0.0, edge_sum = 0.0;
+  {  // unsnapped, from the window (divided) positions
+    glm::dvec2 p[3];
+    for (int c = 0; c < 3; ++c) p[c] = h ? glm::dvec2(h[c].x / h[c].w, h[c].y / h[c].w) : glm::dvec2(w[c].x, w[c].y);
+    area2 = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x);
+    for (int c = 0; c < 3; ++c) edge_sum += std::fabs(p[(c + 1) % 3].x - p[c].x) + std::fabs(p[(c + 1) % 3].y - p[c].y);
+  }
   for (int e = 0; e < 3; ++e) {
-    i64vec2 a = setup.edge_start(e), b = setup.edge_end(e);
+    ClipVertex ca = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), cb = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
     if (h) {
-      ClipVertex ca, cb;
       if (!clip_segment_perspective(h[(e + 1) % 3], h[(e + 2) % 3], near, GUARD_BAND_PIXELS, ca, cb)) continue;
-      a = i64vec2(snap(ca.x), snap(ca.y)), b = i64vec2(snap(cb.x), snap(cb.y));
     } else if (clipped) {
-      ClipVertex ca = clip_vertex(w[(e + 1) % 3], glm::vec3(0.0f)), cb = clip_vertex(w[(e + 2) % 3], glm::vec3(0.0f));
       if (!clip_segment(ca, cb)) continue;
-      a = i64vec2(snap(ca.x), snap(ca.y)), b = i64vec2(snap(cb.x), snap(cb.y));
     }
-    g.segments.push_back({winner, end_centre(a), end_centre(b), colour});
+    g.segments.push_back({winner, glm::dvec2(ca.x, ca.y), glm::dvec2(cb.x, cb.y), colour, culled, area2, edge_sum, h || clipped});
   }
 }
 
@@ -38,6 +40,18 @@ void add_perspective_parts(GeometryTriangle base, const glm::vec4 h[3], float ne
   base.perspective = true;
   base.cut = near_clipped;
   base.z = glm::dvec3(h[0].z, h[1].z, h[2].z);
+  if (poly.n == 0 && finite) {  // wholly behind: kept where it is within 2^-16 of the plane (relative)
+    double margin = 0.0;
+    for (int c = 0; c < 3; ++c) margin = std::max(margin, (double(near) - double(h[c].w)) / double(near));
+    if (!(margin <= 0x1p-16) || !(h[0].w > 0.0f && h[1].w > 0.0f && h[2].w > 0.0f)) return;
+    base.beyond_near = true, base.near_margin = margin, base.cut = false;
+    for (int c = 0; c < 3; ++c) {
+      base.p[c] = glm::dvec2(double(h[c].x) / h[c].w, double(h[c].y) / h[c].w);
+      base.q[c] = glm::dvec3(c == 0, c == 1, c == 2) / double(h[c].w);
+    }
+    g.triangles.push_back(base);
+    return;
+  }
   for (int k = 1; k + 1 < poly.n; ++k) {
     const int corner[3] = {0, k, k + 1};
     for (int c = 0; c < 3; ++c) {
@@ -81,7 +95,8 @@ FrameGeometry build_frame_geometry(const LoadedScene& loaded, Mode mode, float a
           clipped = cull == Cull::clip;
           if (clipped) cull = setup_clipped(w[0], w[1], w[2], g.width, g.height, clipped_setup);
         }
-        if (cull == Cull::kept) add_outline(setup, w, frame.perspective ? h : nullptr, clipped, frame.near, winner, colour, g);
+        if (cull == Cull::kept || cull == Cull::back_facing || cull == Cull::degenerate)
+          add_outline(w, frame.perspective ? h : nullptr, clipped, frame.near, winner, colour, cull != Cull::kept, g);
         continue;
       }
       if (!finite_xy(w[0]) || !finite_xy(w[1]) || !finite_xy(w[2])) continue;  // the contract rejects it; nothing to judge

@@ -26,13 +26,25 @@ struct GeometryTriangle {
   const Texture* texture = nullptr;  // null: white texels
   bool perspective = false;      // weights renormalised at a sample (perspective-correct)
   bool cut = false;              // some vertex was made by the near-plane clip
+  // Wholly behind the near plane (the contract draws nothing) but within float32 rounding of
+  // it: the divided, unclipped triangle, and how far behind its farthest vertex is (relative:
+  // (near - w) / near); the rules allow a test to draw it (docs/verdicts.md, "perspective").
+  bool beyond_near = false;
+  double near_margin = 0.0;
 };
 
-// A wireframe outline: the line between two end pixels' centres, drawn for `winner`'s triangle.
+// A wireframe outline of `winner`'s triangle: its ends before snapping (clipped where the
+// triangle was). The contract draws it between the centres of the pixels holding the snapped ends.
 struct GeometrySegment {
   std::int64_t winner = -1;
-  glm::dvec2 a, b;  // end pixel centres
+  glm::dvec2 a, b;  // window x, y, pixels
   std::uint32_t colour = 0;  // RGBA8 as the framebuffer holds it
+  // The contract culled the triangle as back-facing or degenerate: it is outlined only where
+  // another snapping can make it front-facing (and a kept one may be culled under another). Its
+  // twice-signed area and the sum of its edges' |dx| + |dy| (pixels), unsnapped, decide that.
+  bool culled = false;
+  double area2 = 0.0, edge_sum = 0.0;
+  bool cut = false;  // an end was made by a clip (near plane or guard band): it carries the clip's rounding
 };
 
 struct FrameGeometry {

@@ -157,7 +157,8 @@ TEST(VerdictEdges, TexelSubtexel) {
   EXPECT_EQ(texel_at_coordinate(5.0 + q / 2, 4).rule, RuleId::texel_wrong);     // above a boundary: never the texel below
 }
 
-// A horizontal outline from (4.5, 10.5) to (28.5, 10.5): its diamond-exit pixels are row 10.
+// A horizontal outline from (4.5, 10.5) to (28.5, 10.5) (ends at pixel centres, far from any
+// pixel boundary, so snapping keeps their pixels): its diamond-exit pixels are row 10.
 // A lit pixel one row off deviates by one unit (allowed, figure 1 - 1/2 from the line's reach),
 // two rows off by two (an error, figure 1.5).
 PixelVerdict lit_row(int y) {
