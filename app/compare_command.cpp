@@ -245,7 +245,8 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
   size_t total = 0, count = 0;
   for (const SceneSetEntry& e : set.scenes)
     for (size_t k = 0; k < e.modes.size() * e.angles.size(); ++k) count += run.shard.covers(total++);
-  const RuleSet rules = parse_rule_set("--rules", run.rules);
+  const bool judged = !run.rules.empty();  // --rules none: the thresholds alone
+  const RuleSet rules = judged ? parse_rule_set("--rules", run.rules) : RuleSet::contract;
   const RuleParameters parameters = exec_test ? RuleParameters{} : backends.rule_parameters(run.test_backend);
   SceneCache scenes;
   size_t index = 0;
@@ -280,9 +281,10 @@ void compare_set(const CompareOptions& o, const SceneSet& set, const fs::path& o
           continue;
         }
         c.diff = compare_frames(*a.frame, *b.frame);
-        c.verdicts = judge(c.diff, *a.frame, *b.frame, frame_scene, mode, angle, rules, parameters, b);
+        c.verdicts = judged ? judge(c.diff, *a.frame, *b.frame, frame_scene, mode, angle, rules, parameters, b)
+                            : unjudged_case("--rules none");
         // Under the contract the counts must agree too, as coverage does (count_check.h).
-        const Thresholds& counted = rules == RuleSet::contract ? strict_thresholds() : run.thresholds;
+        const Thresholds& counted = judged && rules == RuleSet::contract ? strict_thresholds() : run.thresholds;
         finish_case(out, folder, *a.frame, *b.frame, run.thresholds, c, run, count,
                     a.stats && b.stats ? count_failures(*a.stats, *b.stats, counted) : std::vector<std::string>{});
       }
@@ -343,13 +345,15 @@ int run_compare(const CompareOptions& o) {
   }
   if (!pair) {
     const auto [reference, test] = split_backends(o.backends);
-    run.rules = o.rules.empty() ? default_rules(reference, test, o.numeric) : RULE_SET_NAMES[int(parse_rule_set("--rules", o.rules))];
-  } else if (!o.rules.empty()) {
+    run.rules = o.rules.empty()   ? default_rules(reference, test, o.numeric)
+                : o.rules == "none" ? ""
+                                    : RULE_SET_NAMES[int(parse_rule_set("--rules", o.rules))];
+  } else if (!o.rules.empty() && o.rules != "none") {
     input_error("--rules", "image pairs carry no geometry to judge by: no verdicts (give --set and --backends)");
   }
   // With verdicts, only the limits the user gives apply on top of them (the set's, --threshold,
   // --strict); image pairs keep the default thresholds.
-  run.thresholds = thresholds_for(o, pair ? default_thresholds() : set.limits);
+  run.thresholds = thresholds_for(o, pair ? default_thresholds() : run.rules.empty() ? set.thresholds : set.limits);
   const fs::path out = o.out;
   clear_reports(o, out);
   if (pair) compare_pair(o, out, run);
@@ -387,7 +391,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
                                                    "and the case fails (docs/external.md)")->capture_default_str();
   c->add_option("--rules", o->rules, "judge every differing pixel under these rules: contract (any difference is an "
                                      "error; the default for cpu and gpu in one variant) or vulkan (what a conformant "
-                                     "implementation may do; the default otherwise); docs/verdicts.md");
+                                     "implementation may do; the default otherwise), or none (no verdicts: the classes' thresholds "
+                                     "alone, as before verdicts); docs/verdicts.md");
   c->add_option("--shard", o->shard, "K/N: run every N-th case of the set from the K-th (K from 1 to N)");
   c->add_option("--merge", o->merge, "join these report folders (the shards of a run) into --out instead of running")
       ->expected(1, -1);

@@ -68,7 +68,7 @@ const Rule& rule(RuleId id) { return all_rules()[size_t(id)]; }
 RuleSet parse_rule_set(const std::string& what, const std::string& name) {
   if (name == "contract") return RuleSet::contract;
   if (name == "vulkan") return RuleSet::vulkan;
-  input_error(what, "unknown rule set '" + name + "' (contract, vulkan)");
+  input_error(what, "unknown rule set '" + name + "' (contract, vulkan; compare also takes none)");
 }
 
 std::vector<RuleId> rules_of(RuleSet set) {

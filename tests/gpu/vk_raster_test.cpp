@@ -1,5 +1,5 @@
-// vk-raster (the driver's own rasterizer) against the cpu reference, classified by compare's
-// classes, within the per-class limits documented in docs/vk-raster.md; the top-left mapping on
+// vk-raster (the driver's own rasterizer) against the cpu reference, every differing pixel
+// judged under the Vulkan rules (docs/verdicts.md) with no error; the top-left mapping on
 // hand-made triangles whose edges run through pixel centres; and a deliberately wrong mapping
 // (y not flipped) that compare must catch.
 #include <gtest/gtest.h>
@@ -15,6 +15,8 @@
 #include "renderer.h"
 #include "scene.h"
 #include "../test_support.h"
+#include "verdict_input.h"
+#include "verdicts.h"
 #include "vk_raster.h"
 
 namespace ro::test {
@@ -35,41 +37,21 @@ PairDiff classify(const RenderResult& cpu, const RenderResult& test) {
 
 std::size_t pixels_of(const PairDiff& d, DiffClass c) { return d.per_class[int(c)].pixels; }
 
-// docs/vk-raster.md's limits as pixel counts of an n-pixel frame, at least one pixel where the
-// limit is not 0 (these frames are smaller than CI's).
-struct Limits {
-  double coverage, visibility, texel, shading_1lsb, shading_more;  // percent of the frame
-};
-// texel: 0.5 % here against CI's 0.2 % at 640x360, since these smaller frames minify the textures
-// more, which puts more pixel centres next to a texel boundary.
-constexpr Limits FILLED{0.0, 0.002, 0.5, 1.0, 0.01};
-constexpr Limits WIRE{35.0, 35.0, 0.0, 0.0, 0.5};  // of the reference's line pixels (expect_within)
-
-std::size_t allowed(double percent, std::size_t n) {
-  return percent == 0.0 ? 0 : std::max<std::size_t>(1, std::size_t(percent / 100.0 * double(n)));
-}
-
-void expect_within(const LoadedScene& scene, Mode mode, float angle) {
+// Every differing pixel judged under the Vulkan rules with the driver's own precision
+// (docs/verdicts.md): none may be an error. No limits measured on the driver under test.
+void expect_no_errors(const LoadedScene& scene, Mode mode, float angle) {
   const RenderResult cpu = render_cpu(scene, mode, angle);
   const RenderResult v = vk().render(scene, mode, angle);
-  const PairDiff d = classify(cpu, v);
-  const Limits& l = mode == Mode::wireframe ? WIRE : FILLED;
-  std::size_t n = std::size_t(scene.scene.width) * std::size_t(scene.scene.height);
-  // The wireframe's limits are a share of the reference's line pixels, not of the frame: small
-  // frames have denser outlines, and the disagreements (midpoint ties) come with the lines.
-  if (mode == Mode::wireframe) n = std::size_t(std::count_if(cpu.framebuffer.id.begin(), cpu.framebuffer.id.end(),
-                                                             [](std::uint32_t id) { return id != ID_NONE; }));
+  const FrameData a = frame_from_render(cpu), b = frame_from_render(v);
+  const PairDiff d = compare_frames(a, b);
+  RuleParameters p;
+  p.subpixel_bits = int(vk().sub_pixel_precision_bits()), p.subtexel_bits = int(vk().sub_texel_precision_bits());
+  const CaseVerdicts verdicts = judge_case(d, a, b, build_frame_geometry(scene, mode, angle), RuleSet::vulkan, p);
   const std::string what = cpu.stats.model + " " + std::string(mode_name(mode)) + " at " + std::to_string(angle);
   EXPECT_TRUE(cpu.stats.same_counts(v.stats)) << what << ": " << cpu.stats.counts() << " vs " << v.stats.counts();
-  EXPECT_LE(pixels_of(d, DiffClass::coverage), allowed(l.coverage, n)) << what;
-  EXPECT_LE(pixels_of(d, DiffClass::visibility), allowed(l.visibility, n)) << what;
-  EXPECT_LE(pixels_of(d, DiffClass::texel), allowed(l.texel, n)) << what;
-  EXPECT_LE(pixels_of(d, DiffClass::shading_1lsb), allowed(l.shading_1lsb, n)) << what;
-  EXPECT_LE(pixels_of(d, DiffClass::shading_more), allowed(l.shading_more, n)) << what;
+  EXPECT_EQ(verdicts.errors, 0u) << what << ": " << verdicts.summary(d.differing());
+  EXPECT_EQ(verdicts.errors + verdicts.allowed, d.differing()) << what;
   EXPECT_EQ(v.stats.backend, "vk-raster");
-  if (mode == Mode::wireframe)
-    std::printf("%s: %zu line pixels, coverage %zu, visibility %zu\n", what.c_str(), n, pixels_of(d, DiffClass::coverage),
-                pixels_of(d, DiffClass::visibility));
   EXPECT_EQ(v.objects.size(), cpu.objects.size());
 }
 
@@ -89,14 +71,14 @@ const std::pair<const char*, std::function<Scene()>> SCENES[] = {
 
 class VkRasterAgreement : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
-TEST_P(VkRasterAgreement, WithinTheDocumentedLimits) {
+TEST_P(VkRasterAgreement, NoErrorUnderTheVulkanRules) {
   Scene scene = SCENES[std::get<0>(GetParam())].second();
   const Mode mode = static_cast<Mode>(std::get<1>(GetParam()));
   const struct { int w, h; float angle; } VIEWS[] = {{333, 217, 0.0f}, {160, 90, 37.5f}};
   // Under the sanitizers the last view only (test_support.h, SANITIZED).
   for (const auto& v : std::span(VIEWS).subspan(test::SANITIZED ? std::size(VIEWS) - 1 : 0)) {
     scene.width = v.w, scene.height = v.h;
-    expect_within(load_scene(scene), mode, v.angle);
+    expect_no_errors(load_scene(scene), mode, v.angle);
   }
 }
 
