@@ -2,6 +2,7 @@
 // explains every differing pixel. Exit status 0 within thresholds, 1 over, 2 for errors.
 #include "compare_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -49,6 +50,7 @@ struct CompareOptions {
   std::vector<std::string> merge;   // report folders to join instead of running
   double exec_timeout = 60.0;       // seconds a case may take an exec: backend
   std::string rules;                // --rules: "contract", "vulkan", "" for the backends' default
+  std::vector<std::string> skip;    // scene-set entries left out, by name
 };
 
 std::string format(const char* f, double a, double b = 0.0) {
@@ -336,7 +338,12 @@ int run_compare(const CompareOptions& o) {
   if (!o.files.empty() && o.files.size() != 2)
     input_error("raster compare", "give two images to compare (A.png B.png), or none to render a scene set");
   const bool pair = o.files.size() == 2;
-  const SceneSet set = pair ? SceneSet{} : load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/default.json" : o.set);
+  SceneSet set = pair ? SceneSet{} : load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/default.json" : o.set);
+  for (const std::string& name : o.skip) {
+    const auto at = std::find_if(set.scenes.begin(), set.scenes.end(), [&](const SceneSetEntry& e) { return e.name == name; });
+    if (at == set.scenes.end()) input_error("--skip", "the scene set has no entry named '" + name + "'");
+    set.scenes.erase(at);
+  }
   RunReport run;
   run.scene_set = set.path;
   if (!o.shard.empty()) {
@@ -393,6 +400,8 @@ void add_compare_command(CLI::App& app, int& exit_status) {
                                      "error; the default for cpu and gpu in one variant) or vulkan (what a conformant "
                                      "implementation may do; the default otherwise), or none (no verdicts: the classes' thresholds "
                                      "alone, as before verdicts); docs/verdicts.md");
+  c->add_option("--skip", o->skip, "leave out the scene-set entry of this name (repeatable), e.g. a frame beyond a "
+                                   "device's limits");
   c->add_option("--shard", o->shard, "K/N: run every N-th case of the set from the K-th (K from 1 to N)");
   c->add_option("--merge", o->merge, "join these report folders (the shards of a run) into --out instead of running")
       ->expected(1, -1);

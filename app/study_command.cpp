@@ -25,6 +25,8 @@
 #include "study_report.h"
 #include "watertight.h"
 #include "variant_renderer.h"
+#include "verdict_input.h"
+#include "verdicts.h"
 
 namespace ro {
 namespace {
@@ -63,6 +65,19 @@ double median(std::vector<double> v) {
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The wrong pixels (coverage, visibility, texel against exact) judged under the Vulkan rules
+// with the run's own precision (docs/verdicts.md): errors + allowed = wrong.
+void split_wrong(StudyRun& run, const PairDiff& d, const FrameData& reference, const FrameData& test,
+                 const FrameGeometry& geometry, const RuleParameters& p) {
+  if (!run.wrong()) return;
+  const CaseVerdicts v = judge_case(d, reference, test, geometry, RuleSet::vulkan, p);
+  for (std::size_t i = 0; i < d.classes.size(); ++i) {
+    const DiffClass c = d.classes[i];
+    if (c != DiffClass::coverage && c != DiffClass::visibility && c != DiffClass::texel) continue;
+    ++(rule(RuleId(v.rule_at[i] - 1)).allows ? run.wrong_allowed : run.wrong_errors);
+  }
 }
 
 // Where a run sits in its case: a variant's run on one backend, or the driver's (variant -1).
@@ -219,7 +234,13 @@ class Study {
     const FrameData reference = frame_from_render(exact);
     const std::string folder = "cases/" + scene_name_ + "/" + c.mode + "_" + fmt_angle(angle) + "/";
     if (o_.keep_images) c.exact_png = keep(folder + "exact", exact);
-    if (exec_) c.external = run_external(loaded, mode, angle, reference, folder);
+    // The frame after the vertex stage, for the verdicts, built for the first run with wrong pixels.
+    std::optional<FrameGeometry> geometry;
+    auto geometry_of = [&]() -> const FrameGeometry& {
+      if (!geometry) geometry = build_frame_geometry(loaded, mode, angle);
+      return *geometry;
+    };
+    if (exec_) c.external = run_external(loaded, mode, angle, reference, folder, geometry_of);
     for (Job& j : jobs) {
       StudyRun& run = j.at.in(c);
       run.ran = true;
@@ -227,8 +248,12 @@ class Study {
       run.ms_median = median(j.ms);
       run.ms_min = *std::min_element(j.ms.begin(), j.ms.end());
       run.path = path_of(j);
-      PairDiff d = compare_frames(reference, frame_from_render(j.result));
+      const FrameData test = frame_from_render(j.result);
+      PairDiff d = compare_frames(reference, test);
       for (int k = 1; k < DIFF_CLASS_COUNT; ++k) run.classes[k] = d.per_class[k].pixels;
+      if (run.wrong())
+        split_wrong(run, d, reference, test, geometry_of(),
+                    backends_.rule_parameters(j.at.variant < 0 ? std::string("vk-raster") : "cpu:" + j.variant.name));
       if (o_.keep_images) run.png = keep(folder + j.label(), j.result);
       keep_if_worst(j, run.wrong(), d, reference, c);
     }
@@ -237,8 +262,9 @@ class Study {
 
   // The external rasterizer's run of a case: its error against exact, the command's wall time
   // (its start and its files included: one run, not --frames), or not run with the reason.
+  template <class Geometry>
   StudyRun run_external(const LoadedScene& loaded, Mode mode, float angle, const FrameData& reference,
-                        const std::string& folder) {
+                        const std::string& folder, Geometry&& geometry_of) {
     StudyRun run;
     run.backend = exec_->spec();
     const std::string name = scene_name_ + "/" + std::string(mode_name(mode)) + "/" + fmt_angle(angle);
@@ -253,6 +279,10 @@ class Study {
     run.path = "an external command (its start and files included)";
     const PairDiff d = compare_frames(reference, *e.frame);
     for (int k = 1; k < DIFF_CLASS_COUNT; ++k) run.classes[k] = d.per_class[k].pixels;
+    RuleParameters p;
+    if (e.subpixel_bits) p.subpixel_bits = *e.subpixel_bits;
+    if (e.subtexel_bits) p.subtexel_bits = *e.subtexel_bits;
+    if (run.wrong()) split_wrong(run, d, reference, *e.frame, geometry_of(), p);
     if (o_.keep_images) run.png = folder + "exec/out/color.png";
     return run;
   }

@@ -41,14 +41,15 @@ bool facing_may_flip(const GeometrySegment& s, double reach) {
   return s.culled ? s.area2 + bound > 0.0 : s.area2 - bound <= 0.0;
 }
 
-// The centres of the pixels an end at v may snap into: the pixel of v, and its neighbour where
-// v lies within the snapping reach of a pixel boundary (per axis).
-int end_centres(glm::dvec2 v, double reach, glm::dvec2 out[4]) {
-  double xs[2], ys[2];
+// The centres of the pixels an end at v may snap into: the pixel of v, and the pixels at the
+// ends of its snapping reach (per axis; the neighbour where v lies within the reach of a pixel
+// boundary, and the farthest ones where a clip's rounding makes the reach wider).
+int end_centres(glm::dvec2 v, double reach, glm::dvec2 out[9]) {
+  double xs[3], ys[3];
   int nx = 0, ny = 0;
-  for (double x : {std::floor(v.x - reach), std::floor(v.x + reach)})
+  for (double x : {std::floor(v.x - reach), std::floor(v.x), std::floor(v.x + reach)})
     if (nx == 0 || xs[nx - 1] != x) xs[nx++] = x;
-  for (double y : {std::floor(v.y - reach), std::floor(v.y + reach)})
+  for (double y : {std::floor(v.y - reach), std::floor(v.y), std::floor(v.y + reach)})
     if (ny == 0 || ys[ny - 1] != y) ys[ny++] = y;
   int n = 0;
   for (int i = 0; i < nx; ++i)
@@ -76,7 +77,7 @@ double LineJudge::distance(int x, int y, Accept accept) const {
     // triangles): the line runs between those pixels' centres.
     const double reach = end_reach(s, p_);
     if (s.culled && !facing_may_flip(s, reach)) continue;
-    glm::dvec2 ea[4], eb[4];
+    glm::dvec2 ea[9], eb[9];
     const int na = end_centres(s.a, reach, ea), nb = end_centres(s.b, reach, eb);
     for (int i = 0; i < na; ++i)
       for (int j = 0; j < nb; ++j) best = std::min(best, line_deviation(ea[i], eb[j], {x + 0.5, y + 0.5}));

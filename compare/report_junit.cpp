@@ -63,7 +63,10 @@ std::string report_junit(const RunReport& r) {
     }
     std::string body;
     for (const std::string& f : c.failures) body += f + "\n";
-    x += ">\n      <failure message=\"" + xml(class_counts(c)) + "\" type=\"over threshold\">" + xml(body) +
+    // With verdicts the failure is the errors (their rules), else the classes over their limits.
+    const bool errors = c.verdicts.judged && c.verdicts.errors;
+    const std::string message = errors ? c.verdicts.summary(c.diff.differing()) : class_counts(c);
+    x += ">\n      <failure message=\"" + xml(message) + "\" type=\"" + (errors ? "verdict errors" : "over threshold") + "\">" + xml(body) +
          "</failure>\n    </testcase>\n";
   }
   return x + "  </testsuite>\n</testsuites>\n";

@@ -29,7 +29,8 @@ json run_json(const StudyRun& r, std::size_t pixels) {
   if (!r.ran) return {{"backend", r.backend}, {"ran", false}, {"skipped", r.skipped}};
   json j = {{"backend", r.backend},   {"ran", true},         {"path", r.path},  {"ms_median", r.ms_median},
             {"ms_min", r.ms_min},     {"frames", r.frames},  {"classes", classes_json(r)},
-            {"wrong", r.wrong()},     {"wrong_percent", 100.0 * double(r.wrong()) / double(pixels)}};
+            {"wrong", r.wrong()},     {"wrong_percent", 100.0 * double(r.wrong()) / double(pixels)},
+            {"vulkan", {{"errors", r.wrong_errors}, {"allowed", r.wrong_allowed}}}};
   j["heatmap"] = r.heatmap_png.empty() ? json(nullptr) : json(r.heatmap_png);
   j["mask"] = r.mask_png.empty() ? json(nullptr) : json(r.mask_png);
   j["image"] = r.png.empty() ? json(nullptr) : json(r.png);
@@ -113,6 +114,7 @@ std::vector<StudyPoint> study_points(const StudyScene& scene) {
     StudyPoint& p = sums[key];
     p.ms += r.ms_median;
     p.wrong += r.wrong();
+    p.errors += r.wrong_errors, p.allowed += r.wrong_allowed;
     p.cracks_counted = v != nullptr;
     if (v && v->watertight) p.holes += v->watertight->holes, p.double_hits += v->watertight->double_hits;
   });
@@ -154,6 +156,7 @@ std::string study_json(const StudyReport& report) {
     json points = json::array();
     for (const StudyPoint& p : study_points(s))
       points.push_back({{"numeric", p.numeric}, {"backend", p.backend}, {"ms", p.ms}, {"wrong", p.wrong},
+                        {"vulkan", {{"errors", p.errors}, {"allowed", p.allowed}}},
                         {"holes", p.cracks_counted ? json(p.holes) : json(nullptr)},
                         {"double_hits", p.cracks_counted ? json(p.double_hits) : json(nullptr)}, {"pareto", p.pareto}});
     scenes.push_back({{"name", s.name}, {"comment", s.comment}, {"width", s.width}, {"height", s.height},

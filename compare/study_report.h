@@ -32,6 +32,9 @@ struct StudyRun {  // one backend's run of one variant on one case
   std::size_t wrong() const {
     return classes[int(DiffClass::coverage)] + classes[int(DiffClass::visibility)] + classes[int(DiffClass::texel)];
   }
+  // The wrong pixels judged under the Vulkan rules with the variant's own subpixel bits
+  // (docs/verdicts.md): errors + allowed = wrong(). A variant Vulkan allows (fixed4) has none.
+  std::size_t wrong_errors = 0, wrong_allowed = 0;
 };
 
 struct StudyVariant {
@@ -65,6 +68,7 @@ struct StudyPoint {
   std::string numeric, backend;
   double ms = 0.0;  // sum of the cases' median frame ms
   std::size_t wrong = 0, holes = 0, double_hits = 0;
+  std::size_t errors = 0, allowed = 0;  // the wrong pixels under the Vulkan rules
   bool cracks_counted = true;
   bool pareto = false;  // no other point is at most as slow and at most as wrong, and better in one
 };

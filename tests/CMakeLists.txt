@@ -82,9 +82,9 @@ foreach(set ci stiff)
     TIMEOUT 900 LABELS gpu)
 endforeach()
 
-# The driver's own rasterizer against the reference (docs/vk-raster.md): the CI scenes with the
-# thresholds measured on lavapipe (coverage 0 for filled triangles), and the wireframe apart,
-# whose Bresenham lines differ at exact midpoint ties.
+# The driver's own rasterizer against the reference (docs/vk-raster.md): the CI scenes, every
+# differing pixel judged under the Vulkan rules with the driver's own precision (docs/verdicts.md),
+# no error and no limits; the wireframe apart (its lines differ at exact midpoint ties).
 add_test(NAME compare.vk_raster_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-ci.json ${ci_half} --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster)
@@ -95,7 +95,13 @@ add_test(NAME compare.vk_raster_wire_ci_scene_set
 add_test(NAME compare.vk_raster_persp_ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/vk-raster-persp-ci.json ${ci_half} --backends cpu,vk-raster
           --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-persp)
-set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set compare.vk_raster_persp_ci_scene_set PROPERTIES
+# The stiff set judged the same way (docs/verdicts.md): every differing pixel allowed by the
+# Vulkan rules; the 16384-wide frame is beyond lavapipe's viewport (docs/vk-raster.md).
+add_test(NAME compare.vk_raster_stiff
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json ${stiff_half} --backends cpu,vk-raster
+          --skip fb-16384x16 --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-stiff)
+set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set compare.vk_raster_persp_ci_scene_set
+  compare.vk_raster_stiff PROPERTIES
   ENVIRONMENT RASTER_VALIDATION=1 TIMEOUT 900 LABELS gpu)
 
 add_test(NAME compare.stiff_scene_set

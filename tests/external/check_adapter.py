@@ -4,8 +4,9 @@ report gives each case against what the adapter is known to get wrong (docs/exte
 
     check_adapter.py RASTER ADAPTER SET OUT EXPECT_JSON
 
-EXPECT_JSON (a file) maps a case name to {"CLASS": [min, max]} pixel ranges ("differing" for the total);
-every case of the set must be in the report, rendered (no render failure)."""
+EXPECT_JSON (a file) maps a case name to {"CLASS": [min, max]} pixel ranges ("differing" for the total;
+"errors" and "allowed" for the verdicts under the Vulkan rules, "rule:NAME" for one rule's count,
+docs/verdicts.md); every case of the set must be in the report, rendered (no render failure)."""
 import json
 import shutil
 import subprocess
@@ -29,7 +30,15 @@ for name, classes in json.load(open(expect)).items():
     if any(f.startswith("render failed") for f in c["failures"]):
         bad.append(f"{name}: {c['failures']}")
     for cls, (lo, hi) in classes.items():
-        n = c["differing"]["pixels"] if cls == "differing" else c["classes"][cls]["pixels"]
+        v = c["verdicts"]
+        if cls == "differing":
+            n = c["differing"]["pixels"]
+        elif cls in ("errors", "allowed"):
+            n = v[cls]
+        elif cls.startswith("rule:"):
+            n = v["by_rule"].get(cls[5:], 0)
+        else:
+            n = c["classes"][cls]["pixels"]
         if not lo <= n <= hi:
             bad.append(f"{name}: {cls} {n} pixels, expected {lo} to {hi}")
 for b in bad:
