@@ -129,6 +129,35 @@ TEST(Study, FixedPointIsWatertightAndFloatIncrementalCracks) {
   EXPECT_GT(incremental_holes, 0u);
 }
 
+TEST(Study, WrongPixelsSplitByTheVulkanRules) {
+  // Every run's wrong pixels are judged (errors + allowed = wrong); the fixed variants are legal
+  // Vulkan parameters (their own subpixel bits), so they have no error, and neither has the
+  // driver; float32-incremental's cracks in the wide fan are errors (holes under the rules too).
+  const json r = report();
+  size_t incremental_errors = 0, runs = 0;
+  for (const json& scene : r["scenes"])
+    for (const json& c : scene["cases"])
+      for (const json& v : c["variants"])
+        for (const json& run : v["runs"]) {
+          if (!run["ran"].get<bool>()) continue;
+          ++runs;
+          const json& split = run["vulkan"];
+          const std::string n = v["numeric"];
+          EXPECT_EQ(split["errors"].get<size_t>() + split["allowed"].get<size_t>(), run["wrong"].get<size_t>()) << n;
+          if (n.rfind("fixed", 0) == 0 && n != "fixed4-i32") {
+            EXPECT_EQ(split["errors"].get<size_t>(), 0u) << scene["name"] << " " << n;
+          }
+          if (n == "float32-incremental" && scene["name"] == "fan-small") incremental_errors += split["errors"].get<size_t>();
+        }
+  for (const json& scene : r["scenes"])
+    for (const json& c : scene["cases"])
+      if (!c["driver"].is_null() && c["driver"]["ran"].get<bool>()) {
+        EXPECT_EQ(c["driver"]["vulkan"]["errors"].get<size_t>(), 0u);
+      }
+  EXPECT_GT(runs, 0u);
+  EXPECT_GT(incremental_errors, 0u);
+}
+
 TEST(Study, GpuReportsTheCpusNumbers) {
   // The gpu backend runs its variants bit-identical to the cpu on lavapipe, so
   // their rows must carry the same error; the variants it does not run are reported as not run,
