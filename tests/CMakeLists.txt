@@ -53,9 +53,11 @@ gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
 # code paths, checked for memory errors (test_support.h, "SANITIZED").
 set(ci_half "")
 set(stiff_half "")
+set(stiff_quarter "")
 if(RASTER_SANITIZE)
   set(ci_half --shard 1/5)
   set(stiff_half --shard 1/2)
+  set(stiff_quarter --shard 2/4)  # vk-raster's stiff run: its verdicts' code is the release run's (CI time)
 endif()
 add_test(NAME compare.ci_scene_set
   COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/ci.json ${ci_half}
@@ -98,7 +100,7 @@ add_test(NAME compare.vk_raster_persp_ci_scene_set
 # The stiff set judged the same way (docs/verdicts.md): every differing pixel allowed by the
 # Vulkan rules; the 16384-wide frame is beyond lavapipe's viewport (docs/vk-raster.md).
 add_test(NAME compare.vk_raster_stiff
-  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json ${stiff_half} --backends cpu,vk-raster
+  COMMAND raster compare --set ${PROJECT_SOURCE_DIR}/assets/scenes/sets/stiff.json ${stiff_quarter} --backends cpu,vk-raster
           --skip fb-16384x16 --out ${PROJECT_BINARY_DIR}/compare-report-vk-raster-stiff)
 set_tests_properties(compare.vk_raster_ci_scene_set compare.vk_raster_wire_ci_scene_set compare.vk_raster_persp_ci_scene_set
   compare.vk_raster_stiff PROPERTIES
