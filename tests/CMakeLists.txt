@@ -126,7 +126,7 @@ set_tests_properties(study.ci_run PROPERTIES ENVIRONMENT "RASTER_VALIDATION=1" F
 find_package(Python3 COMPONENTS Interpreter)
 # The external backend (docs/external.md): the self adapter (raster render itself) gives 0
 # differing pixels with --strict; broken on purpose, each way fails as it should, case by case.
-foreach(kind ok yflip column size garbage nopng badpfm crash exit timeout missing)
+foreach(kind ok yflip column size garbage nopng badpfm badinfo coarse crash exit timeout missing)
   add_test(NAME external.${kind}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/check_external.py $<TARGET_FILE:raster>
             ${CMAKE_CURRENT_SOURCE_DIR}/external/external.json ${PROJECT_BINARY_DIR}/external-${kind} ${kind})

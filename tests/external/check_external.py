@@ -5,8 +5,9 @@ self adapter working or broken one way, and checks what the report says (docs/ex
     check_external.py RASTER SET OUT KIND
 
 KIND: ok (0 differing with --strict), yflip and column (colour differences, exit 1), size,
-garbage, nopng, badpfm, crash, exit, timeout (every case fails with its reason, the run goes on, exit 1),
-missing (a command that cannot start: exit 2 naming it, no report)."""
+garbage, nopng, badpfm, badinfo, crash, exit, timeout (every case fails with its reason, the run goes on, exit 1),
+missing (a command that cannot start: exit 2 naming it, no report), coarse (drawn at 4 subpixel bits
+and declared in info.json: differing pixels, all allowed by the Vulkan rules, exit 0)."""
 import json
 import os
 import shutil
@@ -43,6 +44,14 @@ cases = report["cases"]
 if len(cases) != 2:
     fail(f"expected both cases in the report, got {len(cases)}")
 xml = open(junit).read()
+if kind == "coarse":
+    differing = sum(c["differing"]["pixels"] for c in cases)
+    if run.returncode != 0 or differing == 0 or any(c["verdicts"]["errors"] for c in cases):
+        fail(f"4-bit snapping declared: expected differing pixels, none an error, exit 0; got exit {run.returncode}, "
+             f"{differing} differing, errors {[c['verdicts']['errors'] for c in cases]}")
+    if any(c["verdicts"]["parameters"]["subpixel_bits"] != 4 for c in cases):
+        fail("the declared subpixel_bits did not reach the verdicts")
+    sys.exit(0)
 if kind == "ok":
     if run.returncode != 0 or any(c["differing"]["pixels"] for c in cases):
         fail(f"the self adapter should give 0 differing pixels, exit 0; got exit {run.returncode}")
@@ -58,6 +67,7 @@ if kind in ("yflip", "column"):
             fail(f"{c['name']}: rendered, so no render failure expected")
     sys.exit(0)
 expected = {"size": "size 80x45, the case is 160x90", "garbage": "not a PNG", "nopng": "wrote no color.png", "badpfm": "ids.pfm: ",
+            "badinfo": "info.json: subpixel_bits must be an integer from 1 to 16",
             "crash": "killed by signal 11", "exit": "exited with status 3; stderr: self_adapter: failing on purpose",
             "timeout": "ran past the --exec-timeout of 3 s"}[kind]
 for c in cases:

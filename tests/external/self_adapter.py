@@ -36,8 +36,14 @@ if kind == "garbage":
 if kind == "nopng":
     sys.exit(0)
 png = os.path.join(out, "color.png")
+# coarse: draws at 4 subpixel bits and says so (OUT_DIR/info.json): legal, so no verdict error.
+numeric = "fixed4" if kind == "coarse" else case["numeric"]
+if kind == "coarse":
+    json.dump({"subpixel_bits": 4}, open(os.path.join(out, "info.json"), "w"))
+if kind == "badinfo":
+    open(os.path.join(out, "info.json"), "w").write('{"subpixel_bits": "eight"}')
 subprocess.run([raster, "render", "--scene", case["scene_file"], "--mode", case["mode"], "--angle", repr(case["angle_deg"]),
-                "--numeric", case["numeric"], "--out", png, "--id-out", os.path.join(out, "ids.pfm"),
+                "--numeric", numeric, "--out", png, "--id-out", os.path.join(out, "ids.pfm"),
                 "--depth-out", os.path.join(out, "depth.pfm")], check=True, stdout=subprocess.DEVNULL)
 if kind == "badpfm":
     ids = os.path.join(out, "ids.pfm")
