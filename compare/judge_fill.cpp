@@ -170,6 +170,10 @@ PixelVerdict FillJudge::judge(DiffClass cls, const FrameData& ref, const FrameDa
         worst = std::min(worst, std::max(beyond, 0.0));
       }
     }
+    // Without ids the clear colour is a candidate too, where no triangle surely covers the sample.
+    if (!winners && !ok && (colour | 0xff000000u) == g_.background &&
+        std::none_of(cands.begin(), cands.end(), [](const Candidate& c) { return c.fragment_certain(); }))
+      ok = true, worst = 0.0;
     if (cls == DiffClass::texel && has_texel) v = make_verdict(ok ? RuleId::texel_subtexel : RuleId::texel_wrong, worst);
     else v = make_verdict(ok ? RuleId::shading_precision : RuleId::shading_beyond, ok ? width : worst);
   }

@@ -67,7 +67,7 @@ void add_perspective_parts(GeometryTriangle base, const glm::vec4 h[3], float ne
 FrameGeometry build_frame_geometry(const LoadedScene& loaded, Mode mode, float angle_deg) {
   const Scene& scene = loaded.scene;
   FrameGeometry g;
-  g.width = scene.width, g.height = scene.height, g.mode = mode;
+  g.width = scene.width, g.height = scene.height, g.mode = mode, g.background = pack_rgb(scene.background);
   const FrameTransforms frame = frame_transforms(scene);
   const bool wireframe = mode == Mode::wireframe;
   TriangleSetup setup;

@@ -50,6 +50,7 @@ struct GeometrySegment {
 struct FrameGeometry {
   int width = 0, height = 0;
   Mode mode = Mode::depth;
+  std::uint32_t background = 0xff000000u;   // RGBA8 of the clear colour
   std::vector<GeometryTriangle> triangles;  // every finite, front-facing-or-not source triangle
   std::vector<GeometrySegment> segments;    // wireframe only
 };

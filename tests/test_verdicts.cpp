@@ -8,6 +8,8 @@
 #include "diff.h"
 #include "frame_data.h"
 #include "test_support.h"
+#include "numeric_variant.h"
+#include "variant_renderer.h"
 #include "verdict_input.h"
 #include "verdicts.h"
 
@@ -104,6 +106,29 @@ TEST(Verdicts, RowsOffByOneAreCoverageErrors) {
   EXPECT_GT(count(v, RuleId::coverage_outside) + count(v, RuleId::coverage_missed), 20u);
   // Only where a silhouette passes within the snapping of a centre in both rows.
   EXPECT_GT(v.errors, 10 * v.allowed);
+}
+
+// An adapter that writes no ids (colour only): each pixel is judged by the colours the
+// triangles that can reach it (or the clear colour, where none surely covers it) may give. A
+// 4-bit rasterizer is still legal there; a 1 % larger model still is not.
+TEST(Verdicts, WithoutIdsColoursAreJudgedByWhatCanBeThere) {
+  const LoadedScene s = default_at(320, 180);
+  const FrameData ref = render(s, Mode::faceted);
+  auto colour_only = [](FrameData f) {
+    f.winner.clear(), f.texel.clear(), f.depth.clear();
+    return f;
+  };
+  RenderResult coarse;
+  render_cpu_numeric(s, Mode::faceted, 0.0f, *parse_numeric("fixed4"), coarse);
+  RuleParameters four;
+  four.subpixel_bits = 4;
+  const CaseVerdicts legal = judge(s, Mode::faceted, ref, colour_only(frame_from_render(coarse)), four);
+  EXPECT_GT(legal.allowed, 0u);
+  EXPECT_EQ(legal.errors, 0u);
+  LoadedScene big = s;
+  big.objects[0].desc.scale *= 1.01f;
+  const CaseVerdicts scaled = judge(s, Mode::faceted, ref, colour_only(render(big, Mode::faceted)));
+  EXPECT_GT(count(scaled, RuleId::shading_beyond), 20u);
 }
 
 // A grid of squares, each cut by its diagonal, every vertex on a pixel centre, so the shared
