@@ -133,6 +133,7 @@ void finish_case(const fs::path& out, const std::string& folder, const FrameData
   c.failures.insert(c.failures.end(), other_failures.begin(), other_failures.end());
   write_case_images(out, folder, a, b, c);
   c.verdicts.rule_at.clear(), c.verdicts.rule_at.shrink_to_fit();
+  c.verdicts.figure_at.clear(), c.verdicts.figure_at.shrink_to_fit();
   c.diff.classes.clear(), c.diff.classes.shrink_to_fit();
   c.diff.magnitude.clear(), c.diff.magnitude.shrink_to_fit();
   print_case_line(run.cases.size(), count, c);

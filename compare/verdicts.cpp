@@ -1,6 +1,7 @@
 #include "verdicts.h"
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "judge_fill.h"
@@ -35,6 +36,7 @@ CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const 
   CaseVerdicts v;
   v.rules = rules, v.judged = true, v.parameters = parameters;
   v.rule_at.assign(diff.classes.size(), 0);
+  v.figure_at.assign(diff.classes.size(), std::numeric_limits<float>::quiet_NaN());
   // The judges (their tile indexes) are built on the first differing pixel only.
   std::unique_ptr<FillJudge> fill;
   std::unique_ptr<LineJudge> lines;
@@ -57,6 +59,7 @@ CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const 
       ++(allowed ? v.allowed : v.errors);
       ++v.by_rule[size_t(p.rule)];
       v.rule_at[i] = std::uint8_t(int(p.rule) + 1);
+      v.figure_at[i] = float(p.figure);
       if (v.pixels.size() < VERDICT_PIXELS_LISTED) v.pixels.push_back(p);
     }
   return v;

@@ -36,7 +36,9 @@ struct CaseVerdicts {
   std::size_t errors = 0, allowed = 0;
   std::array<std::size_t, RULE_COUNT> by_rule{};
   std::vector<PixelVerdict> pixels;    // the first VERDICT_PIXELS_LISTED judged pixels, in row order
-  std::vector<std::uint8_t> rule_at;   // per pixel: 0 same, else RuleId + 1 (dropped once the images are written)
+  // Per pixel, dropped once the images are written (the mask and the magnifier read them):
+  std::vector<std::uint8_t> rule_at;   // 0 same, else RuleId + 1
+  std::vector<float> figure_at;        // the rule's figure, NaN where the pixel is the same
   // "differing N: errors E, allowed A (by rule coverage.snapping 3, ...)"
   std::string summary(std::size_t differing) const;
 };

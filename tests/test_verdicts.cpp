@@ -22,6 +22,14 @@ CaseVerdicts judge(const LoadedScene& scene, Mode mode, const FrameData& ref, co
   const FrameGeometry g = build_frame_geometry(scene, mode, angle);
   const CaseVerdicts v = judge_case(d, ref, test, g, RuleSet::vulkan, p);
   EXPECT_EQ(v.errors + v.allowed, d.differing());
+  // The per-pixel rule and figure (the mask's and the magnifier's) agree with the listed pixels.
+  EXPECT_EQ(v.rule_at.size(), d.classes.size());
+  EXPECT_EQ(v.figure_at.size(), d.classes.size());
+  for (const PixelVerdict& pv : v.pixels) {
+    const size_t i = size_t(pv.y) * size_t(d.width) + size_t(pv.x);
+    EXPECT_EQ(v.rule_at[i], int(pv.rule) + 1);
+    EXPECT_EQ(v.figure_at[i], float(pv.figure));
+  }
   return v;
 }
 
