@@ -81,7 +81,7 @@ void write_case_images(const fs::path& out, const std::string& folder, const Fra
                        const FrameData& test, CaseReport& c) {
   const fs::path dir = out / "cases" / folder;
   fs::create_directories(dir);
-  const Image heat = heatmap_image(c.diff), mask = class_mask_image(c.diff, reference);
+  const Image heat = heatmap_image(c.diff), mask = class_mask_image(c.diff, reference, c.verdicts.rule_at);
   c.reference_png = "cases/" + folder + "/reference.png";
   c.test_png = "cases/" + folder + "/test.png";
   c.heatmap_png = "cases/" + folder + "/heatmap.png";

@@ -311,7 +311,8 @@ class Study {
       const fs::path dir = fs::path(o_.out) / "cases" / scene.name / w.folder;
       fs::create_directories(dir);
       const std::string rel = "cases/" + scene.name + "/" + w.folder;
-      const Image heat = heatmap_image(w.diff), mask = class_mask_image(w.diff, w.reference);
+      // The study judges no verdicts: its masks show every differing pixel bright.
+      const Image heat = heatmap_image(w.diff), mask = class_mask_image(w.diff, w.reference, {});
       write_files_atomically({{(dir / "heatmap.png").string(), encode_png(heat.width, heat.height, heat.rgba)},
                               {(dir / "mask.png").string(), encode_png(mask.width, mask.height, mask.rgba)}});
       run.heatmap_png = rel + "/heatmap.png";

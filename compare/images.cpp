@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "magma.h"
+#include "verdict_rules.h"
 
 namespace ro {
 namespace {
@@ -156,22 +157,25 @@ Strip heatmap_legend(int width, int top, bool any) {
 
 constexpr std::array<const char*, DIFF_CLASS_COUNT> MASK_LABELS = {
     "same: dimmed", "coverage", "visibility", "shading 1 LSB", "shading 2+ LSB", "texel"};
+constexpr const char* MASK_VERDICT_LABEL = "bright: error, dim: allowed";
 
-// One swatch and name per class, left to right, wrapping to further lines when the width ends.
-Strip mask_legend(int width) {
+// One swatch and name per class, left to right, wrapping to further lines when the width ends;
+// with verdicts, what bright and dim mean after them.
+Strip mask_legend(int width, bool verdicts) {
   const int s = legend_scale(width);
   const int margin = 4 * s, line_h = 8 * s, swatch = GLYPH_H * s, item_gap = 4 * GLYPH_ADVANCE * s / 2;
   struct Placed {
-    int cls, x, line;
+    int cls, x, line;  // cls 0: the verdict note, no swatch
   };
   std::vector<Placed> placed;
   int x = margin, line = 0;
-  for (int c = 1; c < DIFF_CLASS_COUNT; ++c) {
-    const int item_w = swatch + 2 * s + text_width(MASK_LABELS[size_t(c)], s);
+  auto place = [&](int cls, int item_w) {
     if (x > margin && x + item_w > width - margin) x = margin, ++line;
-    placed.push_back({c, x, line});
+    placed.push_back({cls, x, line});
     x += item_w + item_gap;
-  }
+  };
+  for (int c = 1; c < DIFF_CLASS_COUNT; ++c) place(c, swatch + 2 * s + text_width(MASK_LABELS[size_t(c)], s));
+  if (verdicts) place(0, text_width(MASK_VERDICT_LABEL, s));
   const int lines = line + 1;
   const int content_h = lines * line_h - 3 * s;
   const int height = std::max(24, content_h + 2 * margin / 2 + 2 * s);
@@ -179,10 +183,26 @@ Strip mask_legend(int width) {
   const int top = (height - content_h) / 2;
   for (const Placed& p : placed) {
     const int y = top + p.line * line_h;
+    if (p.cls == 0) {
+      strip.text(p.x, y, MASK_VERDICT_LABEL, s);
+      continue;
+    }
     strip.fill(p.x, y, swatch, swatch, pack(CLASS_COLOURS[size_t(p.cls)]));
     strip.text(p.x + swatch + 2 * s, y, MASK_LABELS[size_t(p.cls)], s);
   }
   return strip;
+}
+
+// A quarter of the brightness: each 8-bit channel shifted right by 2, alpha opaque.
+std::uint32_t darkened(std::uint32_t rgba) { return ((rgba >> 2) & 0x003f3f3fu) | 0xff000000u; }
+
+// MASK_ALLOWED_FIFTHS of `colour` over `under` (opaque RGBA8), per channel, rounded.
+std::uint32_t dimmed(const std::array<std::uint8_t, 3>& colour, std::uint32_t under) {
+  std::array<std::uint8_t, 3> out{};
+  for (int k = 0; k < 3; ++k)
+    out[size_t(k)] = std::uint8_t((MASK_ALLOWED_FIFTHS * colour[size_t(k)] +
+                                   (5 - MASK_ALLOWED_FIFTHS) * int(under >> (8 * k) & 0xffu) + 2) / 5);
+  return pack(out);
 }
 
 }  // namespace
@@ -198,21 +218,24 @@ Image heatmap_image(const PairDiff& diff) {
   return stack(heatmap_legend(diff.width, top, largest > 0), std::move(frame), diff.width, diff.height);
 }
 
-Image class_mask_image(const PairDiff& diff, const FrameData& reference) {
+Image class_mask_image(const PairDiff& diff, const FrameData& reference, std::span<const std::uint8_t> rule_at) {
   check_size(diff, diff.classes.size(), "classes");
   if (reference.width != diff.width || reference.height != diff.height)
     throw std::invalid_argument("compare image: the reference frame is " + std::to_string(reference.width) +
                                 "x" + std::to_string(reference.height) + ", the diff " +
                                 std::to_string(diff.width) + "x" + std::to_string(diff.height));
   check_size(diff, reference.colour.size(), "reference colour");
+  const bool verdicts = !rule_at.empty();
+  if (verdicts) check_size(diff, rule_at.size(), "rule_at");
   std::vector<std::uint32_t> frame(diff.classes.size());
   for (size_t i = 0; i < frame.size(); ++i) {
     const DiffClass cls = diff.classes[i];
-    // A quarter of the brightness: each 8-bit channel shifted right by 2, alpha opaque.
-    frame[i] = cls == DiffClass::same ? ((reference.colour[i] >> 2) & 0x003f3f3fu) | 0xff000000u
+    const bool allowed = verdicts && rule_at[i] != 0 && rule(RuleId(rule_at[i] - 1)).allows;
+    frame[i] = cls == DiffClass::same ? darkened(reference.colour[i])
+               : allowed              ? dimmed(CLASS_COLOURS[size_t(cls)], darkened(reference.colour[i]))
                                       : pack(CLASS_COLOURS[size_t(cls)]);
   }
-  return stack(mask_legend(diff.width), std::move(frame), diff.width, diff.height);
+  return stack(mask_legend(diff.width, verdicts), std::move(frame), diff.width, diff.height);
 }
 
 }  // namespace ro

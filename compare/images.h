@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "diff.h"
@@ -29,7 +30,14 @@ inline constexpr std::array<std::array<std::uint8_t, 3>, DIFF_CLASS_COUNT> CLASS
 // legend strip below shows the scale with labels.
 Image heatmap_image(const PairDiff& diff);
 
-// Each differing pixel in its class colour over the reference at a quarter of its brightness.
-Image class_mask_image(const PairDiff& diff, const FrameData& reference);
+// Each differing pixel in its class colour over the reference at a quarter of its brightness:
+// bright where its verdict is an error, dimmed (MASK_ALLOWED_FIFTHS of the colour over the
+// darkened reference) where a rule allows it. `rule_at` is CaseVerdicts::rule_at (per pixel 0
+// same, else RuleId + 1), or empty where there are no verdicts: every differing pixel bright.
+Image class_mask_image(const PairDiff& diff, const FrameData& reference, std::span<const std::uint8_t> rule_at);
+
+// An allowed pixel's mask colour per channel: (MASK_ALLOWED_FIFTHS * class + (5 - it) * darkened
+// reference) / 5, rounded; 2 is 40 % of the class colour.
+inline constexpr int MASK_ALLOWED_FIFTHS = 2;
 
 }  // namespace ro

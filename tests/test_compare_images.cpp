@@ -117,7 +117,7 @@ TEST(ClassMask, ColoursEachClassAndDarkensSamePixels) {
   ref.width = DIFF_CLASS_COUNT, ref.height = 2;
   ref.colour.assign(size_t(DIFF_CLASS_COUNT) * 2, rgba(200, 101, 43));
   for (int c = 0; c < DIFF_CLASS_COUNT; ++c) d.classes[size_t(DIFF_CLASS_COUNT + c)] = DiffClass(c);  // top row
-  const Image im = class_mask_image(d, ref);
+  const Image im = class_mask_image(d, ref, {});
   ASSERT_EQ(im.width, DIFF_CLASS_COUNT);
   ASSERT_GT(im.height, 2);
   EXPECT_EQ(frame_pixel(im, d, 0, 1), rgba(50, 25, 10));  // same
@@ -126,13 +126,40 @@ TEST(ClassMask, ColoursEachClassAndDarkensSamePixels) {
   for (int x = 0; x < DIFF_CLASS_COUNT; ++x) EXPECT_EQ(frame_pixel(im, d, x, 0), rgba(50, 25, 10));
 }
 
+// Tricky: with verdicts an error and an allowed pixel of the same class must not look alike: the
+// error bright, the allowed one 40 % of the colour over the darkened reference (per channel,
+// rounded); a pixel without a verdict (rule 0) and a mask without verdicts stay bright.
+TEST(ClassMask, ErrorsBrightAllowedDimmed) {
+  PairDiff d = blank_diff(4, 1);
+  d.classes = {DiffClass::coverage, DiffClass::coverage, DiffClass::shading_1lsb, DiffClass::same};
+  FrameData ref;
+  ref.width = 4, ref.height = 1;
+  ref.colour.assign(4, rgba(200, 101, 43));  // darkened: (50, 25, 10)
+  const std::vector<std::uint8_t> rule_at = {std::uint8_t(int(RuleId::coverage_outside) + 1),
+                                             std::uint8_t(int(RuleId::coverage_snapping) + 1), 0, 0};
+  ASSERT_FALSE(rule(RuleId::coverage_outside).allows);
+  ASSERT_TRUE(rule(RuleId::coverage_snapping).allows);
+  const Image im = class_mask_image(d, ref, rule_at);
+  const auto& red = CLASS_COLOURS[size_t(DiffClass::coverage)];  // (255, 48, 48)
+  EXPECT_EQ(frame_pixel(im, d, 0, 0), rgba(red));                 // error: bright
+  EXPECT_EQ(frame_pixel(im, d, 1, 0), rgba(132, 34, 25));        // (2 * 255 + 3 * 50 + 2) / 5, ...
+  EXPECT_NE(frame_pixel(im, d, 0, 0), frame_pixel(im, d, 1, 0));
+  EXPECT_EQ(frame_pixel(im, d, 2, 0), rgba(CLASS_COLOURS[size_t(DiffClass::shading_1lsb)]));  // no verdict
+  EXPECT_EQ(frame_pixel(im, d, 3, 0), rgba(50, 25, 10));                                    // same
+  // No verdicts at all (image pairs): every differing pixel bright.
+  const Image unjudged = class_mask_image(d, ref, {});
+  EXPECT_EQ(frame_pixel(unjudged, d, 1, 0), rgba(red));
+  // A rule_at of another size would be read out of bounds.
+  EXPECT_THROW(class_mask_image(d, ref, std::vector<std::uint8_t>(3, 0)), std::invalid_argument);
+}
+
 // Tricky: a reference of another size would be read out of bounds.
 TEST(ClassMask, ReferenceOfAnotherSizeThrows) {
   PairDiff d = blank_diff(4, 4);
   FrameData ref;
   ref.width = 4, ref.height = 3;
   ref.colour.assign(12, 0);
-  EXPECT_THROW(class_mask_image(d, ref), std::invalid_argument);
+  EXPECT_THROW(class_mask_image(d, ref, {}), std::invalid_argument);
 }
 
 CaseReport make_case(const std::string& name, const std::string& dir, bool fail) {
