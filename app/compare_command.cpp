@@ -76,7 +76,7 @@ std::vector<std::string> threshold_failures(const PairDiff& d, const Thresholds&
 }
 
 // Writes the case's four images and the magnifier's data under out/cases/<folder>/ and fills in
-// their relative paths.
+// their relative paths. The mask and the magnifier read the verdicts' per-pixel rule and figure.
 void write_case_images(const fs::path& out, const std::string& folder, const FrameData& reference,
                        const FrameData& test, CaseReport& c) {
   const fs::path dir = out / "cases" / folder;
@@ -87,7 +87,7 @@ void write_case_images(const fs::path& out, const std::string& folder, const Fra
   c.heatmap_png = "cases/" + folder + "/heatmap.png";
   c.mask_png = "cases/" + folder + "/mask.png";
   c.probe_js = "cases/" + folder + "/probe.js";
-  const std::string probe = probe_script(c.probe_js, c.diff, reference, test);
+  const std::string probe = probe_script(c.probe_js, c.diff, c.verdicts, reference, test);
   write_files_atomically({{(out / c.probe_js).string(), {probe.begin(), probe.end()}},
                           {(out / c.reference_png).string(), encode_png(reference.width, reference.height, reference.colour)},
                           {(out / c.test_png).string(), encode_png(test.width, test.height, test.colour)},

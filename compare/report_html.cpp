@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "html_text.h"
 #include "images.h"
+#include "pixel_probe.h"
 #include "report_script.h"
 #include "severity.h"
 
@@ -75,6 +78,9 @@ img.probe { cursor: crosshair; }
 #lens .lens-images { display: flex; gap: 6px; }
 #lens figure { margin: 0; text-align: center; font-size: 12px; }
 #lens canvas { display: block; image-rendering: pixelated; border: 1px solid #ccc; }
+#lens td.lens-verdict { text-align: left; white-space: normal; max-width: 300px; }
+.verdict { display: inline-block; padding: 0 5px; border-radius: 3px; font-size: 12px; font-weight: 600; }
+.verdict.error { background: #c62828; color: #fff; } .verdict.allowed { background: #dde8dd; color: #1b5e20; }
 )";
 
 struct ClassInfo {
@@ -148,6 +154,7 @@ std::string probed_thumbnail(const CaseReport& c, size_t index, bool reference) 
                   "\" data-w=\"" + std::to_string(c.diff.width) + "\" data-h=\"" + std::to_string(c.diff.height) +
                   "\" data-ref-src=\"" + escape(href(c.reference_png)) + "\" data-test-src=\"" + escape(href(c.test_png)) + "\"";
   if (!c.probe_js.empty()) h += " data-probe=\"" + escape(c.probe_js) + "\" data-probe-url=\"" + escape(href(c.probe_js)) + "\"";
+  h += " data-judged=\"" + std::to_string(c.verdicts.judged ? c.verdicts.errors + c.verdicts.allowed : 0) + "\"";
   h += "><span class=\"caption\">" + std::string(reference ? "reference" : "test") + "</span></a>";
   if (reference) h += "<button class=\"flip\" type=\"button\" data-target=\"" + id + "\">show test</button>";
   return h;
@@ -289,13 +296,28 @@ std::string failure_index(const RunReport& r) {
   return h.empty() ? "" : "<p>Failed: " + h + "</p>\n";
 }
 
+// What the page's script reads from the C++ side: the class names, the rules (indexed by RuleId)
+// and the probe's byte layout (pixel_probe.h), so none of them is written twice by hand.
+std::string page_data() {
+  nlohmann::json rules = nlohmann::json::array();
+  for (const Rule& r : all_rules()) rules.push_back({{"name", r.name}, {"allows", r.allows}, {"figure", r.figure}});
+  const nlohmann::json page = {
+      {"classes", DIFF_CLASS_NAMES},
+      {"rules", rules},
+      {"probe", {{"pixelBytes", PROBE_PIXEL_BYTES}, {"ruleOffset", PROBE_RULE_OFFSET}, {"figureOffset", PROBE_FIGURE_OFFSET},
+                 {"sideOffset", PROBE_SIDE_OFFSET}, {"sideBytes", PROBE_SIDE_BYTES}}}};
+  std::string text = page.dump();
+  for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");  // no "</script>"
+  return "<script>window.RASTER_PAGE = " + text + ";</script>\n";
+}
+
 }  // namespace
 
 std::string index_html(const RunReport& report) {
   const size_t failed = report.failed();
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raster compare: " +
                   escape(report.reference_backend) + " vs " + escape(report.test_backend) + "</title>\n<style>" +
-                  CSS + "</style>\n<script>" + REPORT_SCRIPT + "</script>\n</head>\n<body>\n";
+                  CSS + "</style>\n" + page_data() + "<script>" + REPORT_SCRIPT + "</script>\n</head>\n<body>\n";
   h += header(report, failed) + matrix(report) + failure_index(report) + legend(report);
   h += "<table class=\"cases\">\n<thead><tr><th>case</th><th>reference</th><th>test</th><th>heatmap "
        "|&Delta;|</th><th>class mask</th></tr></thead>\n";

@@ -1,7 +1,8 @@
-// The script of index.html: the reference/test toggle, the magnifier, and a self-test run by
-// tests/compare/test_html.sh in headless Chromium (index.html#selftest). Plain JavaScript, no
-// network: the magnifier's numbers come from each case's probe.js (pixel_probe.h), loaded with a
-// <script> element when first needed, since a page opened from disk cannot read its PNGs' pixels.
+// The script of index.html: the reference/test toggle, the magnifier (with each pixel's verdict),
+// and a self-test run by tests/compare/test_html.sh in headless Chromium (index.html#selftest).
+// Plain JavaScript, no network: the magnifier's numbers come from each case's probe.js
+// (pixel_probe.h), loaded with a <script> element when first needed, since a page opened from
+// disk cannot read its PNGs' pixels; the rules and the probe's layout from window.RASTER_PAGE.
 #pragma once
 
 namespace ro {
@@ -9,8 +10,9 @@ namespace ro {
 inline constexpr const char* REPORT_SCRIPT = R"JS(
 (function () {
   'use strict';
-  const CLASSES = ['same', 'coverage', 'visibility', 'shading_1lsb', 'shading_more', 'texel'];
-  const PIXEL_BYTES = 39, SIDE_BYTES = 19, RADIUS = 5, ZOOM = 12;
+  // The class names, the rules (by RuleId) and the probe's layout, from the page (report_html.cpp).
+  const PAGE = window.RASTER_PAGE, CLASSES = PAGE.classes, RULES = PAGE.rules, PROBE = PAGE.probe;
+  const RADIUS = 5, ZOOM = 12;
   const errors = [];
   window.addEventListener('error', e => errors.push(String(e.message)));
 
@@ -83,6 +85,21 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
     return [rgb.join(', '), isNaN(depth) ? 'n/a' : depth.toPrecision(7),
             object < 0 ? 'none' : object + ':' + triangle, texel < 0 ? 'none' : String(texel)];
   }
+  function esc(s) {
+    return String(s).replace(/[&<>"']/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;'})[c]);
+  }
+  function figureText(f) { return isNaN(f) ? 'n/a' : !isFinite(f) ? (f < 0 ? '-inf' : 'inf') : String(+f.toPrecision(4)); }
+  // The pixel's rule (0: same, or no verdicts) and figure, at byte `at` of its record.
+  function verdictOf(view, at) {
+    const id = view.getUint8(at + PROBE.ruleOffset);
+    return {rule: id ? RULES[id - 1] : null, id: id, figure: view.getFloat32(at + PROBE.figureOffset, true)};
+  }
+  function verdictText(v, cls) {
+    if (!v.id) return cls ? 'no verdict' : 'same';
+    if (!v.rule) return 'unknown rule ' + v.id;
+    return '<span class="verdict ' + (v.rule.allows ? 'allowed">allowed' : 'error">error') + '</span> ' +
+           esc(v.rule.name) + ', figure ' + figureText(v.figure) + ' <span class="note">(' + esc(v.rule.figure) + ')</span>';
+  }
   function readout(img, region, x, y) {
     const table = lens.querySelector('table');
     const head = '<tr><th>(' + x + ', ' + y + ')</th><th>reference</th><th>test</th></tr>';
@@ -93,10 +110,11 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
         : 'no pixel data for this case') + '</td></tr>';
       return;
     }
-    const at = ((y - region.y) * region.w + (x - region.x)) * PIXEL_BYTES;
-    const a = sideText(region.view, at + 1), b = sideText(region.view, at + 1 + SIDE_BYTES);
+    const at = ((y - region.y) * region.w + (x - region.x)) * PROBE.pixelBytes, cls = region.view.getUint8(at);
+    const a = sideText(region.view, at + PROBE.sideOffset), b = sideText(region.view, at + PROBE.sideOffset + PROBE.sideBytes);
     const rows = ['colour', 'depth', 'winner (object:triangle)', 'texel'];
-    table.innerHTML = head + '<tr><td>class</td><td colspan="2">' + CLASSES[region.view.getUint8(at)] + '</td></tr>' +
+    table.innerHTML = head + '<tr><td>class</td><td colspan="2">' + CLASSES[cls] + '</td></tr>' +
+      '<tr><td>verdict</td><td colspan="2" class="lens-verdict">' + verdictText(verdictOf(region.view, at), cls) + '</td></tr>' +
       rows.map((name, i) => '<tr><td>' + name + '</td><td>' + a[i] + '</td><td>' + b[i] + '</td></tr>').join('');
   }
   function magnify(img, clientX, clientY, done) {
@@ -130,20 +148,48 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
     // Point at the middle of the case's probe region (where the magnifier has numbers).
     loadProbe(img, region => {
       if (!region) return finish(problems.concat('no probe data for ' + img.dataset.probe));
-      const box = img.getBoundingClientRect(), w = +img.dataset.w, h = +img.dataset.h;
       const x = region.x + (region.w >> 1), y = region.y + (region.h >> 1);
-      magnify(img, box.left + (x + 0.5) / w * box.width, box.top + (h - 1 - y + 0.5) / h * box.height, () => {
+      pointAt(img, x, y, () => {
         const text = lens.textContent;
         if (!/depth/.test(text) || !/winner/.test(text) || lens.dataset.x != x || lens.dataset.y != y)
           problems.push('the magnifier shows no pixel data at (' + x + ', ' + y + '): ' + text);
-        finish(problems);
+        checkVerdict(problems, checked => finish(problems, ['matrix', 'toggle', 'magnifier'].concat(checked)));
       });
     });
   }
-  function finish(problems) {
+  // The magnifier over pixel (x, y) (y up) of a probed image.
+  function pointAt(img, x, y, done) {
+    const box = img.getBoundingClientRect(), w = +img.dataset.w, h = +img.dataset.h;
+    magnify(img, box.left + (x + 0.5) / w * box.width, box.top + (h - 1 - y + 0.5) / h * box.height, done);
+  }
+  // The first case with judged pixels: its probe must hold a pixel with a rule, and the magnifier
+  // over it must name the rule, its verdict and its figure. Without judged pixels, nothing to check.
+  function checkVerdict(problems, done) {
+    const img = Array.from(document.querySelectorAll('img.probe[data-probe]')).find(i => +i.dataset.judged > 0);
+    if (!img) return done([]);
+    loadProbe(img, region => {
+      if (!region) { problems.push('no probe data for ' + img.dataset.probe); return done([]); }
+      for (let i = 0; i < region.w * region.h; ++i) {
+        const v = verdictOf(region.view, i * PROBE.pixelBytes);
+        if (!v.id) continue;
+        const x = region.x + i % region.w, y = region.y + Math.floor(i / region.w);
+        return pointAt(img, x, y, () => {
+          const cell = lens.querySelector('.lens-verdict'), text = cell ? cell.textContent : '';
+          const want = v.rule ? (v.rule.allows ? 'allowed' : 'error') + ' ' + v.rule.name + ', figure ' + figureText(v.figure) : '?';
+          if (!v.rule || text.indexOf(want) !== 0)
+            problems.push('the magnifier at (' + x + ', ' + y + ') shows verdict "' + text + '", not "' + want + '"');
+          done(['verdict']);
+        });
+      }
+      problems.push(img.dataset.probe + ': ' + img.dataset.judged + ' judged pixels, none with a rule in the probe');
+      done([]);
+    });
+  }
+  function finish(problems, checked) {
     problems = problems.concat(errors.map(e => 'script error: ' + e));
     const result = document.createElement('pre');
     result.id = 'selftest-result';
+    result.dataset.checked = (checked || []).join(' ');
     result.textContent = problems.length ? 'selftest: FAIL: ' + problems.join('; ') : 'selftest: pass';
     document.body.appendChild(result);
     document.title = result.textContent;

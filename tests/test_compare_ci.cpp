@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "errors.h"
 #include "pixel_probe.h"
@@ -137,12 +141,102 @@ TEST(PixelProbe, RegionAroundTheWorstDifferenceInsideTheFrame) {
   FrameData f;
   f.width = w, f.height = h;
   f.colour.assign(size_t(w * h), 0xff000000u);
-  const std::string js = probe_script("cases/x/probe.js", d, f, f);
+  const std::string js = probe_script("cases/x/probe.js", d, unjudged_case("none"), f, f);
   EXPECT_EQ(js.rfind("rasterProbe(\"cases/x/probe.js\", ", 0), 0u) << js.substr(0, 60);
   EXPECT_NE(js.find("\"x\":68"), std::string::npos);  // 100 - 32: clamped to the right edge
   EXPECT_NE(js.find("\"y\":18"), std::string::npos);  // 50 - 32
   const size_t data = js.find("\"data\":\"") + 8;
   EXPECT_EQ(js.find('"', data) - data, size_t(PROBE_SIZE * PROBE_SIZE * PROBE_PIXEL_BYTES + 2) / 3 * 4);
+}
+
+std::vector<std::uint8_t> unbase64(const std::string& text) {
+  static const std::string ALPHABET = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<std::uint8_t> out;
+  std::uint32_t bits = 0;
+  int n = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    bits = bits << 6 | std::uint32_t(ALPHABET.find(c)), n += 6;
+    if (n >= 8) n -= 8, out.push_back(std::uint8_t(bits >> n));
+  }
+  return out;
+}
+
+// The probe's bytes (its "data" decoded) and its region's corner.
+struct ProbeData {
+  int x = -1, y = -1, w = 0;
+  std::vector<std::uint8_t> bytes;
+};
+ProbeData probe_data(const std::string& js) {
+  const nlohmann::json j = nlohmann::json::parse(js.substr(js.find('{'), js.rfind('}') - js.find('{') + 1));
+  return {j.at("x").get<int>(), j.at("y").get<int>(), j.at("w").get<int>(), unbase64(j.at("data").get<std::string>())};
+}
+
+// Tricky: the rule and figure sit between the class and the two sides; a pixel that is the same,
+// or a case without verdicts, carries rule 0 and a NaN figure.
+TEST(PixelProbe, CarriesEachPixelsRuleAndFigure) {
+  const int w = 8, h = 4;
+  PairDiff d;
+  d.width = w, d.height = h;
+  d.classes.assign(size_t(w * h), DiffClass::same);
+  d.classes[2 * w + 3] = DiffClass::coverage, d.classes[1 * w + 5] = DiffClass::coverage;
+  d.per_class[size_t(DiffClass::coverage)].pixels = 2;
+  CaseVerdicts v;
+  v.judged = true, v.rules = RuleSet::vulkan, v.errors = 1, v.allowed = 1;
+  v.rule_at.assign(size_t(w * h), 0);
+  v.figure_at.assign(size_t(w * h), std::numeric_limits<float>::quiet_NaN());
+  v.rule_at[2 * w + 3] = std::uint8_t(int(RuleId::coverage_outside) + 1), v.figure_at[2 * w + 3] = 1.5f;
+  v.rule_at[1 * w + 5] = std::uint8_t(int(RuleId::coverage_snapping) + 1), v.figure_at[1 * w + 5] = 0.25f;
+  FrameData f;
+  f.width = w, f.height = h;
+  f.colour.assign(size_t(w * h), 0xff102030u);
+  const ProbeData p = probe_data(probe_script("cases/x/probe.js", d, v, f, f));
+  ASSERT_EQ(p.x, 0);
+  ASSERT_EQ(p.y, 0);
+  ASSERT_EQ(p.bytes.size(), size_t(w * h * PROBE_PIXEL_BYTES));
+  auto record = [&](int x, int y) { return p.bytes.data() + size_t((y * w + x) * PROBE_PIXEL_BYTES); };
+  auto figure = [&](int x, int y) {
+    float f32;
+    std::memcpy(&f32, record(x, y) + PROBE_FIGURE_OFFSET, 4);
+    return f32;
+  };
+  EXPECT_EQ(record(3, 2)[0], std::uint8_t(DiffClass::coverage));
+  EXPECT_EQ(record(3, 2)[PROBE_RULE_OFFSET], int(RuleId::coverage_outside) + 1);
+  EXPECT_EQ(figure(3, 2), 1.5f);
+  EXPECT_EQ(record(5, 1)[PROBE_RULE_OFFSET], int(RuleId::coverage_snapping) + 1);
+  EXPECT_EQ(figure(5, 1), 0.25f);
+  EXPECT_EQ(record(0, 0)[PROBE_RULE_OFFSET], 0);
+  EXPECT_TRUE(std::isnan(figure(0, 0)));
+  EXPECT_EQ(record(3, 2)[PROBE_SIDE_OFFSET], 0x30);  // the reference's red follows the figure
+  EXPECT_EQ(record(3, 2)[PROBE_SIDE_OFFSET + PROBE_SIDE_BYTES + 2], 0x10);  // the test's blue
+  // Without verdicts: no rule, no figure.
+  const ProbeData none = probe_data(probe_script("cases/x/probe.js", d, unjudged_case("none"), f, f));
+  EXPECT_EQ(none.bytes[size_t((2 * w + 3) * PROBE_PIXEL_BYTES + PROBE_RULE_OFFSET)], 0);
+}
+
+// Tricky: with verdicts the region goes around the worst error, not the worst class: an allowed
+// coverage pixel is less worth a look than a shading error far from it.
+TEST(PixelProbe, RegionAroundTheWorstError) {
+  const int w = 100, h = 50;
+  PairDiff d;
+  d.width = w, d.height = h;
+  d.classes.assign(size_t(w * h), DiffClass::same);
+  d.classes[size_t(10 * w + 10)] = DiffClass::coverage, d.classes[size_t(40 * w + 80)] = DiffClass::shading_more;
+  d.per_class[size_t(DiffClass::coverage)].pixels = 1, d.per_class[size_t(DiffClass::shading_more)].pixels = 1;
+  DiffExample e;
+  e.x = 10, e.y = 10, e.cls = DiffClass::coverage;
+  d.examples = {e};
+  CaseVerdicts v;
+  v.judged = true, v.errors = 1, v.allowed = 1;
+  v.rule_at.assign(size_t(w * h), 0);
+  v.rule_at[size_t(10 * w + 10)] = std::uint8_t(int(RuleId::coverage_snapping) + 1);
+  v.rule_at[size_t(40 * w + 80)] = std::uint8_t(int(RuleId::shading_beyond) + 1);
+  FrameData f;
+  f.width = w, f.height = h;
+  f.colour.assign(size_t(w * h), 0xff000000u);
+  const ProbeData p = probe_data(probe_script("cases/x/probe.js", d, v, f, f));
+  EXPECT_EQ(p.x, 64);  // 80 - 16
+  EXPECT_EQ(p.y, 18);  // 40 - 16, clamped to 50 - 32
 }
 
 }  // namespace
