@@ -79,8 +79,12 @@ img.probe { cursor: crosshair; }
 #lens figure { margin: 0; text-align: center; font-size: 12px; }
 #lens canvas { display: block; image-rendering: pixelated; border: 1px solid #ccc; }
 #lens td.lens-verdict { text-align: left; white-space: normal; max-width: 300px; }
+.verdicts { font-size: 13px; margin-top: 4px; }
 .verdict { display: inline-block; padding: 0 5px; border-radius: 3px; font-size: 12px; font-weight: 600; }
 .verdict.error { background: #c62828; color: #fff; } .verdict.allowed { background: #dde8dd; color: #1b5e20; }
+.mask-chip { display: inline-block; padding: 0 5px; border-radius: 3px; font-size: 12px; }
+.mask-chip.bright { color: #000; font-weight: 700; } .mask-chip.dim { color: #ddd; }
+table.verdict-legend td:last-child, table.verdict-legend th:last-child { text-align: left; }
 )";
 
 struct ClassInfo {
@@ -123,9 +127,11 @@ std::string legend(const RunReport& r) {
        "pixel through magma on a log scale, entry 255&middot;ln(1+d)/ln(1+max), so the frame's largest "
        "difference is the top of the map and 1-LSB noise stays visible beside it (the legend under each "
        "heatmap gives the scale). "
-       "Mask: each differing pixel in its class colour; equal pixels show the reference at a quarter of "
-       "its brightness. Coordinates are (x, y) with y up from the bottom row. Click an image for full "
-       "size.</p>\n";
+       "Mask: each differing pixel in its class colour, bright where its verdict is an error, dimmed (" +
+       std::to_string(20 * MASK_ALLOWED_FIFTHS) +
+       " % of the colour over the darkened reference) where a rule allows it, bright too where there are no "
+       "verdicts; equal pixels show the reference at a quarter of its brightness. Each case lists the rules that "
+       "judged its pixels. Coordinates are (x, y) with y up from the bottom row. Click an image for full size.</p>\n";
   return h;
 }
 
@@ -201,6 +207,47 @@ std::string backend_table(const CaseReport& c) {
   return h;
 }
 
+// "errors E, allowed A" (under which rules), or why there are no verdicts.
+std::string verdict_line(const CaseVerdicts& v) {
+  if (!v.judged) return "<div class=\"verdicts note\">no verdicts: " + escape(v.not_judged) + "</div>";
+  return "<div class=\"verdicts\">" + std::string(v.errors ? "<span class=\"verdict error\">" : "<span>") + "errors " +
+         std::to_string(v.errors) + "</span>, allowed " + std::to_string(v.allowed) + " <span class=\"note\">(" +
+         escape(RULE_SET_NAMES[int(v.rules)]) + " rules)</span></div>";
+}
+
+// How the mask shows a rule's pixels, in the coverage colour: bright, or dimmed as over black.
+std::string mask_chip(bool allows) {
+  std::string rgb;
+  for (std::uint8_t c : CLASS_COLOURS[size_t(DiffClass::coverage)])
+    rgb += (rgb.empty() ? "" : ",") + std::to_string(allows ? (MASK_ALLOWED_FIFTHS * c + 2) / 5 : c);
+  return "<span class=\"mask-chip " + std::string(allows ? "dim" : "bright") + "\" style=\"background:rgb(" + rgb + ")\">" +
+         (allows ? "dim" : "bright") + "</span>";
+}
+
+std::string verdict_badge(bool allows) {
+  return allows ? "<span class=\"verdict allowed\">allowed</span>" : "<span class=\"verdict error\">error</span>";
+}
+
+// The case's legend of verdicts: each rule that judged a pixel, errors first, with its count and
+// what the mask shows for it.
+std::string verdict_table(const CaseVerdicts& v) {
+  if (!v.judged)
+    return "<div class=\"note\">No verdicts (" + escape(v.not_judged) + "): the mask shows every differing pixel bright.</div>\n";
+  std::string h = "<table class=\"num verdict-legend\"><tr><th>rule (" + escape(RULE_SET_NAMES[int(v.rules)]) +
+                  ")</th><th>verdict</th><th>pixels</th><th>mask</th><th>figure</th></tr>\n";
+  bool any = false;
+  for (bool allows : {false, true})
+    for (const Rule& r : all_rules()) {
+      const std::size_t n = v.by_rule[size_t(r.id)];
+      if (!n || r.allows != allows) continue;
+      any = true;
+      h += "<tr>" + td("<code>" + escape(r.name) + "</code>") + td(verdict_badge(r.allows)) + td(std::to_string(n)) +
+           td(mask_chip(r.allows)) + td(escape(r.figure), "note") + "</tr>\n";
+    }
+  if (!any) h += "<tr><td colspan=\"5\">no differing pixel to judge</td></tr>\n";
+  return h + "</table>\n<div class=\"note\">Mask: an error bright in its class colour; a pixel a rule allows dimmed.</div>\n";
+}
+
 // The escaped name with a line-break opportunity after each '/', so "scene/mode/angle" wraps there.
 std::string breakable(const std::string& name) {
   std::string out;
@@ -212,6 +259,7 @@ std::string name_cell(const CaseReport& c) {
   std::string h = "<div class=\"name\">" + breakable(c.name) + "</div>";
   h += c.passed() ? "<span class=\"badge pass\">PASS</span>" : "<span class=\"badge fail\">FAIL</span>";
   h += " <span class=\"note\">" + std::to_string(c.diff.width) + "x" + std::to_string(c.diff.height) + "</span>";
+  h += verdict_line(c.verdicts);
   if (!c.failures.empty()) {
     h += "<ul class=\"failures\">";
     for (const std::string& f : c.failures) h += "<li>" + escape(f) + "</li>";
@@ -229,15 +277,20 @@ std::string heatmap_caption(const PairDiff& d) {
          "</div>";
 }
 
+std::string mask_caption(const CaseVerdicts& v) {
+  return "<div class=\"caption\">" +
+         std::string(v.judged ? "bright: error, dim: allowed" : "no verdicts: every difference bright") + "</div>";
+}
+
 // One case: its name and images, then its figures across the row below.
 std::string case_rows(const CaseReport& c, size_t index) {
   std::string h = "<tbody class=\"case " + std::string(c.passed() ? "pass" : "fail") + "\" id=\"case-" +
                   std::to_string(index) + "\">\n<tr>";
   h += td(name_cell(c), "case-name") + td(probed_thumbnail(c, index, true)) +
        td(probed_thumbnail(c, index, false)) + td(thumbnail(c.heatmap_png, "heatmap") + heatmap_caption(c.diff)) +
-       td(thumbnail(c.mask_png, "mask"));
+       td(thumbnail(c.mask_png, "mask") + mask_caption(c.verdicts));
   h += "</tr>\n<tr><td></td><td colspan=\"4\"><div class=\"figures\"><div>" + class_table(c.diff) + "</div><div>" +
-       backend_table(c) + "</div></div></td></tr>\n</tbody>\n";
+       backend_table(c) + "</div><div>" + verdict_table(c.verdicts) + "</div></div></td></tr>\n</tbody>\n";
   return h;
 }
 

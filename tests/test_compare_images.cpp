@@ -9,6 +9,7 @@
 
 #include "images.h"
 #include "magma.h"
+#include "pixel_probe.h"
 #include "report_html.h"
 
 namespace ro {
@@ -191,6 +192,48 @@ TEST(IndexHtml, ListsFailuresFirst) {
   EXPECT_LT(c0, c2);  // passes keep the report's order
   EXPECT_NE(html.find("coverage: 3 pixels &gt; 0 allowed"), std::string::npos);
   EXPECT_NE(html.find(">inf<"), std::string::npos);  // infinite PSNR is written, not "nan" or a huge number
+}
+
+// The case's verdicts on the page: its row says "errors E, allowed A", its legend lists each rule
+// that occurred with its count and verdict and what the mask shows for it; a case without
+// verdicts says why; the script gets the rules by RuleId.
+TEST(IndexHtml, ListsEachCaseVerdictsByRule) {
+  RunReport r;
+  r.reference_backend = "cpu", r.test_backend = "vk-raster";
+  CaseReport judged = make_case("cube/faceted/0", "c0", true), unjudged = make_case("pair", "c1", false);
+  CaseVerdicts& v = judged.verdicts;
+  v.judged = true, v.rules = RuleSet::vulkan, v.errors = 3, v.allowed = 5;
+  v.by_rule[size_t(RuleId::coverage_outside)] = 3, v.by_rule[size_t(RuleId::coverage_snapping)] = 5;
+  unjudged.verdicts = unjudged_case("image pairs <carry> no geometry");
+  r.cases = {judged, unjudged};
+  const std::string html = index_html(r);
+  const size_t c0 = html.find("id=\"case-0\""), c1 = html.find("id=\"case-1\"");
+  ASSERT_NE(c0, std::string::npos);
+  ASSERT_NE(c1, std::string::npos);
+  const std::string row0 = html.substr(c0, html.find("</tbody>", c0) - c0), row1 = html.substr(c1, html.find("</tbody>", c1) - c1);
+  EXPECT_NE(row0.find("errors 3</span>, allowed 5"), std::string::npos) << row0;
+  EXPECT_NE(row0.find("<td><code>coverage.outside</code></td><td><span class=\"verdict error\">error</span></td><td>3</td>"
+                      "<td><span class=\"mask-chip bright\" style=\"background:rgb(255,48,48)\">bright</span></td>"),
+            std::string::npos) << row0;
+  EXPECT_NE(row0.find("<td><code>coverage.snapping</code></td><td><span class=\"verdict allowed\">allowed</span></td><td>5</td>"
+                      "<td><span class=\"mask-chip dim\" style=\"background:rgb(102,19,19)\">dim</span></td>"),
+            std::string::npos) << row0;
+  EXPECT_LT(row0.find("coverage.outside"), row0.find("coverage.snapping"));  // errors first
+  EXPECT_EQ(row0.find("visibility.depth-tie"), std::string::npos);         // only the rules that occurred
+  EXPECT_NE(row0.find("bright: error, dim: allowed"), std::string::npos);  // under the mask
+  EXPECT_NE(row1.find("no verdicts: image pairs &lt;carry&gt; no geometry"), std::string::npos) << row1;
+  EXPECT_EQ(row1.find("errors 0"), std::string::npos);
+  // The script's rule table, by RuleId, and the probe's layout.
+  const size_t page = html.find("window.RASTER_PAGE = ");
+  ASSERT_NE(page, std::string::npos);
+  size_t at = page;
+  for (const Rule& rl : all_rules()) {
+    at = html.find(std::string("{\"allows\":") + (rl.allows ? "true" : "false") + ",\"figure\":", at);
+    ASSERT_NE(at, std::string::npos) << rl.name;
+    at = html.find(std::string("\"name\":\"") + rl.name + "\"", at);
+    ASSERT_NE(at, std::string::npos) << rl.name;
+  }
+  EXPECT_NE(html.find("\"pixelBytes\":" + std::to_string(PROBE_PIXEL_BYTES), page), std::string::npos);
 }
 
 // Tricky: a case name is user text (scene-set entries); a raw '<' would open a tag.
