@@ -18,12 +18,15 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
 
   // probe.js files: rasterProbe(file, {x, y, w, h, data}) once loaded.
   const probes = {}, waiting = {};
+  // A probe.js of another layout (an older raster's, copied by --merge) is not read at all.
+  const otherLayout = {};
   window.rasterProbe = function (file, region) {
     const text = atob(region.data), bytes = new Uint8Array(text.length);
     for (let i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
     region.view = new DataView(bytes.buffer);
-    probes[file] = region;
-    (waiting[file] || []).forEach(f => f(region));
+    otherLayout[file] = bytes.length !== region.w * region.h * PROBE.pixelBytes;
+    probes[file] = otherLayout[file] ? null : region;
+    (waiting[file] || []).forEach(f => f(probes[file]));
     delete waiting[file];
   };
   function loadProbe(img, done) {
@@ -106,7 +109,8 @@ inline constexpr const char* REPORT_SCRIPT = R"JS(
     if (!region || x < region.x || y < region.y || x >= region.x + region.w || y >= region.y + region.h) {
       table.innerHTML = head + '<tr><td colspan="3">' + (region
         ? 'numbers only in x ' + region.x + '..' + (region.x + region.w - 1) + ', y ' + region.y + '..' +
-          (region.y + region.h - 1) + ' (around the worst difference)'
+          (region.y + region.h - 1) + ' (around the worst error, else the worst difference)'
+        : otherLayout[img.dataset.probe] ? 'its probe.js has another layout (an older raster wrote it)'
         : 'no pixel data for this case') + '</td></tr>';
       return;
     }
