@@ -78,18 +78,18 @@ std::vector<std::string> threshold_failures(const PairDiff& d, const Thresholds&
 }
 
 // Writes the case's four images and the magnifier's data under out/cases/<folder>/ and fills in
-// their relative paths.
+// their relative paths. The mask and the magnifier read the verdicts' per-pixel rule and figure.
 void write_case_images(const fs::path& out, const std::string& folder, const FrameData& reference,
                        const FrameData& test, CaseReport& c) {
   const fs::path dir = out / "cases" / folder;
   fs::create_directories(dir);
-  const Image heat = heatmap_image(c.diff), mask = class_mask_image(c.diff, reference);
+  const Image heat = heatmap_image(c.diff), mask = class_mask_image(c.diff, reference, c.verdicts.rule_at);
   c.reference_png = "cases/" + folder + "/reference.png";
   c.test_png = "cases/" + folder + "/test.png";
   c.heatmap_png = "cases/" + folder + "/heatmap.png";
   c.mask_png = "cases/" + folder + "/mask.png";
   c.probe_js = "cases/" + folder + "/probe.js";
-  const std::string probe = probe_script(c.probe_js, c.diff, reference, test);
+  const std::string probe = probe_script(c.probe_js, c.diff, c.verdicts, reference, test);
   write_files_atomically({{(out / c.probe_js).string(), {probe.begin(), probe.end()}},
                           {(out / c.reference_png).string(), encode_png(reference.width, reference.height, reference.colour)},
                           {(out / c.test_png).string(), encode_png(test.width, test.height, test.colour)},
@@ -135,6 +135,7 @@ void finish_case(const fs::path& out, const std::string& folder, const FrameData
   c.failures.insert(c.failures.end(), other_failures.begin(), other_failures.end());
   write_case_images(out, folder, a, b, c);
   c.verdicts.rule_at.clear(), c.verdicts.rule_at.shrink_to_fit();
+  c.verdicts.figure_at.clear(), c.verdicts.figure_at.shrink_to_fit();
   c.diff.classes.clear(), c.diff.classes.shrink_to_fit();
   c.diff.magnitude.clear(), c.diff.magnitude.shrink_to_fit();
   print_case_line(run.cases.size(), count, c);

@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "html_text.h"
 #include "images.h"
+#include "pixel_probe.h"
 #include "report_script.h"
 #include "severity.h"
 
@@ -75,6 +78,13 @@ img.probe { cursor: crosshair; }
 #lens .lens-images { display: flex; gap: 6px; }
 #lens figure { margin: 0; text-align: center; font-size: 12px; }
 #lens canvas { display: block; image-rendering: pixelated; border: 1px solid #ccc; }
+#lens td.lens-verdict { text-align: left; white-space: normal; max-width: 300px; }
+.verdicts { font-size: 13px; margin-top: 4px; }
+.verdict { display: inline-block; padding: 0 5px; border-radius: 3px; font-size: 12px; font-weight: 600; }
+.verdict.error { background: #c62828; color: #fff; } .verdict.allowed { background: #dde8dd; color: #1b5e20; }
+.mask-chip { display: inline-block; padding: 0 5px; border-radius: 3px; font-size: 12px; }
+.mask-chip.bright { color: #000; font-weight: 700; } .mask-chip.dim { color: #ddd; }
+table.verdict-legend td:last-child, table.verdict-legend th:last-child { text-align: left; }
 )";
 
 struct ClassInfo {
@@ -117,9 +127,11 @@ std::string legend(const RunReport& r) {
        "pixel through magma on a log scale, entry 255&middot;ln(1+d)/ln(1+max), so the frame's largest "
        "difference is the top of the map and 1-LSB noise stays visible beside it (the legend under each "
        "heatmap gives the scale). "
-       "Mask: each differing pixel in its class colour; equal pixels show the reference at a quarter of "
-       "its brightness. Coordinates are (x, y) with y up from the bottom row. Click an image for full "
-       "size.</p>\n";
+       "Mask: each differing pixel in its class colour, bright where its verdict is an error, dimmed (" +
+       std::to_string(20 * MASK_ALLOWED_FIFTHS) +
+       " % of the colour over the darkened reference) where a rule allows it, bright too where there are no "
+       "verdicts; equal pixels show the reference at a quarter of its brightness. Each case lists the rules that "
+       "judged its pixels. Coordinates are (x, y) with y up from the bottom row. Click an image for full size.</p>\n";
   return h;
 }
 
@@ -148,6 +160,7 @@ std::string probed_thumbnail(const CaseReport& c, size_t index, bool reference) 
                   "\" data-w=\"" + std::to_string(c.diff.width) + "\" data-h=\"" + std::to_string(c.diff.height) +
                   "\" data-ref-src=\"" + escape(href(c.reference_png)) + "\" data-test-src=\"" + escape(href(c.test_png)) + "\"";
   if (!c.probe_js.empty()) h += " data-probe=\"" + escape(c.probe_js) + "\" data-probe-url=\"" + escape(href(c.probe_js)) + "\"";
+  h += " data-judged=\"" + std::to_string(c.verdicts.judged ? c.verdicts.errors + c.verdicts.allowed : 0) + "\"";
   h += "><span class=\"caption\">" + std::string(reference ? "reference" : "test") + "</span></a>";
   if (reference) h += "<button class=\"flip\" type=\"button\" data-target=\"" + id + "\">show test</button>";
   return h;
@@ -194,6 +207,47 @@ std::string backend_table(const CaseReport& c) {
   return h;
 }
 
+// "errors E, allowed A" (under which rules), or why there are no verdicts.
+std::string verdict_line(const CaseVerdicts& v) {
+  if (!v.judged) return "<div class=\"verdicts note\">no verdicts: " + escape(v.not_judged) + "</div>";
+  return "<div class=\"verdicts\">" + std::string(v.errors ? "<span class=\"verdict error\">" : "<span>") + "errors " +
+         std::to_string(v.errors) + "</span>, allowed " + std::to_string(v.allowed) + " <span class=\"note\">(" +
+         escape(RULE_SET_NAMES[int(v.rules)]) + " rules)</span></div>";
+}
+
+// How the mask shows a rule's pixels, in the coverage colour: bright, or dimmed as over black.
+std::string mask_chip(bool allows) {
+  std::string rgb;
+  for (std::uint8_t c : CLASS_COLOURS[size_t(DiffClass::coverage)])
+    rgb += (rgb.empty() ? "" : ",") + std::to_string(allows ? (MASK_ALLOWED_FIFTHS * c + 2) / 5 : c);
+  return "<span class=\"mask-chip " + std::string(allows ? "dim" : "bright") + "\" style=\"background:rgb(" + rgb + ")\">" +
+         (allows ? "dim" : "bright") + "</span>";
+}
+
+std::string verdict_badge(bool allows) {
+  return allows ? "<span class=\"verdict allowed\">allowed</span>" : "<span class=\"verdict error\">error</span>";
+}
+
+// The case's legend of verdicts: each rule that judged a pixel, errors first, with its count and
+// what the mask shows for it.
+std::string verdict_table(const CaseVerdicts& v) {
+  if (!v.judged)
+    return "<div class=\"note\">No verdicts (" + escape(v.not_judged) + "): the mask shows every differing pixel bright.</div>\n";
+  std::string h = "<table class=\"num verdict-legend\"><tr><th>rule (" + escape(RULE_SET_NAMES[int(v.rules)]) +
+                  ")</th><th>verdict</th><th>pixels</th><th>mask</th><th>figure</th></tr>\n";
+  bool any = false;
+  for (bool allows : {false, true})
+    for (const Rule& r : all_rules()) {
+      const std::size_t n = v.by_rule[size_t(r.id)];
+      if (!n || r.allows != allows) continue;
+      any = true;
+      h += "<tr>" + td("<code>" + escape(r.name) + "</code>") + td(verdict_badge(r.allows)) + td(std::to_string(n)) +
+           td(mask_chip(r.allows)) + td(escape(r.figure), "note") + "</tr>\n";
+    }
+  if (!any) h += "<tr><td colspan=\"5\">no differing pixel to judge</td></tr>\n";
+  return h + "</table>\n<div class=\"note\">Mask: an error bright in its class colour; a pixel a rule allows dimmed.</div>\n";
+}
+
 // The escaped name with a line-break opportunity after each '/', so "scene/mode/angle" wraps there.
 std::string breakable(const std::string& name) {
   std::string out;
@@ -205,6 +259,7 @@ std::string name_cell(const CaseReport& c) {
   std::string h = "<div class=\"name\">" + breakable(c.name) + "</div>";
   h += c.passed() ? "<span class=\"badge pass\">PASS</span>" : "<span class=\"badge fail\">FAIL</span>";
   h += " <span class=\"note\">" + std::to_string(c.diff.width) + "x" + std::to_string(c.diff.height) + "</span>";
+  h += verdict_line(c.verdicts);
   if (!c.failures.empty()) {
     h += "<ul class=\"failures\">";
     for (const std::string& f : c.failures) h += "<li>" + escape(f) + "</li>";
@@ -222,15 +277,20 @@ std::string heatmap_caption(const PairDiff& d) {
          "</div>";
 }
 
+std::string mask_caption(const CaseVerdicts& v) {
+  return "<div class=\"caption\">" +
+         std::string(v.judged ? "bright: error, dim: allowed" : "no verdicts: every difference bright") + "</div>";
+}
+
 // One case: its name and images, then its figures across the row below.
 std::string case_rows(const CaseReport& c, size_t index) {
   std::string h = "<tbody class=\"case " + std::string(c.passed() ? "pass" : "fail") + "\" id=\"case-" +
                   std::to_string(index) + "\">\n<tr>";
   h += td(name_cell(c), "case-name") + td(probed_thumbnail(c, index, true)) +
        td(probed_thumbnail(c, index, false)) + td(thumbnail(c.heatmap_png, "heatmap") + heatmap_caption(c.diff)) +
-       td(thumbnail(c.mask_png, "mask"));
+       td(thumbnail(c.mask_png, "mask") + mask_caption(c.verdicts));
   h += "</tr>\n<tr><td></td><td colspan=\"4\"><div class=\"figures\"><div>" + class_table(c.diff) + "</div><div>" +
-       backend_table(c) + "</div></div></td></tr>\n</tbody>\n";
+       backend_table(c) + "</div><div>" + verdict_table(c.verdicts) + "</div></div></td></tr>\n</tbody>\n";
   return h;
 }
 
@@ -289,13 +349,28 @@ std::string failure_index(const RunReport& r) {
   return h.empty() ? "" : "<p>Failed: " + h + "</p>\n";
 }
 
+// What the page's script reads from the C++ side: the class names, the rules (indexed by RuleId)
+// and the probe's byte layout (pixel_probe.h), so none of them is written twice by hand.
+std::string page_data() {
+  nlohmann::json rules = nlohmann::json::array();
+  for (const Rule& r : all_rules()) rules.push_back({{"name", r.name}, {"allows", r.allows}, {"figure", r.figure}});
+  const nlohmann::json page = {
+      {"classes", DIFF_CLASS_NAMES},
+      {"rules", rules},
+      {"probe", {{"pixelBytes", PROBE_PIXEL_BYTES}, {"ruleOffset", PROBE_RULE_OFFSET}, {"figureOffset", PROBE_FIGURE_OFFSET},
+                 {"sideOffset", PROBE_SIDE_OFFSET}, {"sideBytes", PROBE_SIDE_BYTES}}}};
+  std::string text = page.dump();
+  for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");  // no "</script>"
+  return "<script>window.RASTER_PAGE = " + text + ";</script>\n";
+}
+
 }  // namespace
 
 std::string index_html(const RunReport& report) {
   const size_t failed = report.failed();
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raster compare: " +
                   escape(report.reference_backend) + " vs " + escape(report.test_backend) + "</title>\n<style>" +
-                  CSS + "</style>\n<script>" + REPORT_SCRIPT + "</script>\n</head>\n<body>\n";
+                  CSS + "</style>\n" + page_data() + "<script>" + REPORT_SCRIPT + "</script>\n</head>\n<body>\n";
   h += header(report, failed) + matrix(report) + failure_index(report) + legend(report);
   h += "<table class=\"cases\">\n<thead><tr><th>case</th><th>reference</th><th>test</th><th>heatmap "
        "|&Delta;|</th><th>class mask</th></tr></thead>\n";

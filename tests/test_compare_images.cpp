@@ -9,6 +9,7 @@
 
 #include "images.h"
 #include "magma.h"
+#include "pixel_probe.h"
 #include "report_html.h"
 
 namespace ro {
@@ -117,7 +118,7 @@ TEST(ClassMask, ColoursEachClassAndDarkensSamePixels) {
   ref.width = DIFF_CLASS_COUNT, ref.height = 2;
   ref.colour.assign(size_t(DIFF_CLASS_COUNT) * 2, rgba(200, 101, 43));
   for (int c = 0; c < DIFF_CLASS_COUNT; ++c) d.classes[size_t(DIFF_CLASS_COUNT + c)] = DiffClass(c);  // top row
-  const Image im = class_mask_image(d, ref);
+  const Image im = class_mask_image(d, ref, {});
   ASSERT_EQ(im.width, DIFF_CLASS_COUNT);
   ASSERT_GT(im.height, 2);
   EXPECT_EQ(frame_pixel(im, d, 0, 1), rgba(50, 25, 10));  // same
@@ -126,13 +127,40 @@ TEST(ClassMask, ColoursEachClassAndDarkensSamePixels) {
   for (int x = 0; x < DIFF_CLASS_COUNT; ++x) EXPECT_EQ(frame_pixel(im, d, x, 0), rgba(50, 25, 10));
 }
 
+// Tricky: with verdicts an error and an allowed pixel of the same class must not look alike: the
+// error bright, the allowed one 40 % of the colour over the darkened reference (per channel,
+// rounded); a pixel without a verdict (rule 0) and a mask without verdicts stay bright.
+TEST(ClassMask, ErrorsBrightAllowedDimmed) {
+  PairDiff d = blank_diff(4, 1);
+  d.classes = {DiffClass::coverage, DiffClass::coverage, DiffClass::shading_1lsb, DiffClass::same};
+  FrameData ref;
+  ref.width = 4, ref.height = 1;
+  ref.colour.assign(4, rgba(200, 101, 43));  // darkened: (50, 25, 10)
+  const std::vector<std::uint8_t> rule_at = {std::uint8_t(int(RuleId::coverage_outside) + 1),
+                                             std::uint8_t(int(RuleId::coverage_snapping) + 1), 0, 0};
+  ASSERT_FALSE(rule(RuleId::coverage_outside).allows);
+  ASSERT_TRUE(rule(RuleId::coverage_snapping).allows);
+  const Image im = class_mask_image(d, ref, rule_at);
+  const auto& red = CLASS_COLOURS[size_t(DiffClass::coverage)];  // (255, 48, 48)
+  EXPECT_EQ(frame_pixel(im, d, 0, 0), rgba(red));                 // error: bright
+  EXPECT_EQ(frame_pixel(im, d, 1, 0), rgba(132, 34, 25));        // (2 * 255 + 3 * 50 + 2) / 5, ...
+  EXPECT_NE(frame_pixel(im, d, 0, 0), frame_pixel(im, d, 1, 0));
+  EXPECT_EQ(frame_pixel(im, d, 2, 0), rgba(CLASS_COLOURS[size_t(DiffClass::shading_1lsb)]));  // no verdict
+  EXPECT_EQ(frame_pixel(im, d, 3, 0), rgba(50, 25, 10));                                    // same
+  // No verdicts at all (image pairs): every differing pixel bright.
+  const Image unjudged = class_mask_image(d, ref, {});
+  EXPECT_EQ(frame_pixel(unjudged, d, 1, 0), rgba(red));
+  // A rule_at of another size would be read out of bounds.
+  EXPECT_THROW(class_mask_image(d, ref, std::vector<std::uint8_t>(3, 0)), std::invalid_argument);
+}
+
 // Tricky: a reference of another size would be read out of bounds.
 TEST(ClassMask, ReferenceOfAnotherSizeThrows) {
   PairDiff d = blank_diff(4, 4);
   FrameData ref;
   ref.width = 4, ref.height = 3;
   ref.colour.assign(12, 0);
-  EXPECT_THROW(class_mask_image(d, ref), std::invalid_argument);
+  EXPECT_THROW(class_mask_image(d, ref, {}), std::invalid_argument);
 }
 
 CaseReport make_case(const std::string& name, const std::string& dir, bool fail) {
@@ -164,6 +192,48 @@ TEST(IndexHtml, ListsFailuresFirst) {
   EXPECT_LT(c0, c2);  // passes keep the report's order
   EXPECT_NE(html.find("coverage: 3 pixels &gt; 0 allowed"), std::string::npos);
   EXPECT_NE(html.find(">inf<"), std::string::npos);  // infinite PSNR is written, not "nan" or a huge number
+}
+
+// The case's verdicts on the page: its row says "errors E, allowed A", its legend lists each rule
+// that occurred with its count and verdict and what the mask shows for it; a case without
+// verdicts says why; the script gets the rules by RuleId.
+TEST(IndexHtml, ListsEachCaseVerdictsByRule) {
+  RunReport r;
+  r.reference_backend = "cpu", r.test_backend = "vk-raster";
+  CaseReport judged = make_case("cube/faceted/0", "c0", true), unjudged = make_case("pair", "c1", false);
+  CaseVerdicts& v = judged.verdicts;
+  v.judged = true, v.rules = RuleSet::vulkan, v.errors = 3, v.allowed = 5;
+  v.by_rule[size_t(RuleId::coverage_outside)] = 3, v.by_rule[size_t(RuleId::coverage_snapping)] = 5;
+  unjudged.verdicts = unjudged_case("image pairs <carry> no geometry");
+  r.cases = {judged, unjudged};
+  const std::string html = index_html(r);
+  const size_t c0 = html.find("id=\"case-0\""), c1 = html.find("id=\"case-1\"");
+  ASSERT_NE(c0, std::string::npos);
+  ASSERT_NE(c1, std::string::npos);
+  const std::string row0 = html.substr(c0, html.find("</tbody>", c0) - c0), row1 = html.substr(c1, html.find("</tbody>", c1) - c1);
+  EXPECT_NE(row0.find("errors 3</span>, allowed 5"), std::string::npos) << row0;
+  EXPECT_NE(row0.find("<td><code>coverage.outside</code></td><td><span class=\"verdict error\">error</span></td><td>3</td>"
+                      "<td><span class=\"mask-chip bright\" style=\"background:rgb(255,48,48)\">bright</span></td>"),
+            std::string::npos) << row0;
+  EXPECT_NE(row0.find("<td><code>coverage.snapping</code></td><td><span class=\"verdict allowed\">allowed</span></td><td>5</td>"
+                      "<td><span class=\"mask-chip dim\" style=\"background:rgb(102,19,19)\">dim</span></td>"),
+            std::string::npos) << row0;
+  EXPECT_LT(row0.find("coverage.outside"), row0.find("coverage.snapping"));  // errors first
+  EXPECT_EQ(row0.find("visibility.depth-tie"), std::string::npos);         // only the rules that occurred
+  EXPECT_NE(row0.find("bright: error, dim: allowed"), std::string::npos);  // under the mask
+  EXPECT_NE(row1.find("no verdicts: image pairs &lt;carry&gt; no geometry"), std::string::npos) << row1;
+  EXPECT_EQ(row1.find("errors 0"), std::string::npos);
+  // The script's rule table, by RuleId, and the probe's layout.
+  const size_t page = html.find("window.RASTER_PAGE = ");
+  ASSERT_NE(page, std::string::npos);
+  size_t at = page;
+  for (const Rule& rl : all_rules()) {
+    at = html.find(std::string("{\"allows\":") + (rl.allows ? "true" : "false") + ",\"figure\":", at);
+    ASSERT_NE(at, std::string::npos) << rl.name;
+    at = html.find(std::string("\"name\":\"") + rl.name + "\"", at);
+    ASSERT_NE(at, std::string::npos) << rl.name;
+  }
+  EXPECT_NE(html.find("\"pixelBytes\":" + std::to_string(PROBE_PIXEL_BYTES), page), std::string::npos);
 }
 
 // Tricky: a case name is user text (scene-set entries); a raw '<' would open a tag.
