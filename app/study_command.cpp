@@ -72,12 +72,9 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 void split_wrong(StudyRun& run, const PairDiff& d, const FrameData& reference, const FrameData& test,
                  const FrameGeometry& geometry, const RuleParameters& p) {
   if (!run.wrong()) return;
-  const CaseVerdicts v = judge_case(d, reference, test, geometry, RuleSet::vulkan, p);
-  for (std::size_t i = 0; i < d.classes.size(); ++i) {
-    const DiffClass c = d.classes[i];
-    if (c != DiffClass::coverage && c != DiffClass::visibility && c != DiffClass::texel) continue;
-    ++(rule(RuleId(v.rule_at[i] - 1)).allows ? run.wrong_allowed : run.wrong_errors);
-  }
+  const unsigned wrong = 1u << unsigned(DiffClass::coverage) | 1u << unsigned(DiffClass::visibility) | 1u << unsigned(DiffClass::texel);
+  const CaseVerdicts v = judge_case(d, reference, test, geometry, RuleSet::vulkan, p, wrong);
+  run.wrong_errors = v.errors, run.wrong_allowed = v.allowed;
 }
 
 // Where a run sits in its case: a variant's run on one backend, or the driver's (variant -1).

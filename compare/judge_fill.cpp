@@ -50,6 +50,19 @@ bool pair_encloses(const GeometryTriangle& a, const GeometryTriangle& b, double 
   return false;
 }
 
+// Some edge is negative at the sample by more than moving every vertex by `reach` pixels (each
+// axis) can change it, with room for double rounding: outside under every snapping.
+bool surely_outside(const GeometryTriangle& t, double sx, double sy, double reach) {
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec2 a = t.p[(k + 1) % 3], b = t.p[(k + 2) % 3];
+    const double l = (b.x - a.x) * (sy - a.y), r = (b.y - a.y) * (sx - a.x);
+    const double bound = reach * (2 * std::fabs(sy - a.y) + 2 * std::fabs(sx - a.x) + std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) +
+                         4 * reach * reach + 0x1p-40 * (std::fabs(l) + std::fabs(r));
+    if (l - r < -bound) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 FillJudge::FillJudge(const FrameGeometry& g, const RuleParameters& p)
@@ -66,14 +79,19 @@ FillJudge::FillJudge(const FrameGeometry& g, const RuleParameters& p)
 
 PixelVerdict FillJudge::judge(DiffClass cls, const FrameData& ref, const FrameData& test, std::size_t i, int x, int y) const {
   const double sx = x + 0.5, sy = y + 0.5;
+  const bool winners = ref.winner.size() == test.winner.size() && !ref.winner.empty();
+  const std::int64_t wr = winners ? ref.winner[i] : -1, wt = winners ? test.winner[i] : -1;
   // The triangles whose snapping box can reach the sample, each with its reach and depth there.
   std::vector<Candidate> cands;
   for (std::uint32_t k : bins_.at(x, y)) {
     const GeometryTriangle& t = g_.triangles[k];
-    const double r = snap_reach_px(t, p_) + 1.0;  // a pixel more: near misses get their figure
+    const double reach_px = snap_reach_px(t, p_), r = reach_px + 1.0;  // a pixel more: near misses get their figure
     if (sx < std::min({t.p[0].x, t.p[1].x, t.p[2].x}) - r || sx > std::max({t.p[0].x, t.p[1].x, t.p[2].x}) + r ||
         sy < std::min({t.p[0].y, t.p[1].y, t.p[2].y}) - r || sy > std::max({t.p[0].y, t.p[1].y, t.p[2].y}) + r)
       continue;
+    // Far outside one edge (a sound double bound, snap_cover.h): it cannot cover the sample; only
+    // the two winners need its figure.
+    if (t.winner != wr && t.winner != wt && surely_outside(t, sx, sy, reach_px)) continue;
     CoverReach reach = cover_reach(t, sx, sy, p_);
     if (t.beyond_near) {  // the contract never draws it: at most allowed, never required
       reach.can_cover = reach.can_cover && t.near_margin <= p_.near_relative;
@@ -94,8 +112,6 @@ PixelVerdict FillJudge::judge(DiffClass cls, const FrameData& ref, const FrameDa
   }
   for (Candidate& c : cands) c.depth = depth_interval(*c.part, sx, sy, p_);
 
-  const bool winners = ref.winner.size() == test.winner.size() && !ref.winner.empty();
-  const std::int64_t wr = winners ? ref.winner[i] : -1, wt = winners ? test.winner[i] : -1;
   PixelVerdict v;
   const Candidate* t = find(cands, wt);
   if (winners && wt >= 0 && !winners_.count(wt)) {

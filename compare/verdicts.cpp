@@ -32,7 +32,7 @@ CaseVerdicts unjudged_case(const std::string& why) {
 }
 
 CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const FrameData& test, const FrameGeometry& geometry,
-                        RuleSet rules, const RuleParameters& parameters) {
+                        RuleSet rules, const RuleParameters& parameters, unsigned classes) {
   CaseVerdicts v;
   v.rules = rules, v.judged = true, v.parameters = parameters;
   v.rule_at.assign(diff.classes.size(), 0);
@@ -44,7 +44,7 @@ CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const 
     for (int x = 0; x < diff.width; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(diff.width) + std::size_t(x);
       const DiffClass cls = diff.classes[i];
-      if (cls == DiffClass::same) continue;
+      if (cls == DiffClass::same || !(classes >> unsigned(cls) & 1u)) continue;
       PixelVerdict p;
       if (rules == RuleSet::contract) {
         p.x = x, p.y = y, p.cls = cls, p.rule = RuleId::contract_exact, p.figure = diff.magnitude[i];

@@ -46,8 +46,12 @@ struct CaseVerdicts {
 CaseVerdicts unjudged_case(const std::string& why);
 
 // Judges every pixel `diff` found differing. `reference` and `test` are the frames diff was
-// taken from; `geometry` the case's frame after the vertex stage.
+// taken from; `geometry` the case's frame after the vertex stage. `classes` (bit 1 << DiffClass):
+// only those classes are judged (the study judges its wrong pixels alone); the others are left
+// without a verdict and out of the counts.
+inline constexpr unsigned ALL_CLASSES = ~0u;
 CaseVerdicts judge_case(const PairDiff& diff, const FrameData& reference, const FrameData& test,
-                        const FrameGeometry& geometry, RuleSet rules, const RuleParameters& parameters);
+                        const FrameGeometry& geometry, RuleSet rules, const RuleParameters& parameters,
+                        unsigned classes = ALL_CLASSES);
 
 }  // namespace ro
