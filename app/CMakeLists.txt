@@ -1,6 +1,7 @@
 find_package(glfw3 3.3 REQUIRED)
 add_executable(raster
   main.cpp
+  steady_allocator.cpp
   render_command.cpp
   compare_command.cpp
   exec_backend.cpp

@@ -4,7 +4,6 @@
 // times the same frame in its own process (bench_anchor.h). Median and minimum per cell.
 #include "bench_command.h"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -118,17 +117,6 @@ struct WorkDir {
   }
 };
 
-// The columns share one process, so one column's frees must not change what the next column's
-// frame costs: with glibc's dynamic thresholds, a backend freeing its big buffers can make the
-// heap shrink and the next column's frame fault its pages in again (the cpu on the million-
-// triangle grid took 230 ms a frame interleaved with the gpu, 167 ms alone; 171 ms interleaved
-// with the thresholds fixed). No trimming and no mmap below 1 GiB: each column's frames reuse warm memory, as
-// a program rendering frame after frame does (docs/benchmarks.md, "raster bench").
-void steady_allocator() {
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-}
-
 // A column of the project's: its backend with its own long-lived renderer and frame.
 struct Runner {
   std::size_t column;
@@ -192,7 +180,7 @@ int run_bench(const BenchOptions& o) {
   WorkDir work;
   const BenchAnchor anchor(o.anchor, o.exec_timeout, work.path);
   const SceneSet set = load_scene_set(o.set.empty() ? asset_dir() + "/scenes/sets/bench.json" : o.set);
-  steady_allocator();
+  // (main() has set the allocator for frame after frame, as for every subcommand: steady_allocator.h.)
 
   BenchReport report;
   report.set = set.path;

@@ -9,10 +9,12 @@
 #include "errors.h"
 #include "compare_command.h"
 #include "render_command.h"
+#include "steady_allocator.h"
 #include "study_command.h"
 #include "view_command.h"
 
 int main(int argc, char** argv) {
+  ro::steady_allocator();  // every subcommand times and renders frames under the same allocator
   CLI::App app{"raster-oracle: a CPU reference and a Vulkan compute rasterizer that cross-check each other"};
   app.require_subcommand(1);
   int exit_status = 0;
