@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <iostream>
 #include <numeric>
 #include <nlohmann/json.hpp>
@@ -482,22 +483,127 @@ class GlFrame {
       draws_.push_back({&o, GLint(first), GLsizei(v.size() - first), textured ? load_texture(o) : 0});
     }
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+    vertices_ = std::move(v);
   }
 
   const Frame& frame_;
   GLuint program_ = 0;
   std::vector<Draw> draws_;
+  std::vector<Vertex> vertices_;  // what the buffer holds, for the timing frame (TimingFrame)
+
+  friend class TimingFrame;
+};
+
+// What a GL application drawing this picture would draw, for the timing mode (--time; the fair
+// anchor of docs/benchmarks.md, issue 41): one program for the mode with only the attributes and
+// varyings it reads, its own framebuffer with an RGBA8 colour attachment and a 24-bit depth
+// attachment (GL_DEPTH_COMPONENT24: the depth a window's default framebuffer has, and what
+// moderngl's simple_framebuffer gives the plain program, ../shared/anchors/), nothing else
+// bound, the depth test with GL's own near/far clipping (no clamp, no discard). The same
+// vertices (the triangle file's snapped window positions), textures and draws as GlFrame.
+class TimingFrame {
+ public:
+  explicit TimingFrame(const GlFrame& gl) : gl_(gl) {
+    const int mode = gl.frame_.mode;
+    const bool faceted = mode == 2 || mode == 5, smooth = mode == 3 || mode >= 6, textured = mode >= 4;
+    std::string vs = "#version 450 core\nlayout(location = 0) in vec3 pos;\nuniform vec2 size;\n", fs = "#version 450 core\n";
+    std::string vs_body = "  gl_Position = vec4(2.0 * pos.x / size.x - 1.0, 1.0 - 2.0 * pos.y / size.y, pos.z, 1.0);\n";
+    auto varying = [&](int location, const char* type, const char* name, const char* qualifier) {
+      vs += "layout(location = " + std::to_string(location) + ") in " + type + " a_" + name + ";\n" + qualifier + "out " + type +
+            " v_" + name + ";\n";
+      fs += std::string(qualifier) + "in " + type + " v_" + name + ";\n";
+      vs_body += std::string("  v_") + name + " = a_" + name + ";\n";
+    };
+    if (smooth) varying(1, "vec3", "colour", "");
+    if (textured) varying(2, "vec2", "uv", "");
+    if (faceted) varying(3, "vec3", "face", "flat ");
+    if (textured) fs += "uniform sampler2D tex;\n";
+    fs += "layout(location = 0) out vec4 out_colour;\nvoid main() {\n";
+    const std::string texel = textured ? "texture(tex, v_uv).rgb" : "vec3(1.0)";
+    const std::string colour = mode == 1 ? "vec3(gl_FragCoord.z)" : mode == 2 ? "v_face" : mode == 3 ? "v_colour"
+                               : mode == 4 ? texel : mode == 5 ? texel + " * v_face" : texel + " * v_colour";
+    fs += "  out_colour = vec4(" + colour + ", 1.0);\n}\n";
+    vs += "void main() {\n" + vs_body + "}\n";
+    program_ = glCreateProgram();
+    glAttachShader(program_, compile(GL_VERTEX_SHADER, vs.c_str()));
+    glAttachShader(program_, compile(GL_FRAGMENT_SHADER, fs.c_str()));
+    glLinkProgram(program_);
+    GLint linked = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+    if (!linked) fail("timing shader link failed");
+    glUseProgram(program_);
+    glUniform2f(glGetUniformLocation(program_, "size"), float(gl.frame_.width), float(gl.frame_.height));
+    if (textured) glUniform1i(glGetUniformLocation(program_, "tex"), 0);
+    // Only the attributes the program reads, packed.
+    std::vector<float> data;
+    for (const Vertex& v : gl.vertices_) {
+      data.insert(data.end(), v.pos, v.pos + 3);
+      if (smooth) data.insert(data.end(), v.colour, v.colour + 3);
+      if (textured) data.insert(data.end(), v.uv, v.uv + 2);
+      if (faceted) data.insert(data.end(), v.face, v.face + 3);
+    }
+    const GLsizei stride = GLsizei((3 + (smooth ? 3 : 0) + (textured ? 2 : 0) + (faceted ? 3 : 0)) * sizeof(float));
+    GLuint vbo = 0;
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    std::size_t offset = 0;
+    auto attribute = [&](GLuint location, int size) {
+      glEnableVertexAttribArray(location);
+      glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset * sizeof(float)));
+      offset += std::size_t(size);
+    };
+    attribute(0, 3);
+    if (smooth) attribute(1, 3);
+    if (textured) attribute(2, 2);
+    if (faceted) attribute(3, 3);
+    GLuint rb[2] = {};
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glGenRenderbuffers(2, rb);
+    const GLenum formats[2] = {GL_RGBA8, GL_DEPTH_COMPONENT24}, points[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+    for (int k = 0; k < 2; ++k) {
+      glBindRenderbuffer(GL_RENDERBUFFER, rb[k]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[k], gl.frame_.width, gl.frame_.height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, points[k], GL_RENDERBUFFER, rb[k]);
+    }
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("GL: the timing framebuffer is incomplete");
+    glDisable(GL_DEPTH_CLAMP);
+    if (GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + hex(e) + " while setting up the timing frame");
+  }
+
+  void draw() {
+    const std::uint32_t b = gl_.frame_.background;
+    glClearColor(float(b & 255u) / 255.0f, float((b >> 8) & 255u) / 255.0f, float((b >> 16) & 255u) / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const GlFrame::Draw& d : gl_.draws_) {
+      glBindTexture(GL_TEXTURE_2D, d.texture);
+      glDrawArrays(GL_TRIANGLES, d.first, d.count);
+    }
+  }
+
+ private:
+  const GlFrame& gl_;
+  GLuint program_ = 0, vao_ = 0, fbo_ = 0;
 };
 
 // The timing mode (`raster bench`'s anchor, docs/benchmarks.md): after the frame written for
 // the oracle, WARMUP untimed and then `frames` timed frames of clear, draw and glFinish, no
 // read-back, each one's wall-clock ms into OUT_DIR/times.json.
-void time_frames(GlFrame& gl, int frames, const fs::path& out_dir) {
+void time_frames(GlFrame& gl, const Frame& frame, int frames, const fs::path& out_dir) {
   constexpr int WARMUP = 2;  // the colour-only state is a new shader variant for llvmpipe to compile
+  // Wireframe keeps its own passes (lines and their end points, colour only); the filled modes
+  // draw as a GL application would (TimingFrame).
+  const bool wireframe = frame.mode == 0;
+  std::unique_ptr<TimingFrame> timing = wireframe ? nullptr : std::make_unique<TimingFrame>(gl);
   std::vector<double> ms;
   for (int k = 0; k < WARMUP + frames; ++k) {
     const auto start = std::chrono::steady_clock::now();
-    gl.draw(false);
+    if (timing) timing->draw();
+    else gl.draw(false);
     glFinish();
     const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (k >= WARMUP) ms.push_back(elapsed);
@@ -505,7 +611,9 @@ void time_frames(GlFrame& gl, int frames, const fs::path& out_dir) {
   const char* threads = std::getenv("LP_NUM_THREADS");
   const json times = {{"frames_ms", ms}, {"warmup_frames", WARMUP},
                       {"gl_renderer", reinterpret_cast<const char*>(glGetString(GL_RENDERER))},
-                      {"lp_num_threads", threads ? json(threads) : json(nullptr)}};
+                      {"lp_num_threads", threads ? json(threads) : json(nullptr)},
+                      {"program", wireframe ? "the adapter's (lines and end points, colour only)" : "one for the mode, its varyings only"},
+                      {"depth_format", wireframe ? "none (no depth test)" : "GL_DEPTH_COMPONENT24"}};
   std::ofstream out(out_dir / "times.json");
   out << times.dump(2) << "\n";
   if (!out) fail("cannot write " + (out_dir / "times.json").string());
@@ -516,7 +624,7 @@ int run(const fs::path& case_path, const fs::path& out_dir, bool window_floats, 
   GlFrame gl(frame, window_floats);
   gl.draw(true);
   gl.write(out_dir);
-  if (frames > 0) time_frames(gl, frames, out_dir);
+  if (frames > 0) time_frames(gl, frame, frames, out_dir);
   return 0;
 }
 
