@@ -5,10 +5,12 @@ and 3840x2160, depth, smooth, texture and texture-smooth, LP_NUM_THREADS 1 and 2
 minimum frame. Prints a table of anchor / plain program per cell; the target (issue 41) is at
 most 1.15x in every cell. A benchmark, not a test: nothing asserts a time.
 
-    bench/anchor_check.py [RASTER] [FRAMES]     (default build/release/app/raster, 9 frames)
+    bench/anchor_check.py [RASTER] [FRAMES] [ROUNDS]     (default build/release/app/raster, 9 frames, 3 rounds)
 
 The plain program needs moderngl, numpy and pillow: a venv is made under build/anchor-venv on
-first use (pip, from PyPI). The two run alternately, cell by cell, so they see the same machine."""
+first use (pip, from PyPI). The two run alternately, ROUNDS times for each size and thread count,
+and each cell keeps the minimum over every round's frames, so both see the same machine (whose
+speed moves by up to 2x between minutes)."""
 import json
 import os
 import re
@@ -19,6 +21,7 @@ import tempfile
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 raster = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build/release/app/raster")
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 9
+rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
 shared = os.environ.get("RASTER_SHARED_ASSETS") or os.path.join(os.path.dirname(root), "shared", "assets")
 plain = os.path.join(os.path.dirname(shared), "anchors", "llvmpipe_gl_bench.py")
 gl_raster = os.path.join(os.path.dirname(os.path.dirname(raster)), "examples", "gl-raster")
@@ -61,15 +64,18 @@ def anchor_minima(w, h, threads, work):
     return minima
 
 
-print(f"gl-raster --time against the plain program, minimum of {frames} frames (ms); target <= 1.15x")
+print(f"gl-raster --time against the plain program, minimum of {rounds} x {frames} frames (ms); target <= 1.15x")
 print("| size | threads | mode | gl-raster | plain | ratio |")
 print("|---|---|---|---|---|---|")
 worst = 0.0
 with tempfile.TemporaryDirectory() as work:
     for w, h in ((1600, 900), (3840, 2160)):
         for threads in (1, 2):
-            a = anchor_minima(w, h, threads, work)
-            p = plain_minima(w, h, threads)
+            a, p = {}, {}
+            for _ in range(rounds):
+                for into, got in ((a, anchor_minima(w, h, threads, work)), (p, plain_minima(w, h, threads))):
+                    for mode, ms in got.items():
+                        into[mode] = min(into.get(mode, ms), ms)
             for mode in MODES:
                 ratio = a[mode] / p[mode]
                 worst = max(worst, ratio)
