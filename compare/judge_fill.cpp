@@ -50,19 +50,6 @@ bool pair_encloses(const GeometryTriangle& a, const GeometryTriangle& b, double 
   return false;
 }
 
-// Some edge is negative at the sample by more than moving every vertex by `reach` pixels (each
-// axis) can change it, with room for double rounding: outside under every snapping.
-bool surely_outside(const GeometryTriangle& t, double sx, double sy, double reach) {
-  for (int k = 0; k < 3; ++k) {
-    const glm::dvec2 a = t.p[(k + 1) % 3], b = t.p[(k + 2) % 3];
-    const double l = (b.x - a.x) * (sy - a.y), r = (b.y - a.y) * (sx - a.x);
-    const double bound = reach * (2 * std::fabs(sy - a.y) + 2 * std::fabs(sx - a.x) + std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) +
-                         4 * reach * reach + 0x1p-40 * (std::fabs(l) + std::fabs(r));
-    if (l - r < -bound) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 FillJudge::FillJudge(const FrameGeometry& g, const RuleParameters& p)

@@ -100,18 +100,30 @@ void set_figure(const GeometryTriangle& t, double sx, double sy, double scale, C
 void huge_reach(const GeometryTriangle& t, double px, double py, double d, double scale, CoverReach& r) {
   bool all_max = true, all_min = true;
   for (int k = 0; k < 3; ++k) {
-    const glm::dvec2 a = t.p[(k + 1) % 3] * scale, b = t.p[(k + 2) % 3] * scale;
-    const double l = (b.x - a.x) * (py - a.y), rr = (b.y - a.y) * (px - a.x);
-    const double e = l - rr;
-    const double bound = d * (2 * std::fabs(py - a.y) + 2 * std::fabs(px - a.x) + std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) +
-                         4 * d * d + 0x1p-50 * (std::fabs(l) + std::fabs(rr));
-    r.edge_min[k] = e - bound, r.edge_max[k] = e + bound;
+    moved_edge_range(t, k, px, py, d, scale, r.edge_min[k], r.edge_max[k]);
     all_max = all_max && r.edge_max[k] >= 0, all_min = all_min && r.edge_min[k] > 0;
   }
   r.can_cover = all_max, r.must_cover = all_min;
 }
 
 }  // namespace
+
+void moved_edge_range(const GeometryTriangle& t, int k, double px, double py, double d, double scale, double& lo, double& hi) {
+  const glm::dvec2 a = t.p[(k + 1) % 3] * scale, b = t.p[(k + 2) % 3] * scale;
+  const double l = (b.x - a.x) * (py - a.y), r = (b.y - a.y) * (px - a.x);
+  const double bound = d * (2 * std::fabs(py - a.y) + 2 * std::fabs(px - a.x) + std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) +
+                       4 * d * d + 0x1p-40 * (std::fabs(l) + std::fabs(r));
+  lo = l - r - bound, hi = l - r + bound;
+}
+
+bool surely_outside(const GeometryTriangle& t, double sx, double sy, double reach_px) {
+  for (int k = 0; k < 3; ++k) {
+    double lo = 0.0, hi = 0.0;
+    moved_edge_range(t, k, sx, sy, reach_px, 1.0, lo, hi);
+    if (hi < 0.0) return true;
+  }
+  return false;
+}
 
 double snap_reach_px(const GeometryTriangle& t, const RuleParameters& p) {
   double s = 0.0;

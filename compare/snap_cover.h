@@ -27,6 +27,14 @@ double snap_reach_px(const GeometryTriangle& t, const RuleParameters& p);
 // The sample at window (sx, sy) (pixels; a pixel centre) against triangle t.
 CoverReach cover_reach(const GeometryTriangle& t, double sx, double sy, const RuleParameters& p);
 
+// Edge k of t (from vertex k+1 to k+2) at (px, py) with every vertex moved by at most d in each
+// axis, everything in units of 1/scale pixel: a sound range [lo, hi] (the change bound of a
+// bilinear function, and double rounding). Used beyond EXACT_LIMIT_PX, and as a fast filter.
+void moved_edge_range(const GeometryTriangle& t, int k, double px, double py, double d, double scale, double& lo, double& hi);
+// Some edge is negative at (sx, sy) (pixels) under every move of the vertices by `reach_px`:
+// outside under every snapping.
+bool surely_outside(const GeometryTriangle& t, double sx, double sy, double reach_px);
+
 // Edge k of t (from vertex k+1 to k+2) is strictly positive at the sample under every snapping.
 // Used for a pair of triangles sharing an edge: their outer edges.
 bool edge_always_positive(const CoverReach& r, int k);
